@@ -1,0 +1,1 @@
+cosim_add_subdirs(cmg_time_optimal/law cmg_time_optimal/tests cmg_time_optimal/service)

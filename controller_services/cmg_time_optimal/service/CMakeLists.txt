@@ -1,0 +1,3 @@
+add_executable(cmg_time_optimal cmg_time_optimal_main.cpp)
+target_link_libraries(cmg_time_optimal PRIVATE cosim_cmg_time_optimal_law cosim_participant
+  cosim_warnings)

@@ -1,0 +1,6 @@
+cosim_add_test(NAME cmg_time_optimal_law_test LABEL unit
+  SOURCES cmg_time_optimal_law_test.cpp double_integrator_min_time_test.cpp
+  LIBS cosim_cmg_time_optimal_law cosim_cmg_model)
+cosim_add_test(NAME cmg_time_optimal_reference_test LABEL reference
+  SOURCES cmg_time_optimal_reference_test.cpp
+  LIBS cosim_cmg_time_optimal_law cosim_cmg_model)

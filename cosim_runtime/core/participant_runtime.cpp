@@ -1,0 +1,234 @@
+#include "cosim/core/participant_runtime.hpp"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+
+#include "cosim/core/signal_flag.hpp"
+
+namespace cosim {
+namespace {
+
+std::string host_name() {
+  char buf[256] = {0};
+  if (gethostname(buf, sizeof(buf) - 1) != 0) return "unknown";
+  return buf;
+}
+
+template <class Pred>
+bool wait_until(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
+                std::chrono::milliseconds timeout, Pred pred) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!pred()) {
+    if (signal_flag().raised()) return false;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    cv.wait_for(lock, std::chrono::milliseconds(50));
+  }
+  return true;
+}
+
+}  // namespace
+
+ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(std::move(options)) {
+  TransportOptions topts;
+  topts.partition = topics::partition(options_.run_id);
+  topts.domain = options_.domain;
+  transport_ = make_transport(options_.vendor, topts);
+
+  announce_writer_ =
+      make_writer<Announcement>(*transport_, topics::kAnnouncement, topics::announcement_qos());
+  done_writer_ = make_writer<StepDone>(*transport_, topics::kDone, topics::done_qos());
+  shutdown_reader_ = make_reader<Shutdown>(
+      *transport_, topics::kShutdown, topics::shutdown_qos(), [this](const Shutdown& s) {
+        std::lock_guard<std::mutex> lock(mu_);
+        shutdown_ = true;
+        shutdown_msg_ = s;
+        cv_.notify_all();
+      });
+  grant_reader_ = make_reader<StepGrant>(
+      *transport_, topics::kGrant, topics::grant_qos(),
+      [this](const StepGrant& g) { on_grant(g); },
+      [this](int alive) {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (alive == 0 && alive_orchestrators_ > 0) orchestrator_lost_ = true;
+        alive_orchestrators_ = alive;
+        cv_.notify_all();
+      });
+  config_reader_ = make_reader<RunConfig>(
+      *transport_, topics::kRunConfig, topics::config_qos(), [this](const RunConfig& c) {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (have_config_ || c.run_id != options_.run_id) return;
+        config_ = c;
+        have_config_ = true;
+        cv_.notify_all();
+      });
+
+  {
+    std::unique_lock<std::mutex> lock(mu_);
+    if (!wait_until(lock, cv_, options_.config_timeout, [&] { return have_config_; }))
+      throw std::runtime_error("participant '" + options_.name + "': no orchestrator for run '" +
+                               options_.run_id + "' within " +
+                               std::to_string(options_.config_timeout.count()) +
+                               " ms (is `cosim run`/`cosim orchestrate` running with this run id "
+                               "and DDS domain?)");
+  }
+  scenario_ = parse_scenario(config_.scenario_yaml, "<run config of " + config_.scenario_name + ">");
+  self_ = scenario_.find(options_.name);
+  if (!self_)
+    throw ScenarioError(SourceLocation{config_.scenario_name, 0, 0},
+                        "no participant named '" + options_.name + "' in the scenario");
+  service_ = find_service(self_->service);
+  if (!service_) throw std::runtime_error("unknown service '" + self_->service + "'");
+}
+
+ParticipantRuntime::~ParticipantRuntime() {
+  // Readers first: no callback may run into a half-destroyed runtime.
+  inputs_.clear();
+  grant_reader_ = {};
+  shutdown_reader_ = {};
+  config_reader_ = {};
+}
+
+StepContext ParticipantRuntime::context(StepIndex k) const {
+  return StepContext{k, step_start(k, config_.step_ns), config_.step_ns};
+}
+
+void ParticipantRuntime::announce(ParticipantState state, const std::string& detail) {
+  Announcement a;
+  a.run_id = options_.run_id;
+  a.name = options_.name;
+  a.role = self_->role;
+  a.service = self_->service;
+  a.pid = static_cast<std::int32_t>(getpid());
+  a.host = host_name();
+  a.vendor = to_string(options_.vendor);
+  a.state = state;
+  a.detail = detail.substr(0, 1000);
+  announce_writer_.write(a);
+}
+
+void ParticipantRuntime::on_grant(const StepGrant& g) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (g.step > granted_) granted_ = g.step;
+  progress_locked();
+}
+
+void ParticipantRuntime::fail_locked(StepIndex k, const std::string& why) {
+  failed_ = true;
+  failure_ = why;
+  StepDone d;
+  d.step = k;
+  d.name = options_.name;
+  d.status = StepStatus::failed;
+  d.detail = why.substr(0, 1000);
+  try {
+    done_writer_.write(d);
+  } catch (...) {
+  }
+  cv_.notify_all();
+}
+
+void ParticipantRuntime::progress_locked() {
+  if (!stepping_ || failed_ || shutdown_) return;
+  while (next_step_ < config_.steps && granted_ >= next_step_) {
+    const StepIndex k = next_step_;
+    try {
+      if (!outputs_done_) {
+        for (const auto& in : inputs_)
+          if (in->feedthrough() && !in->has(k)) return;
+        if (early_published_ != k && outputs_fn_) outputs_fn_(context(k));
+        outputs_done_ = true;
+      }
+      for (const auto& in : inputs_)
+        if (!in->has(k)) return;
+      if (update_fn_) update_fn_(context(k));
+      for (const auto& in : inputs_) in->drop_through(k);
+      if (!any_feedthrough_ && k + 1 < config_.steps && outputs_fn_) {
+        outputs_fn_(context(k + 1));
+        early_published_ = k + 1;
+      }
+      StepDone d;
+      d.step = k;
+      d.name = options_.name;
+      done_writer_.write(d);
+    } catch (const std::exception& e) {
+      fail_locked(k, options_.name + " at step " + std::to_string(k) + " (t = " +
+                         std::to_string(context(k).t()) + " s): " + e.what());
+      return;
+    }
+    next_step_ = k + 1;
+    outputs_done_ = false;
+  }
+}
+
+int ParticipantRuntime::run() {
+  announce(ParticipantState::joined, "");
+  {
+    // Ready = every reader we depend on has matched its writer(s). Data topics are
+    // transient-local, so a sample written before a late match still arrives.
+    std::unique_lock<std::mutex> lock(mu_);
+    auto all_matched = [&] {
+      if (grant_reader_.matched_writers() < 1 || done_writer_.matched_readers() < 1) return false;
+      for (const auto& in : inputs_)
+        if (in->wired() && in->matched_writers() < 1) return false;
+      return true;
+    };
+    if (!wait_until(lock, cv_, options_.ready_timeout, all_matched) && !shutdown_) {
+      std::string missing;
+      for (const auto& in : inputs_)
+        if (in->wired() && in->matched_writers() < 1) missing += " " + in->name();
+      const std::string why = "not all inputs matched within the ready timeout:" +
+                              (missing.empty() ? std::string(" orchestrator") : missing);
+      lock.unlock();
+      announce(ParticipantState::failed, why);
+      std::fprintf(stderr, "%s: %s\n", options_.name.c_str(), why.c_str());
+      return signal_flag().raised() ? kExitInterrupted : kExitNoOrchestrator;
+    }
+    stepping_ = true;
+    progress_locked();  // a grant may already be here
+  }
+  announce(ParticipantState::ready, "");
+
+  std::unique_lock<std::mutex> lock(mu_);
+  while (!shutdown_ && !failed_ && !orchestrator_lost_ && !signal_flag().raised())
+    cv_.wait_for(lock, std::chrono::milliseconds(100));
+  const bool failed = failed_;
+  const bool lost = orchestrator_lost_ && !shutdown_;
+  const bool interrupted = !shutdown_ && !failed && !lost;
+  const StepIndex at = next_step_;
+  const std::string failure = failure_;
+  stepping_ = false;
+  lock.unlock();
+
+  if (finish_fn_) {
+    try {
+      finish_fn_();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: while finishing: %s\n", options_.name.c_str(), e.what());
+    }
+  }
+  if (failed) {
+    announce(ParticipantState::failed, failure);
+    std::fprintf(stderr, "%s: step failed: %s\n", options_.name.c_str(), failure.c_str());
+    // Stay until the orchestrator acknowledges with a shutdown (or disappears), so that the
+    // failed done is delivered before this process's entities go away.
+    lock.lock();
+    wait_until(lock, cv_, std::chrono::milliseconds(5000),
+               [&] { return shutdown_ || orchestrator_lost_; });
+    return kExitStepFailed;
+  }
+  if (lost) {
+    std::fprintf(stderr, "%s: lost the orchestrator (liveliness) at step %lld; exiting\n",
+                 options_.name.c_str(), static_cast<long long>(at));
+    return kExitOrchestratorLost;
+  }
+  if (interrupted) {
+    announce(ParticipantState::failed, "interrupted by a signal");
+    return kExitInterrupted;
+  }
+  announce(ParticipantState::finished, "");
+  return kExitOk;
+}
+
+}  // namespace cosim

@@ -1,0 +1,225 @@
+#include "cosim/core/scenario.hpp"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "cosim/core/duration.hpp"
+
+namespace cosim {
+namespace {
+
+const std::set<std::string> kTopLevelKeys = {"name",   "description",  "step",  "duration",
+                                             "seed",   "participants", "metrics", "swaps"};
+
+std::vector<std::string> split_dots(const std::string& key) {
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  std::string p;
+  while (std::getline(ss, p, '.')) parts.push_back(p);
+  return parts;
+}
+
+void apply_override(YAML::Node& root, const Override& ov) {
+  const SourceLocation where{"--set " + ov.key, 0, 0};
+  auto parts = split_dots(ov.key);
+  for (const auto& p : parts)
+    if (p.empty()) throw ScenarioError(where, "empty key segment in '" + ov.key + "'");
+  YAML::Node value;
+  try {
+    value = YAML::Load(ov.value);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(where, "value '" + ov.value + "' is not valid YAML: " + e.msg);
+  }
+  std::vector<std::string> path;
+  if (kTopLevelKeys.count(parts[0])) {
+    path = parts;
+  } else if (root["participants"].IsMap() && root["participants"][parts[0]].IsDefined()) {
+    path.push_back("participants");
+    path.insert(path.end(), parts.begin(), parts.end());
+    if (parts.size() < 2)
+      throw ScenarioError(where, "give a participant setting, e.g. " + parts[0] + ".KEY=VALUE");
+  } else {
+    std::string known;
+    if (root["participants"].IsMap())
+      for (const auto& kv : root["participants"]) known += " " + kv.first.as<std::string>();
+    throw ScenarioError(where, "'" + parts[0] +
+                                   "' is neither a scenario key (step, duration, seed, ...) nor a "
+                                   "participant (participants:" +
+                                   known + ")");
+  }
+  // Walk with fresh handles: yaml-cpp nodes are references, so assigning through `cur = next`
+  // would overwrite nodes instead of descending.
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    YAML::Node next = chain.back()[path[i]];
+    if (!next.IsDefined() || next.IsNull()) {
+      chain.back()[path[i]] = YAML::Node(YAML::NodeType::Map);
+      next = chain.back()[path[i]];
+    } else if (!next.IsMap()) {
+      throw ScenarioError(where, "'" + path[i] + "' is not a mapping, cannot set '" + ov.key + "'");
+    }
+    chain.push_back(next);
+  }
+  chain.back()[path.back()] = value;
+}
+
+SimTimeNs read_duration(const YAML::Node& root, const char* key, const std::string& origin,
+                        bool required) {
+  YAML::Node n = root[key];
+  if (!n.IsDefined()) {
+    if (required)
+      throw ScenarioError(location_of(root, origin),
+                          std::string("missing '") + key + "' (a duration such as 5ms)");
+    return 0;
+  }
+  if (!n.IsScalar())
+    throw ScenarioError(location_of(n, origin), std::string(key) + ": expected a duration");
+  try {
+    return parse_duration(n.Scalar());
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(location_of(n, origin), std::string(key) + ": " + e.what());
+  }
+}
+
+InputWire parse_wire(const std::string& input, const YAML::Node& n, const std::string& origin,
+                     const std::string& owner) {
+  const SourceLocation where = location_of(n, origin);
+  if (!n.IsScalar())
+    throw ScenarioError(where, owner + ": input '" + input +
+                                   "' must name a signal PARTICIPANT.PORT, e.g. plant.state");
+  const std::string s = n.Scalar();
+  const auto dot = s.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == s.size() ||
+      s.find('.', dot + 1) != std::string::npos)
+    throw ScenarioError(where, owner + ": input '" + input + "' = '" + s +
+                                   "' must be PARTICIPANT.PORT, e.g. plant.state");
+  return InputWire{input, s.substr(0, dot), s.substr(dot + 1), where};
+}
+
+}  // namespace
+
+const InputWire* ParticipantSpec::find_input(const std::string& input) const {
+  for (const auto& w : inputs)
+    if (w.input == input) return &w;
+  return nullptr;
+}
+
+const ParticipantSpec* Scenario::find(const std::string& n) const {
+  for (const auto& p : participants)
+    if (p.name == n) return &p;
+  return nullptr;
+}
+
+std::string Scenario::to_yaml() const {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
+Override parse_override(const std::string& kv) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ScenarioError(SourceLocation{"--set " + kv, 0, 0},
+                        "expected KEY=VALUE, e.g. --set sensor.delay_steps=4");
+  return Override{kv.substr(0, eq), kv.substr(eq + 1)};
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& origin,
+                        const std::vector<Override>& overrides) {
+  Scenario sc;
+  sc.origin = origin;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(SourceLocation{origin, e.mark.line + 1, e.mark.column + 1},
+                        "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap())
+    throw ScenarioError(SourceLocation{origin, 1, 1},
+                        "a scenario must be a YAML mapping with step, duration and participants");
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (!kTopLevelKeys.count(key))
+      throw ScenarioError(location_of(kv.first, origin),
+                          "unknown scenario key '" + key +
+                              "' (known: name, description, step, duration, seed, participants, "
+                              "metrics, swaps)");
+  }
+  for (const auto& ov : overrides) apply_override(root, ov);
+  sc.root = root;
+
+  sc.name = root["name"].IsDefined() ? root["name"].as<std::string>() : "unnamed";
+  if (root["description"].IsDefined()) sc.description = root["description"].as<std::string>();
+  sc.step_ns = read_duration(root, "step", origin, true);
+  if (sc.step_ns <= 0)
+    throw ScenarioError(location_of(root["step"], origin), "step: must be positive");
+  sc.duration_ns = read_duration(root, "duration", origin, true);
+  if (sc.duration_ns <= 0)
+    throw ScenarioError(location_of(root["duration"], origin), "duration: must be positive");
+  if (sc.duration_ns % sc.step_ns != 0)
+    throw ScenarioError(location_of(root["duration"], origin),
+                        "duration " + format_seconds(sc.duration_ns) +
+                            " s is not a whole number of steps of " + format_seconds(sc.step_ns) +
+                            " s");
+  sc.steps = sc.duration_ns / sc.step_ns;
+  if (root["seed"].IsDefined()) {
+    try {
+      sc.seed = root["seed"].as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      throw ScenarioError(location_of(root["seed"], origin),
+                          "seed: must be a non-negative integer");
+    }
+  }
+  sc.metrics = Settings(root["metrics"], origin, "metrics");
+
+  YAML::Node parts = root["participants"];
+  if (!parts.IsDefined() || !parts.IsMap() || parts.size() == 0)
+    throw ScenarioError(location_of(parts.IsDefined() ? parts : root, origin),
+                        "participants: expected a mapping NAME: {service: ..., ...}");
+  for (const auto& kv : parts) {
+    ParticipantSpec p;
+    p.name = kv.first.as<std::string>();
+    p.where = location_of(kv.first, origin);
+    const std::string owner = "participant '" + p.name + "'";
+    if (p.name.empty() || p.name.size() > 63 ||
+        p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+            std::string::npos)
+      throw ScenarioError(p.where, owner + ": a name is 1-63 letters, digits or '_'");
+    const YAML::Node body = kv.second;
+    if (!body.IsMap())
+      throw ScenarioError(location_of(body, origin), owner + ": expected a mapping with 'service'");
+    p.settings = Settings(body, origin, owner);
+    if (!body["service"].IsDefined())
+      throw ScenarioError(p.where, owner + ": missing 'service'");
+    p.service = p.settings.get_string("service", "");
+    p.role = p.settings.get_string("role", p.name);
+    p.dds = p.settings.get_string("dds", "");
+    if (!p.dds.empty() && p.dds != "fast" && p.dds != "cyclone")
+      p.settings.fail("dds", "must be 'fast' or 'cyclone', got '" + p.dds + "'");
+    const YAML::Node inputs = body["inputs"];
+    if (inputs.IsDefined() && !inputs.IsNull()) {
+      if (!inputs.IsMap())
+        throw ScenarioError(location_of(inputs, origin),
+                            owner + ": inputs must be a mapping INPUT: PARTICIPANT.PORT");
+      for (const auto& in : inputs)
+        p.inputs.push_back(parse_wire(in.first.as<std::string>(), in.second, origin, owner));
+    }
+    if (sc.find(p.name))
+      throw ScenarioError(p.where, owner + ": defined twice");
+    sc.participants.push_back(std::move(p));
+  }
+  return sc;
+}
+
+Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(SourceLocation{path, 0, 0}, "cannot open the scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario(ss.str(), path, overrides);
+}
+
+}  // namespace cosim

@@ -1,0 +1,109 @@
+#include "cosim/core/service_catalog.hpp"
+
+namespace cosim {
+namespace {
+
+bool never(const Settings&, const std::string&) { return false; }
+bool always(const Settings&, const std::string&) { return true; }
+// A delay channel holds its first input for the first d steps (y[k] = u[0] for k < d, see
+// plant_services/channels/model/delay_line.hpp), so its output of step 0 needs its input of
+// step 0: it is declared feedthrough whatever the delay. Only a plant breaks a loop.
+
+std::vector<ServiceSpec> build_catalog() {
+  const std::vector<SettingSpec> channel_settings = {
+      {"delay_steps", SettingKind::integer, "delay in steps (0 = pass through in the same step)"},
+      {"buffer_steps", SettingKind::integer, "ring buffer capacity in steps (default 1024)"}};
+  return {
+      {"cmg_plant",
+       "cmg_plant",
+       "NASA CR-66904 control moment gyro + platform, eq. (23), integrated by CVODE",
+       {{"command", TypeId::cmg_command, true}, {"disturbance", TypeId::cmg_disturbance, false}},
+       {{"state", TypeId::cmg_state}},
+       {{"model", SettingKind::string, "simplified (eq. 23)"},
+        {"initial_state", SettingKind::mapping, "theta_x, theta_x_dot, ... (rad, rad/s)"},
+        {"cvode", SettingKind::mapping, "rtol, atol, max_steps"}},
+       never},
+      {"cmg_sensor",
+       "cmg_sensor",
+       "passes the CMG state on as a measurement, delayed by delay_steps",
+       {{"state", TypeId::cmg_state, true}},
+       {{"measurement", TypeId::cmg_measurement}},
+       channel_settings,
+       always},
+      {"cmg_actuator",
+       "cmg_actuator",
+       "passes CMG commands on, delayed by delay_steps",
+       {{"command", TypeId::cmg_command, true}},
+       {{"command", TypeId::cmg_command}},
+       channel_settings,
+       always},
+      {"cmg_time_optimal",
+       "cmg_time_optimal",
+       "suboptimal time-optimal law, eqs. (38)-(41) with (26), (27)",
+       {{"measurement", TypeId::cmg_measurement, true}},
+       {{"command", TypeId::cmg_command}},
+       {{"alpha", SettingKind::number, "gimbal-rate bound, rad/s (default pi/36)"}},
+       always},
+      {"cmg_disturbance",
+       "cmg_disturbance",
+       "step / ramp / sine torques on the platform (ft-lb)",
+       {},
+       {{"torque", TypeId::cmg_disturbance}},
+       {{"preset", SettingKind::string, "step25 | ramp5t | sin_pi | sin_4pi | sin_10pi"},
+        {"kind", SettingKind::string, "step | ramp | sine | none"},
+        {"axis", SettingKind::string, "x | y | z"},
+        {"magnitude", SettingKind::number, "step: torque (ft-lb)"},
+        {"slope", SettingKind::number, "ramp: ft-lb/s"},
+        {"amplitude", SettingKind::number, "sine: ft-lb"},
+        {"omega", SettingKind::number, "sine: rad/s"},
+        {"start", SettingKind::duration, "time the disturbance begins (default 0)"}},
+       never},
+      {"recorder",
+       "cosim_recorder",
+       "writes every recorded signal to SOURCE.PORT.csv in the run directory",
+       {},
+       {},
+       {{"record", SettingKind::list, "signals to record, e.g. [plant.state]; default all"},
+        {"flush_every", SettingKind::integer, "flush files every N steps (default 1)"}},
+       never,
+       true},
+  };
+}
+
+}  // namespace
+
+const char* type_name(TypeId t) {
+  switch (t) {
+    case TypeId::run_config: return "RunConfig";
+    case TypeId::announcement: return "Announcement";
+    case TypeId::step_grant: return "StepGrant";
+    case TypeId::step_done: return "StepDone";
+    case TypeId::roster: return "Roster";
+    case TypeId::shutdown: return "Shutdown";
+    case TypeId::ping: return "Ping";
+    case TypeId::cmg_state: return "CmgState";
+    case TypeId::cmg_measurement: return "CmgMeasurement";
+    case TypeId::cmg_command: return "CmgCommand";
+    case TypeId::cmg_disturbance: return "CmgDisturbance";
+  }
+  return "?";
+}
+
+const std::vector<ServiceSpec>& service_catalog() {
+  static const std::vector<ServiceSpec> catalog = build_catalog();
+  return catalog;
+}
+
+const ServiceSpec* find_service(const std::string& name) {
+  for (const auto& s : service_catalog())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::string known_services() {
+  std::string out;
+  for (const auto& s : service_catalog()) out += (out.empty() ? "" : ", ") + s.name;
+  return out;
+}
+
+}  // namespace cosim

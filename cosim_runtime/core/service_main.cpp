@@ -1,0 +1,56 @@
+#include "cosim/core/service_main.hpp"
+
+#include <sys/prctl.h>
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+
+#include "cosim/core/signal_flag.hpp"
+
+namespace cosim {
+
+int service_main(int argc, char** argv, const std::string& service, const std::string& about,
+                 const std::function<void(ParticipantRuntime&)>& configure) {
+  CLI::App app{about + "\n\nA participant of a cosim run. `cosim run` starts it; to start it by "
+                       "hand (another host), give the participant name and the run id that "
+                       "`cosim orchestrate` prints."};
+  ParticipantOptions opts;
+  std::string vendor = std::getenv("COSIM_DDS") ? std::getenv("COSIM_DDS") : "cyclone";
+  int config_timeout_s = 30;
+  bool die_with_parent = false;
+  app.add_option("--name", opts.name, "participant name in the scenario")->required();
+  app.add_option("--run", opts.run_id, "run id (the orchestrator prints it)")->required();
+  app.add_option("--dds", vendor, "DDS vendor: fast | cyclone (default: $COSIM_DDS or cyclone)")
+      ->check(CLI::IsMember({"fast", "cyclone"}));
+  app.add_option("--domain", opts.domain, "DDS domain id")->capture_default_str();
+  app.add_option("--config-timeout", config_timeout_s,
+                 "seconds to wait for the orchestrator's run configuration")
+      ->capture_default_str();
+  app.add_flag("--die-with-parent", die_with_parent,
+               "exit when the launching process dies (set by cosim run)");
+  CLI11_PARSE(app, argc, argv);
+  if (die_with_parent) prctl(PR_SET_PDEATHSIG, SIGTERM);
+  signal_flag().install();
+  opts.vendor = parse_vendor(vendor);
+  opts.config_timeout = std::chrono::seconds(config_timeout_s);
+  try {
+    ParticipantRuntime rt(opts);
+    if (rt.self().service != service) {
+      std::fprintf(stderr, "%s: participant '%s' is service '%s' in the scenario, not '%s'\n",
+                   argv[0], opts.name.c_str(), rt.self().service.c_str(), service.c_str());
+      return kExitBadConfig;
+    }
+    configure(rt);
+    return rt.run();
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "%s: %s\n", opts.name.c_str(), e.what());
+    return kExitBadConfig;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", opts.name.c_str(), e.what());
+    return signal_flag().raised() ? kExitInterrupted : kExitNoOrchestrator;
+  }
+}
+
+}  // namespace cosim

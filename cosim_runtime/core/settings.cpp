@@ -1,0 +1,158 @@
+#include "cosim/core/settings.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "cosim/core/duration.hpp"
+
+namespace cosim {
+
+std::string SourceLocation::str() const {
+  std::string s = origin;
+  if (line > 0) {
+    s += ":" + std::to_string(line);
+    if (column > 0) s += ":" + std::to_string(column);
+  }
+  return s;
+}
+
+ScenarioError::ScenarioError(const SourceLocation& where, const std::string& message)
+    : std::runtime_error(where.str() + ": " + message), where_(where), message_(message) {}
+
+SourceLocation location_of(const YAML::Node& node, const std::string& origin) {
+  SourceLocation loc{origin, 0, 0};
+  if (node.IsDefined()) {
+    const YAML::Mark m = node.Mark();
+    if (m.line >= 0 && m.pos >= 0) {
+      loc.line = m.line + 1;
+      loc.column = m.column + 1;
+    }
+  }
+  return loc;
+}
+
+Settings::Settings(YAML::Node node, std::string origin, std::string owner)
+    : node_(std::move(node)), origin_(std::move(origin)), owner_(std::move(owner)) {}
+
+std::optional<YAML::Node> Settings::find(const std::string& key) const {
+  if (!node_.IsDefined() || node_.IsNull()) return std::nullopt;
+  YAML::Node cur = node_;
+  std::stringstream ss(key);
+  std::string part;
+  while (std::getline(ss, part, '.')) {
+    if (!cur.IsMap()) return std::nullopt;
+    YAML::Node next = cur[part];
+    if (!next.IsDefined()) return std::nullopt;
+    cur = next;
+  }
+  return cur;
+}
+
+SourceLocation Settings::where(const std::string& key) const {
+  if (!key.empty()) {
+    if (auto n = find(key)) return location_of(*n, origin_);
+  }
+  return location_of(node_, origin_);
+}
+
+void Settings::fail(const std::string& key, const std::string& message) const {
+  std::string prefix = owner_.empty() ? "" : owner_ + ": ";
+  if (!key.empty()) prefix += "'" + key + "' ";
+  throw ScenarioError(where(key), prefix + message);
+}
+
+bool Settings::has(const std::string& key) const { return find(key).has_value(); }
+
+double Settings::get_double(const std::string& key, double fallback) const {
+  auto n = find(key);
+  if (!n) return fallback;
+  try {
+    const double v = n->as<double>();
+    if (!std::isfinite(v)) fail(key, "must be a finite number, got '" + n->Scalar() + "'");
+    return v;
+  } catch (const YAML::Exception&) {
+    fail(key, "must be a number, got '" + (n->IsScalar() ? n->Scalar() : "a non-scalar") + "'");
+  }
+}
+
+std::int64_t Settings::get_int(const std::string& key, std::int64_t fallback) const {
+  auto n = find(key);
+  if (!n) return fallback;
+  try {
+    return n->as<std::int64_t>();
+  } catch (const YAML::Exception&) {
+    fail(key, "must be an integer, got '" + (n->IsScalar() ? n->Scalar() : "a non-scalar") + "'");
+  }
+}
+
+bool Settings::get_bool(const std::string& key, bool fallback) const {
+  auto n = find(key);
+  if (!n) return fallback;
+  try {
+    return n->as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(key, "must be true or false, got '" + (n->IsScalar() ? n->Scalar() : "a non-scalar") +
+                  "'");
+  }
+}
+
+std::string Settings::get_string(const std::string& key, const std::string& fallback) const {
+  auto n = find(key);
+  if (!n) return fallback;
+  if (!n->IsScalar()) fail(key, "must be a string");
+  return n->Scalar();
+}
+
+std::vector<std::string> Settings::get_string_list(const std::string& key) const {
+  auto n = find(key);
+  std::vector<std::string> out;
+  if (!n || n->IsNull()) return out;
+  if (!n->IsSequence()) fail(key, "must be a list, e.g. [a, b]");
+  for (const auto& item : *n) {
+    if (!item.IsScalar()) fail(key, "must be a list of strings");
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
+std::vector<double> Settings::get_double_list(const std::string& key) const {
+  auto n = find(key);
+  std::vector<double> out;
+  if (!n || n->IsNull()) return out;
+  if (!n->IsSequence()) fail(key, "must be a list of numbers, e.g. [0, 4, 0, 4]");
+  for (const auto& item : *n) {
+    try {
+      out.push_back(item.as<double>());
+    } catch (const YAML::Exception&) {
+      fail(key, "must be a list of numbers, got '" + (item.IsScalar() ? item.Scalar() : "?") + "'");
+    }
+  }
+  return out;
+}
+
+SimTimeNs Settings::get_duration(const std::string& key, SimTimeNs fallback) const {
+  auto n = find(key);
+  if (!n) return fallback;
+  if (!n->IsScalar()) fail(key, "must be a duration such as 5ms or 2s");
+  try {
+    return parse_duration(n->Scalar());
+  } catch (const std::invalid_argument& e) {
+    fail(key, e.what());
+  }
+}
+
+Settings Settings::child(const std::string& key) const {
+  auto n = find(key);
+  if (!n) return Settings(YAML::Node(), origin_, owner_);
+  if (!n->IsMap() && !n->IsNull()) fail(key, "must be a mapping of key: value");
+  return Settings(*n, origin_, owner_);
+}
+
+std::vector<std::string> Settings::keys() const {
+  std::vector<std::string> out;
+  if (node_.IsMap())
+    for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+}  // namespace cosim

@@ -1,0 +1,245 @@
+#pragma once
+// The participant side of lock-step time. A service creates its ports, says what it does in the
+// two phases of a step, and calls run():
+//
+//   outputs(k): compute and publish the outputs of step k. Runs once grant k has arrived and
+//               every *feedthrough* input of step k is there.
+//   update(k):  advance internal state over [t_k, t_k + h]. Runs once every input of step k is
+//               there; then the runtime reports step k done.
+//
+// A participant with no feedthrough input (a plant, a delayed channel, a disturbance) publishes
+// its outputs of step k+1 right after update(k), before reporting done: they depend only on
+// its state, so consumers have them when grant k+1 arrives and the step's critical path is one
+// hop shorter. Nothing runs ahead in simulated time: update(k+1) still waits for grant k+1.
+//
+// Lifecycle: constructed (RunConfig received) -> ports created -> run(): joined -> ready ->
+// stepping -> finished | failed. Step logic runs on DDS listener threads, serialized by one mutex;
+// an exception in it fails the step: the runtime reports a failed done with the message and
+// run() returns a non-zero exit code.
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "cosim/core/protocol_topics.hpp"
+#include "cosim/core/scenario.hpp"
+#include "cosim/core/service_catalog.hpp"
+#include "cosim/transport/transport.hpp"
+
+namespace cosim {
+
+struct StepContext {
+  StepIndex step = 0;
+  SimTimeNs t_ns = 0;
+  SimTimeNs step_ns = 0;
+  double t() const { return to_seconds(t_ns); }
+  double h() const { return to_seconds(step_ns); }
+};
+
+// Exit codes of every service executable.
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitStepFailed = 1,
+  kExitBadConfig = 2,
+  kExitNoOrchestrator = 3,
+  kExitOrchestratorLost = 4,
+  kExitInterrupted = 130,
+};
+
+class ParticipantRuntime;
+
+class InputPortBase {
+ public:
+  virtual ~InputPortBase() = default;
+  virtual bool has(StepIndex k) const = 0;
+  virtual void drop_through(StepIndex k) = 0;
+  virtual int matched_writers() const = 0;
+  const std::string& name() const { return name_; }
+  bool feedthrough() const { return feedthrough_; }
+  bool wired() const { return wired_; }
+
+ protected:
+  std::string name_;
+  bool feedthrough_ = false;
+  bool wired_ = false;
+};
+
+template <class T>
+class Input final : public InputPortBase {
+ public:
+  // The sample of step k; only valid in the phase where the input is guaranteed (see above).
+  const T& at(StepIndex k) const { return samples_.at(k).value; }
+  bool has(StepIndex k) const override { return !wired_ || samples_.count(k) != 0; }
+  void drop_through(StepIndex k) override {
+    samples_.erase(samples_.begin(), samples_.upper_bound(k));
+  }
+  int matched_writers() const override { return reader_ ? reader_.matched_writers() : 0; }
+
+ private:
+  friend class ParticipantRuntime;
+  std::string source_;
+  std::map<StepIndex, Stamped<T>> samples_;
+  Reader<Stamped<T>> reader_;
+};
+
+template <class T>
+class Output {
+ public:
+  void publish(const StepContext& ctx, const T& value) {
+    writer_.write(Stamped<T>{SampleHeader{ctx.step, *name_, false}, value});
+  }
+
+ private:
+  friend class ParticipantRuntime;
+  const std::string* name_ = nullptr;
+  Writer<Stamped<T>> writer_;
+};
+
+struct ParticipantOptions {
+  std::string name;
+  std::string run_id;
+  Vendor vendor = Vendor::cyclone;
+  std::uint32_t domain = 0;
+  std::chrono::milliseconds config_timeout{30000};
+  std::chrono::milliseconds ready_timeout{30000};
+};
+
+class ParticipantRuntime {
+ public:
+  // Connects and waits for the orchestrator's RunConfig; throws std::runtime_error on timeout,
+  // ScenarioError if this participant is not in the scenario.
+  explicit ParticipantRuntime(ParticipantOptions options);
+  ~ParticipantRuntime();
+  ParticipantRuntime(const ParticipantRuntime&) = delete;
+  ParticipantRuntime& operator=(const ParticipantRuntime&) = delete;
+
+  const RunConfig& config() const { return config_; }
+  const Scenario& scenario() const { return scenario_; }
+  const ParticipantSpec& self() const { return *self_; }
+  const Settings& settings() const { return self_->settings; }
+  const ServiceSpec& service() const { return *service_; }
+  const std::string& name() const { return options_.name; }
+  Transport& transport() { return *transport_; }
+
+  // An input port as wired in the scenario (unwired optional inputs always "have" their sample
+  // and must not be read). Create every port before run().
+  template <class T>
+  Input<T>& input(const std::string& name);
+  // Subscribes to an arbitrary signal "source.port" (the recorder's way in): needed for update.
+  template <class T>
+  Input<T>& signal_input(const std::string& signal);
+  template <class T>
+  Output<T>& output(const std::string& name);
+
+  void on_outputs(std::function<void(const StepContext&)> f) { outputs_fn_ = std::move(f); }
+  void on_update(std::function<void(const StepContext&)> f) { update_fn_ = std::move(f); }
+  void on_finish(std::function<void()> f) { finish_fn_ = std::move(f); }
+
+  // Joins, steps until shutdown, returns an ExitCode.
+  int run();
+
+ private:
+  template <class T>
+  Input<T>& make_input(const std::string& port_name, const std::string& source,
+                       const std::string& source_port, bool feedthrough);
+  void announce(ParticipantState state, const std::string& detail);
+  void on_grant(const StepGrant& g);
+  void progress_locked();
+  StepContext context(StepIndex k) const;
+  void fail_locked(StepIndex k, const std::string& why);
+
+  ParticipantOptions options_;
+  std::unique_ptr<Transport> transport_;
+  RunConfig config_;
+  Scenario scenario_;
+  const ParticipantSpec* self_ = nullptr;
+  const ServiceSpec* service_ = nullptr;
+
+  Writer<Announcement> announce_writer_;
+  Writer<StepDone> done_writer_;
+  Reader<RunConfig> config_reader_;
+  Reader<StepGrant> grant_reader_;
+  Reader<Shutdown> shutdown_reader_;
+
+  std::vector<std::unique_ptr<InputPortBase>> inputs_;
+  std::vector<std::shared_ptr<void>> outputs_;
+  std::vector<std::unique_ptr<std::string>> names_;
+
+  std::function<void(const StepContext&)> outputs_fn_;
+  std::function<void(const StepContext&)> update_fn_;
+  std::function<void()> finish_fn_;
+
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  bool have_config_ = false;
+  bool stepping_ = false;
+  bool any_feedthrough_ = false;
+  StepIndex granted_ = -1;
+  StepIndex next_step_ = 0;
+  StepIndex early_published_ = -1;  // outputs of this step already published after update(k-1)
+  bool outputs_done_ = false;
+  bool failed_ = false;
+  std::string failure_;
+  bool shutdown_ = false;
+  Shutdown shutdown_msg_;
+  int alive_orchestrators_ = 0;
+  bool orchestrator_lost_ = false;
+};
+
+// ---- templates ----
+
+template <class T>
+Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std::string& source,
+                                         const std::string& source_port, bool feedthrough) {
+  auto port = std::make_unique<Input<T>>();
+  Input<T>* raw = port.get();
+  raw->name_ = port_name;
+  raw->feedthrough_ = feedthrough;
+  raw->wired_ = !source.empty();
+  raw->source_ = source;
+  if (feedthrough) any_feedthrough_ = true;
+  if (raw->wired_) {
+    raw->reader_ = make_reader<Stamped<T>>(
+        *transport_, topics::data(source, source_port), topics::data_qos(),
+        [this, raw](const Stamped<T>& s) {
+          std::lock_guard<std::mutex> lock(mu_);
+          // Only the wired source's own, non-shadow samples of steps still to come are consumed.
+          if (s.header.source != raw->source_ || s.header.shadow || s.header.step < next_step_)
+            return;
+          raw->samples_.emplace(s.header.step, s);
+          progress_locked();
+        });
+  }
+  inputs_.push_back(std::move(port));
+  return *raw;
+}
+
+template <class T>
+Input<T>& ParticipantRuntime::input(const std::string& name) {
+  const InputWire* w = self_->find_input(name);
+  const bool ft = w && service_->feedthrough(self_->settings, name);
+  return make_input<T>(name, w ? w->source : "", w ? w->port : "", ft);
+}
+
+template <class T>
+Input<T>& ParticipantRuntime::signal_input(const std::string& signal) {
+  const auto dot = signal.find('.');
+  return make_input<T>(signal, signal.substr(0, dot), signal.substr(dot + 1), false);
+}
+
+template <class T>
+Output<T>& ParticipantRuntime::output(const std::string& name) {
+  auto out = std::make_shared<Output<T>>();
+  names_.push_back(std::make_unique<std::string>(options_.name));
+  out->name_ = names_.back().get();
+  out->writer_ = make_writer<Stamped<T>>(*transport_, topics::data(options_.name, name),
+                                         topics::data_qos());
+  outputs_.push_back(out);
+  return *out;
+}
+
+}  // namespace cosim

@@ -1,0 +1,39 @@
+#pragma once
+// Topic names and QoS of the lock-step protocol, shared by the orchestrator and participants.
+#include <string>
+
+#include "cosim/transport/transport.hpp"
+
+namespace cosim::topics {
+
+inline const std::string kRunConfig = "cosim/run_config";
+inline const std::string kAnnouncement = "cosim/announcement";
+inline const std::string kGrant = "cosim/grant";
+inline const std::string kDone = "cosim/done";
+inline const std::string kRoster = "cosim/roster";
+inline const std::string kShutdown = "cosim/shutdown";
+
+// The topic of a participant's output port: "cosim/d/plant/state".
+inline std::string data(const std::string& source, const std::string& port) {
+  return "cosim/d/" + source + "/" + port;
+}
+
+// One partition per run: two runs on one host (or domain) never see each other's samples.
+inline std::string partition(const std::string& run_id) { return "cosim_" + run_id; }
+
+// Liveliness lease of the protocol writers: a killed process is noticed within about a lease.
+inline constexpr std::chrono::milliseconds kLease{1000};
+
+// Late joiners get the configuration, announcements, roster and shutdown (transient-local).
+inline TopicQos config_qos() { return {true, 1, kLease}; }
+inline TopicQos announcement_qos() { return {true, 64, kLease}; }
+inline TopicQos roster_qos() { return {true, 1, kLease}; }
+inline TopicQos shutdown_qos() { return {true, 1, kLease}; }
+// Grants are volatile: a grant is re-sent until every done arrives, never replayed to a joiner.
+inline TopicQos grant_qos() { return {false, 8, kLease}; }
+inline TopicQos done_qos() { return {false, 256, kLease}; }
+// Data is transient-local so that a sample written just before a reader matched still reaches it
+// (the first samples after matching can otherwise be lost across vendors).
+inline TopicQos data_qos() { return {true, 32, std::chrono::milliseconds{0}}; }
+
+}  // namespace cosim::topics

@@ -1,0 +1,32 @@
+#pragma once
+// Field names and values of each data type, in the order of the CSV columns (after step, t).
+// Built from the same X-macros as the structs and the wire conversions.
+#include <string>
+#include <vector>
+
+#include "cosim/types/cmg_types.hpp"
+
+namespace cosim {
+
+template <class T>
+struct RecordFields;
+
+#define COSIM_FIELD_NAME(f) #f,
+#define COSIM_FIELD_VALUE(f) v.f,
+#define COSIM_RECORD_FIELDS(Type, FIELDS)                                   \
+  template <>                                                               \
+  struct RecordFields<Type> {                                               \
+    static std::vector<std::string> names() { return {FIELDS(COSIM_FIELD_NAME)}; } \
+    static std::vector<double> values(const Type& v) { return {FIELDS(COSIM_FIELD_VALUE)}; } \
+  };
+
+COSIM_RECORD_FIELDS(CmgState, COSIM_CMG_STATE_FIELDS)
+COSIM_RECORD_FIELDS(CmgMeasurement, COSIM_CMG_STATE_FIELDS)
+COSIM_RECORD_FIELDS(CmgCommand, COSIM_CMG_COMMAND_FIELDS)
+COSIM_RECORD_FIELDS(CmgDisturbance, COSIM_CMG_DISTURBANCE_FIELDS)
+
+#undef COSIM_RECORD_FIELDS
+#undef COSIM_FIELD_VALUE
+#undef COSIM_FIELD_NAME
+
+}  // namespace cosim

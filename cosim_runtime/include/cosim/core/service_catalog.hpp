@@ -1,0 +1,54 @@
+#pragma once
+// The table of services: which executable runs each, its ports (name, wire type), its settings,
+// and which inputs are direct feedthrough for given settings. The orchestrator builds the step
+// graph from it; the participant runtime uses the same table to know in which phase of a step
+// each input is needed, so the two can never disagree.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cosim/core/settings.hpp"
+#include "cosim/transport/transport.hpp"
+
+namespace cosim {
+
+const char* type_name(TypeId t);  // "CmgState", ...
+
+struct InputSpec {
+  std::string name;
+  TypeId type;
+  bool required = true;
+};
+
+struct OutputSpec {
+  std::string name;
+  TypeId type;
+};
+
+enum class SettingKind { number, integer, boolean, string, duration, mapping, list };
+
+struct SettingSpec {
+  std::string key;
+  SettingKind kind;
+  std::string help;
+};
+
+struct ServiceSpec {
+  std::string name;
+  std::string executable;  // in <build>/bin
+  std::string description;
+  std::vector<InputSpec> inputs;
+  std::vector<OutputSpec> outputs;
+  std::vector<SettingSpec> settings;  // service-specific keys (besides service/role/inputs/dds)
+  // Direct feedthrough: the input of step k is needed to compute the outputs of step k.
+  // Inputs that are not feedthrough are needed only to finish step k (update).
+  std::function<bool(const Settings& settings, const std::string& input)> feedthrough;
+  // The recorder's inputs are the signals it records (`record:`), not a fixed list.
+  bool records_signals = false;
+};
+
+const std::vector<ServiceSpec>& service_catalog();
+const ServiceSpec* find_service(const std::string& name);
+std::string known_services();  // "a, b, c" for error messages
+
+}  // namespace cosim

@@ -1,0 +1,183 @@
+#pragma once
+// The vendor-neutral DDS contract (cf. ros2 rmw): plain C++ structs in, plain structs out.
+// Generated IDL types never leave the backends (cosim_runtime/src/fastdds, .../cyclone).
+//
+// Threading rule: a reader's callback runs on a DDS thread of the vendor, possibly
+// concurrently with other readers' callbacks. It must not throw (backends catch, log and drop)
+// and should return quickly. Writers may be called from any thread, including from callbacks.
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "cosim/types/cmg_types.hpp"
+#include "cosim/types/ping.hpp"
+#include "cosim/types/protocol_types.hpp"
+#include "cosim/types/sample_header.hpp"
+
+namespace cosim {
+
+enum class Vendor { fast, cyclone };
+
+const char* to_string(Vendor v);
+Vendor parse_vendor(const std::string& s);  // "fast" | "cyclone"; throws std::invalid_argument
+
+// Every wire type, one entry each. Data types travel as Stamped<T>.
+enum class TypeId : std::uint8_t {
+  run_config,
+  announcement,
+  step_grant,
+  step_done,
+  roster,
+  shutdown,
+  ping,
+  cmg_state,
+  cmg_measurement,
+  cmg_command,
+  cmg_disturbance,
+};
+
+template <class T>
+struct TypeIdOf;
+template <>
+struct TypeIdOf<RunConfig> {
+  static constexpr TypeId value = TypeId::run_config;
+};
+template <>
+struct TypeIdOf<Announcement> {
+  static constexpr TypeId value = TypeId::announcement;
+};
+template <>
+struct TypeIdOf<StepGrant> {
+  static constexpr TypeId value = TypeId::step_grant;
+};
+template <>
+struct TypeIdOf<StepDone> {
+  static constexpr TypeId value = TypeId::step_done;
+};
+template <>
+struct TypeIdOf<Roster> {
+  static constexpr TypeId value = TypeId::roster;
+};
+template <>
+struct TypeIdOf<Shutdown> {
+  static constexpr TypeId value = TypeId::shutdown;
+};
+template <>
+struct TypeIdOf<Ping> {
+  static constexpr TypeId value = TypeId::ping;
+};
+template <>
+struct TypeIdOf<Stamped<CmgState>> {
+  static constexpr TypeId value = TypeId::cmg_state;
+};
+template <>
+struct TypeIdOf<Stamped<CmgMeasurement>> {
+  static constexpr TypeId value = TypeId::cmg_measurement;
+};
+template <>
+struct TypeIdOf<Stamped<CmgCommand>> {
+  static constexpr TypeId value = TypeId::cmg_command;
+};
+template <>
+struct TypeIdOf<Stamped<CmgDisturbance>> {
+  static constexpr TypeId value = TypeId::cmg_disturbance;
+};
+
+// QoS is always RELIABLE. Durability and history depth vary per topic kind.
+struct TopicQos {
+  bool transient_local = false;
+  std::int32_t depth = 32;  // KEEP_LAST depth for writer, reader and durability service
+  // Liveliness lease of writers (AUTOMATIC kind); 0 = infinite. Readers are told when the
+  // number of alive matched writers changes.
+  std::chrono::milliseconds lease{0};
+};
+
+// A write that cannot be represented on the wire (string or sequence over its IDL bound).
+class WireBoundError : public std::length_error {
+ public:
+  using std::length_error::length_error;
+};
+
+class RawWriter {
+ public:
+  virtual ~RawWriter() = default;
+  // `plain` points to the plain type matching the writer's TypeId. Throws WireBoundError.
+  virtual void write(const void* plain) = 0;
+  virtual int matched_readers() const = 0;
+};
+
+class RawReader {
+ public:
+  virtual ~RawReader() = default;
+  virtual int matched_writers() const = 0;
+};
+
+struct ReaderCallbacks {
+  std::function<void(const void* plain)> on_sample;                   // required
+  std::function<void(int alive_writers)> on_alive_writers_changed;  // optional
+};
+
+struct TransportOptions {
+  std::string partition;      // one per run: two runs on one host never see each other
+  std::uint32_t domain = 0;   // DDS domain id
+  std::string config_file;    // vendor XML; empty = deploy default found next to the binaries
+};
+
+class Transport {
+ public:
+  virtual ~Transport() = default;
+  virtual Vendor vendor() const = 0;
+  virtual std::unique_ptr<RawWriter> create_writer(TypeId type, const std::string& topic,
+                                                   const TopicQos& qos) = 0;
+  virtual std::unique_ptr<RawReader> create_reader(TypeId type, const std::string& topic,
+                                                   const TopicQos& qos, ReaderCallbacks cbs) = 0;
+};
+
+// Creates the backend for `vendor`. Throws std::runtime_error naming the vendor on failure.
+std::unique_ptr<Transport> make_transport(Vendor vendor, const TransportOptions& options);
+
+// Typed facades over the raw interface.
+template <class T>
+class Writer {
+ public:
+  Writer() = default;
+  explicit Writer(std::unique_ptr<RawWriter> raw) : raw_(std::move(raw)) {}
+  void write(const T& v) { raw_->write(&v); }
+  int matched_readers() const { return raw_->matched_readers(); }
+  explicit operator bool() const { return raw_ != nullptr; }
+
+ private:
+  std::unique_ptr<RawWriter> raw_;
+};
+
+template <class T>
+class Reader {
+ public:
+  Reader() = default;
+  explicit Reader(std::unique_ptr<RawReader> raw) : raw_(std::move(raw)) {}
+  int matched_writers() const { return raw_->matched_writers(); }
+  explicit operator bool() const { return raw_ != nullptr; }
+
+ private:
+  std::unique_ptr<RawReader> raw_;
+};
+
+template <class T>
+Writer<T> make_writer(Transport& t, const std::string& topic, const TopicQos& qos) {
+  return Writer<T>(t.create_writer(TypeIdOf<T>::value, topic, qos));
+}
+
+template <class T>
+Reader<T> make_reader(Transport& t, const std::string& topic, const TopicQos& qos,
+                      std::function<void(const T&)> on_sample,
+                      std::function<void(int)> on_alive_writers_changed = {}) {
+  ReaderCallbacks cbs;
+  cbs.on_sample = [f = std::move(on_sample)](const void* p) { f(*static_cast<const T*>(p)); };
+  cbs.on_alive_writers_changed = std::move(on_alive_writers_changed);
+  return Reader<T>(t.create_reader(TypeIdOf<T>::value, topic, qos, std::move(cbs)));
+}
+
+}  // namespace cosim

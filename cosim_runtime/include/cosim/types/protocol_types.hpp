@@ -1,0 +1,91 @@
+#pragma once
+// Plain value types of the lock-step protocol. The wire forms are in idl/cosim_protocol.idl;
+// only the DDS backends see those. Field names match the IDL one to one.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cosim/sim_time.hpp"
+
+namespace cosim {
+
+// Published once by the orchestrator (transient-local): everything a participant needs to
+// configure itself, including the fully resolved scenario (all --set overrides applied), so a
+// participant started by hand on another host needs only its name and the run id.
+struct RunConfig {
+  std::string run_id;
+  std::string scenario_name;
+  std::string scenario_yaml;  // resolved scenario text
+  SimTimeNs step_ns = 0;
+  StepIndex steps = 0;  // steps 0..steps-1 are granted
+  std::uint64_t seed = 0;
+  std::string out_dir;  // where the recorder writes (on the recorder's host)
+  bool operator==(const RunConfig&) const = default;
+};
+
+enum class ParticipantState : std::uint8_t {
+  joined = 0,    // created its entities, has the RunConfig
+  ready = 1,     // every reader/writer it needs is matched: stepping may start
+  finished = 2,  // saw the shutdown, flushed, exiting
+  failed = 3,    // hit an error; detail says what
+};
+
+// A participant introduces itself (transient-local), and re-announces on every state change.
+struct Announcement {
+  std::string run_id;
+  std::string name;
+  std::string role;
+  std::string service;
+  std::int32_t pid = 0;
+  std::string host;
+  std::string vendor;  // "fast" | "cyclone"
+  ParticipantState state = ParticipantState::joined;
+  std::string detail;
+  bool operator==(const Announcement&) const = default;
+};
+
+// The orchestrator's permission to execute step k. roster_version says which roster applies
+// (a swap takes effect at a step boundary by bumping it). Re-sent until every done arrives, so
+// a grant lost right after discovery does no harm: participants ignore duplicates.
+struct StepGrant {
+  StepIndex step = 0;
+  SimTimeNs t_ns = 0;
+  std::uint32_t roster_version = 0;
+  bool operator==(const StepGrant&) const = default;
+};
+
+enum class StepStatus : std::uint8_t { ok = 0, failed = 1 };
+
+struct StepDone {
+  StepIndex step = 0;
+  std::string name;
+  StepStatus status = StepStatus::ok;
+  std::string detail;  // why, when failed
+  bool operator==(const StepDone&) const = default;
+};
+
+struct RosterEntry {
+  std::string name;
+  std::string role;
+  bool active = true;
+  bool operator==(const RosterEntry&) const = default;
+};
+
+// Who is in the run and who is active for each role (transient-local; versioned).
+struct Roster {
+  std::uint32_t version = 0;
+  StepIndex effective_step = 0;
+  std::vector<RosterEntry> entries;
+  bool operator==(const Roster&) const = default;
+};
+
+enum class RunStatus : std::uint8_t { completed = 0, aborted = 1 };
+
+struct Shutdown {
+  RunStatus status = RunStatus::completed;
+  StepIndex last_step = -1;  // last step every participant reported done
+  std::string reason;
+  bool operator==(const Shutdown&) const = default;
+};
+
+}  // namespace cosim

@@ -1,0 +1,52 @@
+#include "fastdds/fastdds_qos.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace cosim::detail {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::Duration_t;
+
+namespace {
+
+Duration_t to_duration(std::chrono::nanoseconds d) {
+  const auto s = std::chrono::duration_cast<std::chrono::seconds>(d);
+  return Duration_t(static_cast<std::int32_t>(s.count()),
+                    static_cast<std::uint32_t>((d - s).count()));
+}
+
+template <class Qos>
+void apply_common(const TopicQos& in, Qos& out) {
+  out.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  out.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  out.history().depth = in.depth;
+  // Keyless topics have one instance: its sample limit must hold the whole history.
+  auto& limits = out.resource_limits();
+  limits.max_samples_per_instance = std::max(limits.max_samples_per_instance, in.depth);
+  limits.max_samples = std::max(limits.max_samples, limits.max_samples_per_instance);
+  // Fast DDS writers default to TRANSIENT_LOCAL: always set it explicitly.
+  out.durability().kind =
+      in.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  out.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  if (in.lease.count() > 0) out.liveliness().lease_duration = to_duration(in.lease);
+}
+
+}  // namespace
+
+void apply(const TopicQos& in, dds::DataWriterQos& out) {
+  apply_common(in, out);
+  if (in.lease.count() > 0) {
+    // Fast DDS requires announcements more often than the lease; three per lease survive a
+    // lost one.
+    out.liveliness().announcement_period = to_duration(in.lease / 3);
+  }
+  // Repairs (e.g. of the first samples after matching) wait for a heartbeat: Fast DDS's default
+  // period is 3 s, Cyclone's 100 ms. Use Cyclone's.
+  out.reliable_writer_qos().times.heartbeatPeriod = to_duration(std::chrono::milliseconds(100));
+  out.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+}
+
+void apply(const TopicQos& in, dds::DataReaderQos& out) { apply_common(in, out); }
+
+}  // namespace cosim::detail

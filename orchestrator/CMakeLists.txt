@@ -1,0 +1,15 @@
+add_library(cosim_orchestrator
+  src/process_launcher.cpp
+  src/coordinator.cpp
+  src/cmg_run_metrics.cpp
+  src/run_session.cpp
+  src/bench.cpp
+)
+target_include_directories(cosim_orchestrator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cosim_orchestrator PUBLIC cosim_core cosim_transport nlohmann_json::nlohmann_json
+  Threads::Threads PRIVATE cosim_warnings)
+
+add_executable(cosim src/cosim_main.cpp)
+target_link_libraries(cosim PRIVATE cosim_orchestrator CLI11::CLI11 cosim_warnings)
+
+cosim_add_subdirs(tests)

@@ -1,0 +1,36 @@
+#pragma once
+// Metrics of a CMG run, computed from its recorded CSVs (so they describe exactly what is on
+// disk): final deviations, time to enter and stay in a circle of `settle_radius` in the
+// (theta_x, theta_y) plane, maxima after `after_s`, peak gimbal angles and rates, and the cost
+// of eq. (25), J = integral of (2 |H u1 u2| + |I x10 u3| + k) dt, with the command held per step.
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "cosim/core/csv_signal_file.hpp"
+
+namespace cosim {
+
+struct CmgMetricsOptions {
+  double settle_radius = 1e-5;  // rad (Table II's region)
+  double after_s = 0.0;         // maxima are taken over t >= after_s
+  double h_rotor = 1000.0;      // H, ft-lb-s (eq. 25)
+  double i_gimbals = 13.0;      // I, slug-ft^2 (eq. 25)
+  double k_time = 0.0;          // k of eq. (25): the weight of time
+};
+
+struct CmgRunMetrics {
+  double final_theta_x = 0, final_theta_y = 0, final_theta_z = 0;
+  std::optional<double> settle_time_s;  // none if the run never entered and stayed
+  double max_abs_theta_x = 0, max_abs_theta_y = 0, max_abs_theta_z = 0;
+  double peak_abs_theta1 = 0, peak_abs_theta2 = 0, peak_abs_theta3 = 0;
+  double peak_abs_u1 = 0, peak_abs_u2 = 0, peak_abs_u3 = 0;  // only with a command table
+  std::optional<double> energy_eq25;                          // only with a command table
+  nlohmann::json to_json() const;
+};
+
+// `state`: a CmgState CSV (step,t,theta_x,...); `command`: a CmgCommand CSV of the same run or
+// nullptr. Throws std::runtime_error on a missing column.
+CmgRunMetrics compute_cmg_metrics(const CsvTable& state, const CsvTable* command,
+                                  const CmgMetricsOptions& options);
+
+}  // namespace cosim

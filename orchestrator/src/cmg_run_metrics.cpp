@@ -1,0 +1,91 @@
+#include "cosim/orchestrator/cmg_run_metrics.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace cosim {
+namespace {
+
+int need(const CsvTable& t, const std::string& col) {
+  const int c = t.column(col);
+  if (c < 0) throw std::runtime_error("metrics: column '" + col + "' missing");
+  return c;
+}
+
+}  // namespace
+
+CmgRunMetrics compute_cmg_metrics(const CsvTable& state, const CsvTable* command,
+                                  const CmgMetricsOptions& o) {
+  CmgRunMetrics m;
+  if (state.rows.empty()) return m;
+  const int ct = need(state, "t"), cx = need(state, "theta_x"), cy = need(state, "theta_y"),
+            cz = need(state, "theta_z"), c1 = need(state, "theta1"), c2 = need(state, "theta2"),
+            c3 = need(state, "theta3");
+  const auto& last = state.rows.back();
+  m.final_theta_x = last[cx];
+  m.final_theta_y = last[cy];
+  m.final_theta_z = last[cz];
+  // Enter and stay: the first row after the last row outside the circle.
+  std::optional<std::size_t> last_outside;
+  for (std::size_t i = 0; i < state.rows.size(); ++i) {
+    const auto& r = state.rows[i];
+    if (std::hypot(r[cx], r[cy]) > o.settle_radius) last_outside = i;
+    if (r[ct] >= o.after_s) {
+      m.max_abs_theta_x = std::max(m.max_abs_theta_x, std::abs(r[cx]));
+      m.max_abs_theta_y = std::max(m.max_abs_theta_y, std::abs(r[cy]));
+      m.max_abs_theta_z = std::max(m.max_abs_theta_z, std::abs(r[cz]));
+    }
+    m.peak_abs_theta1 = std::max(m.peak_abs_theta1, std::abs(r[c1]));
+    m.peak_abs_theta2 = std::max(m.peak_abs_theta2, std::abs(r[c2]));
+    m.peak_abs_theta3 = std::max(m.peak_abs_theta3, std::abs(r[c3]));
+  }
+  if (!last_outside) {
+    m.settle_time_s = state.rows.front()[ct];
+  } else if (*last_outside + 1 < state.rows.size()) {
+    m.settle_time_s = state.rows[*last_outside + 1][ct];
+  }
+  if (command && !command->rows.empty()) {
+    const int u1 = need(*command, "u1"), u2 = need(*command, "u2"), u3 = need(*command, "u3"),
+              tc = need(*command, "t");
+    const int c10 = need(state, "theta3_dot");
+    double j = 0.0;
+    const std::size_t n = std::min(command->rows.size(), state.rows.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& u = command->rows[i];
+      m.peak_abs_u1 = std::max(m.peak_abs_u1, std::abs(u[u1]));
+      m.peak_abs_u2 = std::max(m.peak_abs_u2, std::abs(u[u2]));
+      m.peak_abs_u3 = std::max(m.peak_abs_u3, std::abs(u[u3]));
+      // Step length from the time column; the last row uses the previous step length.
+      const double h = i + 1 < command->rows.size() ? command->rows[i + 1][tc] - u[tc]
+                       : i > 0                      ? u[tc] - command->rows[i - 1][tc]
+                                                    : 0.0;
+      // Eq. (25), rectangle rule with the command held over the step and x10 at its start.
+      j += (2.0 * std::abs(o.h_rotor * u[u1] * u[u2]) +
+            std::abs(o.i_gimbals * state.rows[i][c10] * u[u3]) + o.k_time) *
+           h;
+    }
+    m.energy_eq25 = j;
+  }
+  return m;
+}
+
+nlohmann::json CmgRunMetrics::to_json() const {
+  nlohmann::json j;
+  j["final_theta_x"] = final_theta_x;
+  j["final_theta_y"] = final_theta_y;
+  j["final_theta_z"] = final_theta_z;
+  j["settle_time_s"] = settle_time_s ? nlohmann::json(*settle_time_s) : nlohmann::json(nullptr);
+  j["max_abs_theta_x"] = max_abs_theta_x;
+  j["max_abs_theta_y"] = max_abs_theta_y;
+  j["max_abs_theta_z"] = max_abs_theta_z;
+  j["peak_abs_theta1"] = peak_abs_theta1;
+  j["peak_abs_theta2"] = peak_abs_theta2;
+  j["peak_abs_theta3"] = peak_abs_theta3;
+  j["peak_abs_u1"] = peak_abs_u1;
+  j["peak_abs_u2"] = peak_abs_u2;
+  j["peak_abs_u3"] = peak_abs_u3;
+  j["energy_eq25"] = energy_eq25 ? nlohmann::json(*energy_eq25) : nlohmann::json(nullptr);
+  return j;
+}
+
+}  // namespace cosim

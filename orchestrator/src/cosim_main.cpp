@@ -1,0 +1,110 @@
+// cosim: the orchestrator command. `cosim run` launches a scenario's participants and drives
+// lock-step time; `cosim orchestrate` drives participants started by hand; `cosim validate`
+// checks a scenario without running it; `cosim services` lists the services; `cosim bench`
+// measures DDS round trips and lock-step rates.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "cosim/core/scenario.hpp"
+#include "cosim/core/service_catalog.hpp"
+#include "cosim/core/step_graph.hpp"
+#include "cosim/orchestrator/bench.hpp"
+#include "cosim/orchestrator/run_session.hpp"
+
+namespace {
+
+void add_run_options(CLI::App& cmd, cosim::RunRequest& rq, std::vector<std::string>& sets) {
+  cmd.add_option("scenario", rq.scenario_path, "scenario file (YAML)")->required();
+  cmd.add_option("--out", rq.out_dir, "run directory (default runs/<name>-<timestamp>)");
+  cmd.add_option("--set", sets, "override a scenario value: KEY=VALUE (repeatable), e.g. "
+                                "--set sensor.delay_steps=4 --set duration=2s");
+  cmd.add_option("--dds", rq.dds, "DDS vendor of the participants: fast | cyclone | mixed")
+      ->check(CLI::IsMember({"fast", "cyclone", "mixed"}))
+      ->capture_default_str();
+  cmd.add_option("--domain", rq.domain, "DDS domain id")->capture_default_str();
+  cmd.add_option("--join-timeout", rq.join_timeout_s, "seconds to wait for every participant")
+      ->capture_default_str();
+  cmd.add_flag("--quiet", rq.quiet, "no progress lines");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cosim: lock-step co-simulation over DDS (Fast DDS, Cyclone DDS)"};
+  app.require_subcommand(1);
+
+  cosim::RunRequest run_rq;
+  std::vector<std::string> run_sets;
+  auto* run = app.add_subcommand("run", "launch every participant of a scenario and run it");
+  add_run_options(*run, run_rq, run_sets);
+
+  cosim::RunRequest orch_rq;
+  orch_rq.launch = false;
+  orch_rq.join_timeout_s = 120;
+  std::vector<std::string> orch_sets;
+  auto* orch = app.add_subcommand(
+      "orchestrate", "drive a run whose participants are started by hand (this or other hosts)");
+  add_run_options(*orch, orch_rq, orch_sets);
+  orch->add_option("--run", orch_rq.run_id, "run id to use (default: generated and printed)");
+
+  std::string validate_path;
+  std::vector<std::string> validate_sets;
+  auto* validate = app.add_subcommand("validate", "check a scenario (services, wiring, loops)");
+  validate->add_option("scenario", validate_path, "scenario file (YAML)")->required();
+  validate->add_option("--set", validate_sets, "override KEY=VALUE (repeatable)");
+
+  auto* services = app.add_subcommand("services", "list the services and their ports");
+
+  cosim::BenchRequest bench_rq;
+  auto* bench = app.add_subcommand("bench", "measure DDS round trips and lock-step step rates");
+  bench->add_option("--steps", bench_rq.steps, "steps per lock-step loop")->capture_default_str();
+  bench->add_option("--pings", bench_rq.pings, "pings per vendor pair")->capture_default_str();
+  bench->add_option("--scenario", bench_rq.scenario, "loop scenario (default bench_loop.yaml)");
+  bench->add_option("--out", bench_rq.out_dir, "scratch directory");
+
+  CLI11_PARSE(app, argc, argv);
+
+  auto overrides = [](const std::vector<std::string>& sets) {
+    std::vector<cosim::Override> out;
+    for (const auto& s : sets) out.push_back(cosim::parse_override(s));
+    return out;
+  };
+  try {
+    if (*run) {
+      run_rq.overrides = overrides(run_sets);
+      return cosim::execute_run(run_rq);
+    }
+    if (*orch) {
+      orch_rq.overrides = overrides(orch_sets);
+      return cosim::execute_run(orch_rq);
+    }
+    if (*validate) {
+      const auto sc = cosim::load_scenario_file(validate_path, overrides(validate_sets));
+      const auto graph = cosim::StepGraph::build(sc);
+      std::printf("%s: ok: %zu participants, %lld steps of %lld ns; step order:", sc.name.c_str(),
+                  sc.participants.size(), static_cast<long long>(sc.steps),
+                  static_cast<long long>(sc.step_ns));
+      for (const auto& n : graph.order()) std::printf(" %s", n.c_str());
+      std::printf("\n");
+      return 0;
+    }
+    if (*services) {
+      for (const auto& s : cosim::service_catalog()) {
+        std::printf("%-18s %s\n", s.name.c_str(), s.description.c_str());
+        for (const auto& i : s.inputs)
+          std::printf("    in  %-12s %s%s\n", i.name.c_str(), cosim::type_name(i.type),
+                      i.required ? "" : " (optional)");
+        for (const auto& o : s.outputs)
+          std::printf("    out %-12s %s\n", o.name.c_str(), cosim::type_name(o.type));
+        for (const auto& k : s.settings)
+          std::printf("    set %-14s %s\n", k.key.c_str(), k.help.c_str());
+      }
+      return 0;
+    }
+    if (*bench) return cosim::run_bench(bench_rq);
+  } catch (const cosim::ScenarioError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return cosim::kRunBadInput;
+  }
+  return 0;
+}

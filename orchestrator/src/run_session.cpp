@@ -1,0 +1,297 @@
+#include "cosim/orchestrator/run_session.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+
+#include "cosim/core/duration.hpp"
+#include "cosim/core/signal_flag.hpp"
+#include "cosim/core/step_graph.hpp"
+#include "cosim/orchestrator/cmg_run_metrics.hpp"
+#include "cosim/orchestrator/coordinator.hpp"
+#include "cosim/orchestrator/process_launcher.hpp"
+
+namespace fs = std::filesystem;
+
+namespace cosim {
+namespace {
+
+std::string bin_dir() {
+  return fs::canonical("/proc/self/exe").parent_path().string();
+}
+
+std::string timestamp() {
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y%m%d-%H%M%S", std::localtime(&now));
+  return buf;
+}
+
+std::string make_run_id(const std::string& name) {
+  std::random_device rd;
+  char buf[16];
+  std::snprintf(buf, sizeof(buf), "%08x", rd());
+  return name + "_" + std::to_string(getpid()) + "_" + buf;
+}
+
+// Which vendor each participant uses: its own `dds:` if given, else the run's; `mixed`
+// alternates cyclone, fast, cyclone, ... in scenario order (the orchestrator takes fast).
+std::vector<std::string> assign_vendors(const Scenario& sc, const std::string& dds) {
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < sc.participants.size(); ++i) {
+    const auto& p = sc.participants[i];
+    if (!p.dds.empty())
+      v.push_back(p.dds);
+    else if (dds == "mixed")
+      v.push_back(i % 2 == 0 ? "cyclone" : "fast");
+    else
+      v.push_back(dds);
+  }
+  return v;
+}
+
+void write_manifest(const fs::path& dir, const nlohmann::json& manifest) {
+  const fs::path tmp = dir / "manifest.json.tmp";
+  {
+    std::ofstream out(tmp);
+    out << manifest.dump(2) << "\n";
+  }
+  fs::rename(tmp, dir / "manifest.json");
+}
+
+void print_summary(const nlohmann::json& m, const fs::path& dir) {
+  std::printf("\n== %s: %s ==\n", m["scenario"].get<std::string>().c_str(),
+              m["status"].get<std::string>().c_str());
+  std::printf("steps        %lld of %lld (step %s s)\n", m["steps"].get<long long>(),
+              m["steps_planned"].get<long long>(),
+              format_seconds(m["step_ns"].get<std::int64_t>()).c_str());
+  std::printf("wall time    %.3f s, %.0f steps/s\n", m["wall_s"].get<double>(),
+              m["steps_per_s"].get<double>());
+  if (m.contains("metrics") && m["metrics"].is_object() && m["metrics"].contains("final_theta_x")) {
+    const auto& x = m["metrics"];
+    std::printf("final        theta_x = %.3e rad, theta_y = %.3e rad, theta_z = %.3e rad\n",
+                x["final_theta_x"].get<double>(), x["final_theta_y"].get<double>(),
+                x["final_theta_z"].get<double>());
+    if (x["settle_time_s"].is_null())
+      std::printf("settle       not settled within radius %.1e rad\n",
+                  x["settle_radius"].get<double>());
+    else
+      std::printf("settle       %.3f s to enter and stay within %.1e rad of (theta_x, theta_y) = 0\n",
+                  x["settle_time_s"].get<double>(), x["settle_radius"].get<double>());
+    std::printf("peak         |theta_x| %.3e, |theta_y| %.3e rad; gimbals |theta1| %.4f, "
+                "|theta2| %.4f rad\n",
+                x["max_abs_theta_x"].get<double>(), x["max_abs_theta_y"].get<double>(),
+                x["peak_abs_theta1"].get<double>(), x["peak_abs_theta2"].get<double>());
+  }
+  if (m.contains("failure")) std::printf("failure      %s\n", m["failure"].get<std::string>().c_str());
+  std::printf("results      %s\n", fs::absolute(dir).string().c_str());
+}
+
+}  // namespace
+
+int execute_run(const RunRequest& rq) {
+  signal_flag().install();
+  Scenario sc;
+  StepGraph graph;
+  try {
+    sc = load_scenario_file(rq.scenario_path, rq.overrides);
+    graph = StepGraph::build(sc);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kRunBadInput;
+  }
+  if (rq.dds != "fast" && rq.dds != "cyclone" && rq.dds != "mixed") {
+    std::fprintf(stderr, "error: --dds must be fast, cyclone or mixed, got '%s'\n", rq.dds.c_str());
+    return kRunBadInput;
+  }
+  const fs::path dir = rq.out_dir.empty() ? fs::path("runs") / (sc.name + "-" + timestamp())
+                                          : fs::path(rq.out_dir);
+  std::error_code ec;
+  fs::create_directories(dir / "logs", ec);
+  if (ec) {
+    std::fprintf(stderr, "error: cannot create run directory %s: %s\n", dir.c_str(),
+                 ec.message().c_str());
+    return kRunBadInput;
+  }
+  {
+    std::ofstream(dir / "scenario.yaml") << sc.to_yaml();
+  }
+
+  RunConfig cfg;
+  cfg.run_id = rq.run_id.empty() ? make_run_id(sc.name) : rq.run_id;
+  cfg.scenario_name = sc.name;
+  cfg.scenario_yaml = sc.to_yaml();
+  cfg.step_ns = sc.step_ns;
+  cfg.steps = sc.steps;
+  cfg.seed = sc.seed;
+  cfg.out_dir = fs::absolute(dir).string();
+
+  const auto vendors = assign_vendors(sc, rq.dds);
+  std::vector<ExpectedParticipant> expected;
+  for (const auto& p : sc.participants) expected.push_back({p.name, p.role, p.service});
+  const Vendor own_vendor = rq.dds == "fast" || rq.dds == "mixed" ? Vendor::fast : Vendor::cyclone;
+
+  nlohmann::json manifest;
+  manifest["scenario"] = sc.name;
+  manifest["scenario_file"] = rq.scenario_path;
+  manifest["run_id"] = cfg.run_id;
+  manifest["seed"] = sc.seed;
+  manifest["step_ns"] = sc.step_ns;
+  manifest["steps_planned"] = sc.steps;
+  manifest["dds"] = rq.dds;
+  manifest["orchestrator"] = {{"pid", getpid()}, {"dds", to_string(own_vendor)}};
+  manifest["events"] = nlohmann::json::array();
+
+  const auto t_start = std::chrono::steady_clock::now();
+  std::unique_ptr<Coordinator> coord;
+  try {
+    coord = std::make_unique<Coordinator>(own_vendor, cfg, rq.domain, expected);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: cannot start DDS (%s): %s\n", to_string(own_vendor), e.what());
+    return kRunAborted;
+  }
+
+  ProcessLauncher launcher;
+  if (rq.launch) {
+    const std::string bin = bin_dir();
+    for (std::size_t i = 0; i < sc.participants.size(); ++i) {
+      const auto& p = sc.participants[i];
+      const ServiceSpec* svc = find_service(p.service);
+      const std::vector<std::string> args = {"--name",   p.name,      "--run",
+                                             cfg.run_id, "--dds",     vendors[i],
+                                             "--domain", std::to_string(rq.domain),
+                                             "--die-with-parent"};
+      try {
+        launcher.start(p.name, bin + "/" + svc->executable, args,
+                       (dir / "logs" / (p.name + ".log")).string());
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return kRunAborted;
+      }
+    }
+  } else {
+    std::printf("run id: %s\nstart each participant with:\n", cfg.run_id.c_str());
+    for (std::size_t i = 0; i < sc.participants.size(); ++i) {
+      const auto& p = sc.participants[i];
+      std::printf("  %s --name %s --run %s --dds %s --domain %u\n",
+                  find_service(p.service)->executable.c_str(), p.name.c_str(), cfg.run_id.c_str(),
+                  vendors[i].c_str(), rq.domain);
+    }
+    std::fflush(stdout);
+  }
+
+  StepIndex last_done = 0;
+  auto abort_check = [&]() -> std::string {
+    if (signal_flag().raised()) return "interrupted by signal " +
+                                       std::to_string(signal_flag().signal_number());
+    for (const auto& c : launcher.poll()) {
+      std::string tail = last_line_of(c.log_path);
+      return "participant '" + c.name + "' (pid " + std::to_string(c.pid) + ") exited with code " +
+             std::to_string(c.exit_code) + " at step " + std::to_string(last_done) +
+             (tail.empty() ? "" : ": " + tail);
+    }
+    return "";
+  };
+
+  auto finish = [&](const std::string& status, StepIndex steps, double wall_s,
+                    const std::string& failure, int code) {
+    coord->shutdown(status == "completed" ? RunStatus::completed : RunStatus::aborted, steps - 1,
+                    failure);
+    if (status == "completed") coord->wait_finished(std::chrono::seconds(10));
+    launcher.stop_all(std::chrono::milliseconds(status == "completed" ? 10000 : 3000));
+    manifest["status"] = status;
+    manifest["steps"] = steps;
+    manifest["wall_s"] = wall_s;
+    manifest["steps_per_s"] = wall_s > 0 ? static_cast<double>(steps) / wall_s : 0.0;
+    manifest["total_wall_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    if (!failure.empty()) {
+      manifest["failure"] = failure;
+      manifest["events"].push_back({{"step", steps}, {"kind", "fault"}, {"detail", failure}});
+    }
+    auto ann = coord->announcements();
+    manifest["participants"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < sc.participants.size(); ++i) {
+      const auto& p = sc.participants[i];
+      nlohmann::json j = {{"name", p.name}, {"role", p.role}, {"service", p.service},
+                          {"dds", vendors[i]}};
+      auto it = ann.find(p.name);
+      if (it != ann.end()) {
+        j["pid"] = it->second.pid;
+        j["host"] = it->second.host;
+        j["dds"] = it->second.vendor;
+      }
+      for (const auto& c : launcher.children())
+        if (c.name == p.name && c.exited) j["exit_code"] = c.exit_code;
+      manifest["participants"].push_back(j);
+    }
+    for (const auto& s : coord->strays())
+      manifest["events"].push_back(
+          {{"kind", "stray"}, {"detail", "ignored samples of '" + s + "', not in the roster"}});
+    // Metrics from what is on disk: the first cmg_plant's recorded state (and its command).
+    nlohmann::json metrics = nlohmann::json::object();
+    for (const auto& p : sc.participants) {
+      if (p.service != "cmg_plant") continue;
+      const fs::path state_csv = dir / (p.name + ".state.csv");
+      if (!fs::exists(state_csv)) break;
+      try {
+        CmgMetricsOptions mo;
+        mo.settle_radius = sc.metrics.get_double("settle_radius", mo.settle_radius);
+        mo.after_s = sc.metrics.get_double("after", mo.after_s);
+        mo.k_time = sc.metrics.get_double("k", mo.k_time);
+        const CsvTable state = read_csv_table(state_csv.string());
+        std::optional<CsvTable> command;
+        if (const InputWire* w = p.find_input("command")) {
+          const fs::path cmd_csv = dir / (w->signal() + ".csv");
+          if (fs::exists(cmd_csv)) command = read_csv_table(cmd_csv.string());
+        }
+        metrics = compute_cmg_metrics(state, command ? &*command : nullptr, mo).to_json();
+        metrics["settle_radius"] = mo.settle_radius;
+        metrics["signal"] = p.name + ".state";
+      } catch (const std::exception& e) {
+        metrics["error"] = e.what();
+      }
+      break;
+    }
+    manifest["metrics"] = metrics;
+    write_manifest(dir, manifest);
+    print_summary(manifest, dir);
+    return code;
+  };
+
+  if (auto err = coord->wait_ready(std::chrono::seconds(rq.join_timeout_s), abort_check)) {
+    std::fprintf(stderr, "error: %s\n", err->c_str());
+    const bool interrupted = signal_flag().raised();
+    return finish("aborted", 0, 0.0, *err, interrupted ? kRunInterrupted : kRunJoinFailed);
+  }
+  if (!rq.quiet)
+    std::fprintf(stderr, "[cosim] %zu participants ready (%s); stepping %lld steps of %s s\n",
+                 sc.participants.size(), rq.dds.c_str(), static_cast<long long>(sc.steps),
+                 format_seconds(sc.step_ns).c_str());
+  const bool tty = isatty(STDERR_FILENO);
+  auto progress = [&](const DriveProgress& p) {
+    last_done = p.completed;
+    if (rq.quiet) return;
+    std::fprintf(stderr, "%s[cosim] step %lld/%lld  t = %s s  %.0f steps/s%s", tty ? "\r" : "",
+                 static_cast<long long>(p.completed), static_cast<long long>(p.total),
+                 format_seconds(step_start(p.completed, sc.step_ns)).c_str(),
+                 p.wall_s > 0 ? static_cast<double>(p.completed) / p.wall_s : 0.0,
+                 tty ? "   " : "\n");
+  };
+  const DriveOutcome out = coord->drive(progress, abort_check);
+  if (!rq.quiet && tty) std::fprintf(stderr, "\n");
+  if (out.completed) return finish("completed", out.steps_done, out.wall_s, "", kRunCompleted);
+  std::fprintf(stderr, "error: run aborted at step %lld: %s\n",
+               static_cast<long long>(out.steps_done), out.failure.c_str());
+  return finish("aborted", out.steps_done, out.wall_s, out.failure,
+                signal_flag().raised() ? kRunInterrupted : kRunAborted);
+}
+
+}  // namespace cosim

@@ -1,0 +1,1 @@
+cosim_add_subdirs(integrator cmg/model channels/model cmg/tests channels/tests cmg/service channels/service cmg_disturbance recorder)

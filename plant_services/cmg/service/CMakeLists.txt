@@ -1,0 +1,2 @@
+add_executable(cmg_plant cmg_plant_main.cpp)
+target_link_libraries(cmg_plant PRIVATE cosim_cmg_model cosim_participant cosim_warnings)

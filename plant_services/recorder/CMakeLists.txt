@@ -1,0 +1,2 @@
+add_executable(cosim_recorder recorder_main.cpp)
+target_link_libraries(cosim_recorder PRIVATE cosim_participant cosim_warnings)

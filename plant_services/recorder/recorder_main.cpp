@@ -1,0 +1,62 @@
+// cosim_recorder: a lock-step participant that writes every recorded signal to
+// <out_dir>/SOURCE.PORT.csv, one row per step, flushed every `flush_every` steps (default 1), so
+// that a run that ends early keeps every completed step on disk.
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "cosim/core/csv_signal_file.hpp"
+#include "cosim/core/data_type_dispatch.hpp"
+#include "cosim/core/record_fields.hpp"
+#include "cosim/core/service_main.hpp"
+#include "cosim/core/step_graph.hpp"
+
+namespace {
+
+struct RecordedSignal {
+  std::unique_ptr<cosim::CsvSignalFile> file;
+  std::function<std::vector<double>(cosim::StepIndex)> values;
+};
+
+struct Recorder {
+  std::vector<RecordedSignal> signals;
+  std::int64_t flush_every = 1;
+};
+
+void configure(cosim::ParticipantRuntime& rt) {
+  auto rec = std::make_shared<Recorder>();
+  rec->flush_every = rt.settings().get_int("flush_every", 1);
+  if (rec->flush_every < 1) rt.settings().fail("flush_every", "must be >= 1");
+  const std::filesystem::path dir = rt.config().out_dir.empty() ? "." : rt.config().out_dir;
+  std::filesystem::create_directories(dir);
+  for (const auto& signal : cosim::recorded_signals(rt.scenario(), rt.self())) {
+    const auto dot = signal.find('.');
+    const cosim::OutputSpec* out =
+        cosim::find_output(rt.scenario(), signal.substr(0, dot), signal.substr(dot + 1));
+    cosim::with_data_type(out->type, [&](auto tag) {
+      using T = decltype(tag);
+      auto& in = rt.signal_input<T>(signal);
+      RecordedSignal s;
+      s.file = std::make_unique<cosim::CsvSignalFile>((dir / (signal + ".csv")).string(),
+                                                      cosim::RecordFields<T>::names());
+      s.values = [&in](cosim::StepIndex k) { return cosim::RecordFields<T>::values(in.at(k)); };
+      rec->signals.push_back(std::move(s));
+    });
+  }
+  rt.on_update([rec](const cosim::StepContext& ctx) {
+    for (auto& s : rec->signals) s.file->write_row(ctx.step, ctx.t_ns, s.values(ctx.step));
+    if ((ctx.step + 1) % rec->flush_every == 0)
+      for (auto& s : rec->signals) s.file->flush();
+  });
+  rt.on_finish([rec] {
+    for (auto& s : rec->signals) s.file->flush();
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return cosim::service_main(argc, argv, "recorder",
+                             "cosim_recorder: writes each recorded signal to SOURCE.PORT.csv",
+                             configure);
+}

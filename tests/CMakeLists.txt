@@ -1,0 +1,1 @@
+cosim_add_subdirs(transport runtime integration)

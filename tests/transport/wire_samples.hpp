@@ -1,0 +1,127 @@
+#pragma once
+// One non-default sample of every wire type (every field set, strings at their bounds where it
+// matters), and equality for the types that have no operator==.
+#include <string>
+
+#include "cosim/transport/transport.hpp"
+
+namespace cosim::test {
+
+template <class T>
+T sample();
+
+template <>
+inline RunConfig sample<RunConfig>() {
+  RunConfig c;
+  c.run_id = "run-42";
+  c.scenario_name = std::string(64, 's');
+  c.scenario_yaml = "name: cmg\nsteps: 1000\n" + std::string(20000, '#');  // fragmented on the wire
+  c.step_ns = 10'000'000;
+  c.steps = 1000;
+  c.seed = 0xdeadbeefcafeULL;
+  c.out_dir = "/tmp/" + std::string(300, 'd');
+  return c;
+}
+
+template <>
+inline Announcement sample<Announcement>() {
+  Announcement a;
+  a.run_id = "run-42";
+  a.name = std::string(64, 'n');
+  a.role = "plant";
+  a.service = "cmg_plant";
+  a.pid = 12345;
+  a.host = "localhost";
+  a.vendor = "cyclone";
+  a.state = ParticipantState::failed;
+  a.detail = std::string(1024, 'x');
+  return a;
+}
+
+template <>
+inline StepGrant sample<StepGrant>() {
+  return StepGrant{7, 70'000'000, 3};
+}
+
+template <>
+inline StepDone sample<StepDone>() {
+  StepDone d;
+  d.step = 7;
+  d.name = "controller";
+  d.status = StepStatus::failed;
+  d.detail = "diverged";
+  return d;
+}
+
+template <>
+inline Roster sample<Roster>() {
+  Roster r;
+  r.version = 2;
+  r.effective_step = 100;
+  r.entries = {{"plant", "plant", true}, {"ctrl-a", "controller", false},
+               {"ctrl-b", "controller", true}};
+  return r;
+}
+
+template <>
+inline Shutdown sample<Shutdown>() {
+  return Shutdown{RunStatus::aborted, 99, "participant ctrl-a lost"};
+}
+
+template <>
+inline Ping sample<Ping>() {
+  Ping p;
+  p.seq = 123456789;
+  p.sent_ns = -5;
+  for (std::size_t i = 0; i < p.payload.size(); ++i) p.payload[i] = static_cast<std::uint8_t>(i * 5);
+  return p;
+}
+
+inline SampleHeader sample_header() { return SampleHeader{41, std::string(64, 'p'), true}; }
+
+template <>
+inline Stamped<CmgState> sample<Stamped<CmgState>>() {
+  Stamped<CmgState> s{sample_header(), {}};
+  double v = 0.5;
+#define COSIM_TEST_SET(f) s.value.f = (v += 1.25);
+  COSIM_CMG_STATE_FIELDS(COSIM_TEST_SET)
+  return s;
+}
+
+template <>
+inline Stamped<CmgMeasurement> sample<Stamped<CmgMeasurement>>() {
+  Stamped<CmgMeasurement> s{sample_header(), {}};
+  double v = -3.0;
+  COSIM_CMG_STATE_FIELDS(COSIM_TEST_SET)
+  return s;
+}
+
+template <>
+inline Stamped<CmgCommand> sample<Stamped<CmgCommand>>() {
+  Stamped<CmgCommand> s{sample_header(), {}};
+  double v = 1e-9;
+  COSIM_CMG_COMMAND_FIELDS(COSIM_TEST_SET)
+  return s;
+}
+
+template <>
+inline Stamped<CmgDisturbance> sample<Stamped<CmgDisturbance>>() {
+  Stamped<CmgDisturbance> s{sample_header(), {}};
+  double v = 100.0;
+  COSIM_CMG_DISTURBANCE_FIELDS(COSIM_TEST_SET)
+#undef COSIM_TEST_SET
+  return s;
+}
+
+template <class T>
+bool same(const T& a, const T& b) {
+  return a == b;
+}
+
+template <class T>
+bool same(const Stamped<T>& a, const Stamped<T>& b) {
+  return a.header.step == b.header.step && a.header.source == b.header.source &&
+         a.header.shadow == b.header.shadow && a.value == b.value;
+}
+
+}  // namespace cosim::test
