@@ -55,7 +55,7 @@ void apply_override(YAML::Node& root, const Override& ov) {
     YAML::Node next = chain.back()[path[i]];
     if (!next.IsDefined() || next.IsNull()) {
       chain.back()[path[i]] = YAML::Node(YAML::NodeType::Map);
-      next = chain.back()[path[i]];
+      next.reset(chain.back()[path[i]]);
     } else if (!next.IsMap()) {
       throw ScenarioError(where, "'" + path[i] + "' is not a mapping, cannot set '" + ov.key + "'");
     }

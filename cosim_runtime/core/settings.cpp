@@ -36,14 +36,18 @@ Settings::Settings(YAML::Node node, std::string origin, std::string owner)
 
 std::optional<YAML::Node> Settings::find(const std::string& key) const {
   if (!node_.IsDefined() || node_.IsNull()) return std::nullopt;
-  YAML::Node cur = node_;
+  // Const nodes and reset(): assigning one yaml-cpp Node to another overwrites the content it
+  // refers to, and a non-const operator[] inserts missing keys.
+  YAML::Node cur;
+  cur.reset(node_);
   std::stringstream ss(key);
   std::string part;
   while (std::getline(ss, part, '.')) {
     if (!cur.IsMap()) return std::nullopt;
-    YAML::Node next = cur[part];
+    const YAML::Node& ccur = cur;
+    const YAML::Node next = ccur[part];
     if (!next.IsDefined()) return std::nullopt;
-    cur = next;
+    cur.reset(next);
   }
   return cur;
 }

@@ -41,7 +41,8 @@ struct CvodeMemDeleter {
 using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
 using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
 using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
-using LinearSolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
+using LinearSolverPtr =
+    std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
 using NonlinearSolverPtr =
     std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter>;
 using CvodeMemPtr = std::unique_ptr<void, CvodeMemDeleter>;
@@ -119,12 +120,12 @@ struct CvodeIntegrator::Impl {
   }
 
   // Keep CVODE's messages (it would print them to stderr) for the CvodeError text.
-  static void error_handler(int /*error_code*/, const char* module, const char* function,
-                            char* msg, void* user_data) noexcept {
+  static void error_handler(int /*error_code*/, const char* module, const char* function, char* msg,
+                            void* user_data) noexcept {
     auto* self = static_cast<Impl*>(user_data);
     try {
-      self->last_error_message = std::string(module ? module : "") + "::" +
-                                 (function ? function : "") + ": " + (msg ? msg : "");
+      self->last_error_message = std::string(module ? module : "") +
+                                 "::" + (function ? function : "") + ": " + (msg ? msg : "");
     } catch (...) {  // Out of memory while building a message: drop it.
     }
   }
@@ -158,8 +159,8 @@ struct CvodeIntegrator::Impl {
     if (bdf) {
       // Newton iteration (CVODE's default nonlinear solver) with a dense direct linear solver;
       // the Jacobian is approximated by CVODE's internal difference quotients.
-      matrix.reset(SUNDenseMatrix(static_cast<sunindextype>(n), static_cast<sunindextype>(n),
-                                  ctx.get()));
+      matrix.reset(
+          SUNDenseMatrix(static_cast<sunindextype>(n), static_cast<sunindextype>(n), ctx.get()));
       if (!matrix) throw CvodeError(CV_MEM_FAIL, "CV_MEM_FAIL", 0.0, "SUNDenseMatrix failed");
       linear_solver.reset(SUNLinSol_Dense(y.get(), matrix.get(), ctx.get()));
       if (!linear_solver) {
@@ -173,8 +174,7 @@ struct CvodeIntegrator::Impl {
       if (!nonlinear_solver) {
         throw CvodeError(CV_MEM_FAIL, "CV_MEM_FAIL", 0.0, "SUNNonlinSol_FixedPoint failed");
       }
-      check(CVodeSetNonlinearSolver(mem.get(), nonlinear_solver.get()),
-            "CVodeSetNonlinearSolver");
+      check(CVodeSetNonlinearSolver(mem.get(), nonlinear_solver.get()), "CVodeSetNonlinearSolver");
     }
   }
 

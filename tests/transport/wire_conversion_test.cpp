@@ -33,21 +33,21 @@ T cyclone_round_trip(const T& in) {
 }
 
 template <class T>
-class WireRoundTrip : public ::testing::Test {};
+class TransportWireRoundTrip : public ::testing::Test {};
 
 using AllTypes = ::testing::Types<RunConfig, Announcement, StepGrant, StepDone, Roster, Shutdown,
                                   Ping, Stamped<CmgState>, Stamped<CmgMeasurement>,
                                   Stamped<CmgCommand>, Stamped<CmgDisturbance>>;
-TYPED_TEST_SUITE(WireRoundTrip, AllTypes);
+TYPED_TEST_SUITE(TransportWireRoundTrip, AllTypes);
 
-TYPED_TEST(WireRoundTrip, FastDdsGivesBackTheSameValue) {
+TYPED_TEST(TransportWireRoundTrip, FastDdsGivesBackTheSameValue) {
   const TypeParam in = test::sample<TypeParam>();
   EXPECT_TRUE(test::same(in, fast_round_trip(in)));
   const TypeParam defaults{};
   EXPECT_TRUE(test::same(defaults, fast_round_trip(defaults)));
 }
 
-TYPED_TEST(WireRoundTrip, CycloneGivesBackTheSameValue) {
+TYPED_TEST(TransportWireRoundTrip, CycloneGivesBackTheSameValue) {
   const TypeParam in = test::sample<TypeParam>();
   EXPECT_TRUE(test::same(in, cyclone_round_trip(in)));
   const TypeParam defaults{};
@@ -72,13 +72,13 @@ void expect_bound_error(const T& value, const std::string& field) {
   }
 }
 
-TEST(WireBounds, NameOverSixtyFourCharacters) {
+TEST(TransportWireBounds, NameOverSixtyFourCharacters) {
   Announcement a = test::sample<Announcement>();
   a.name = std::string(65, 'n');
   expect_bound_error(a, "Announcement.name");
 }
 
-TEST(WireBounds, DetailOverTheFreeTextBound) {
+TEST(TransportWireBounds, DetailOverTheFreeTextBound) {
   StepDone d = test::sample<StepDone>();
   d.detail = std::string(1025, 'd');
   expect_bound_error(d, "StepDone.detail");
@@ -87,13 +87,13 @@ TEST(WireBounds, DetailOverTheFreeTextBound) {
   expect_bound_error(s, "Shutdown.reason");
 }
 
-TEST(WireBounds, HeaderSourceIsNamedUnderTheDataType) {
+TEST(TransportWireBounds, HeaderSourceIsNamedUnderTheDataType) {
   Stamped<CmgCommand> c = test::sample<Stamped<CmgCommand>>();
   c.header.source = std::string(65, 's');
   expect_bound_error(c, "CmgCommand.hdr.source");
 }
 
-TEST(WireBounds, RosterEntriesAndTheirNames) {
+TEST(TransportWireBounds, RosterEntriesAndTheirNames) {
   Roster r = test::sample<Roster>();
   r.entries.resize(257);
   expect_bound_error(r, "Roster.entries");
@@ -102,13 +102,13 @@ TEST(WireBounds, RosterEntriesAndTheirNames) {
   expect_bound_error(n, "RosterEntry.role");
 }
 
-TEST(WireBounds, ValuesAtTheBoundPass) {
+TEST(TransportWireBounds, ValuesAtTheBoundPass) {
   Announcement a = test::sample<Announcement>();  // name 64, detail 1024 characters
   EXPECT_TRUE(test::same(a, fast_round_trip(a)));
   EXPECT_TRUE(test::same(a, cyclone_round_trip(a)));
 }
 
-TEST(WireBounds, UnboundedStringsHaveNoLimit) {
+TEST(TransportWireBounds, UnboundedStringsHaveNoLimit) {
   RunConfig c = test::sample<RunConfig>();
   c.scenario_yaml = std::string(200000, 'y');
   c.out_dir = std::string(5000, 'o');
@@ -116,7 +116,7 @@ TEST(WireBounds, UnboundedStringsHaveNoLimit) {
   EXPECT_TRUE(test::same(c, cyclone_round_trip(c)));
 }
 
-TEST(Vendor, NamesRoundTrip) {
+TEST(TransportVendor, NamesRoundTrip) {
   EXPECT_EQ(parse_vendor(to_string(Vendor::fast)), Vendor::fast);
   EXPECT_EQ(parse_vendor(to_string(Vendor::cyclone)), Vendor::cyclone);
   EXPECT_THROW(parse_vendor("opendds"), std::invalid_argument);

@@ -20,8 +20,7 @@ double sgn(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
 // the derived denominator vanishes the switching function.
 // If D <= 0 the coupling eps exceeds the control authority and the curve does not exist; the
 // limit of the switching function for D -> 0+ is sgn(v) (sgn(p) when v = 0), used then.
-double switching_sign(double p, double v, double eps, double alpha_bar,
-                      SwitchingDenominator form) {
+double switching_sign(double p, double v, double eps, double alpha_bar, SwitchingDenominator form) {
   const double d = form == SwitchingDenominator::kDerived ? 2.0 * (alpha_bar - eps * sgn(p))
                                                           : 2.0 * alpha_bar - eps * sgn(p);
   if (!(d > 0.0)) return v != 0.0 ? sgn(v) : sgn(p);
@@ -33,8 +32,7 @@ double switching_sign(double p, double v, double eps, double alpha_bar,
 CmgTimeOptimalLaw::CmgTimeOptimalLaw(CmgTimeOptimalLawParameters p) : p_(p) {
   if (!(p_.h > 0.0) || !(p_.ix > 0.0) || !(p_.iy > 0.0) || !(p_.i_gimbals > 0.0) ||
       !(p_.alpha > 0.0)) {
-    throw std::invalid_argument(
-        "CmgTimeOptimalLaw: H, I_x, I_y, I and alpha must all be > 0");
+    throw std::invalid_argument("CmgTimeOptimalLaw: H, I_x, I_y, I and alpha must all be > 0");
   }
 }
 

@@ -21,16 +21,19 @@ enum class SwitchingDenominator {
   // gives, x1 = x2^2 / (2 (alpha_bar -/+ eps1)); the parentheses are taken as lost in the OCR.
   kDerived,
   // 2 alpha_bar - eps sgn x: the formula literally as printed.
+  // Both keep Table II-like time ratios <= 1.5 in the closed loop (1 ms ZOH); kDerived reaches
+  // 2e-5 rad slightly sooner in most cases, kAsPrinted entered 1e-5 rad ~0.2 s sooner in two
+  // diagonal cases (x1 = x3) where kDerived lingers between 1e-5 and 2e-5 rad.
   kAsPrinted,
 };
 
 // The controller's design values. Deliberately separate from the plant's CmgParameters: the
 // controller only knows the plant through these numbers (defaults: the report's data).
 struct CmgTimeOptimalLawParameters {
-  double h = 1000.0;         // rotor angular momentum H, ft-lb-s
-  double ix = 40000.0;       // platform inertia I_x, slug-ft^2
-  double iy = 40000.0;       // platform inertia I_y, slug-ft^2
-  double i_gimbals = 13.0;   // I = I11 + I22 + I33, slug-ft^2 (eq. 19, section IV-C)
+  double h = 1000.0;                       // rotor angular momentum H, ft-lb-s
+  double ix = 40000.0;                     // platform inertia I_x, slug-ft^2
+  double iy = 40000.0;                     // platform inertia I_y, slug-ft^2
+  double i_gimbals = 13.0;                 // I = I11 + I22 + I33, slug-ft^2 (eq. 19, section IV-C)
   double alpha = std::numbers::pi / 36.0;  // gimbal-rate bound, rad/s (5 deg/s, section IV-D)
   SwitchingDenominator denominator = SwitchingDenominator::kDerived;
 };

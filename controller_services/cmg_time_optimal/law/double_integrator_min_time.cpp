@@ -105,8 +105,8 @@ double double_integrator_time_to_circle(double p, double v, double a, double r) 
   return arcs.t1 + (tau2 >= 0.0 ? tau2 : arcs.t2);
 }
 
-double double_integrator_pair_time_to_circle(double p1, double v1, double a1, double p3,
-                                             double v3, double a3, double r) {
+double double_integrator_pair_time_to_circle(double p1, double v1, double a1, double p3, double v3,
+                                             double a3, double r) {
   require_positive(a1);
   require_positive(a3);
   require_radius(r);

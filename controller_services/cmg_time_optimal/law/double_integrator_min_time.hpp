@@ -27,7 +27,7 @@ double double_integrator_time_to_circle(double p, double v, double a, double r);
 // time-optimal trajectory: the first time sqrt(p1^2 + p3^2) <= r (the circle of Table II in the
 // x1-x3 plane). Found by sampling the analytic trajectories (1e5 samples) and bisecting the
 // first crossing to 1e-12 s. Throws std::invalid_argument unless a1, a3 > 0 and r >= 0.
-double double_integrator_pair_time_to_circle(double p1, double v1, double a1, double p3,
-                                             double v3, double a3, double r);
+double double_integrator_pair_time_to_circle(double p1, double v1, double a1, double p3, double v3,
+                                             double a3, double r);
 
 }  // namespace cosim

@@ -40,12 +40,13 @@ TEST(CmgTimeOptimalReference, TableII_FromThetaX7p5em4_EntersCircleBy1p10s_Min1p
   const double t_min = double_integrator_time_to_circle(7.5e-4, 0.0, alpha_bar(), kRadius);
   const double t_origin = double_integrator_min_time(7.5e-4, 0.0, alpha_bar());
   const auto r = testing::run_closed_loop(initial(7.5e-4, 0.0, 0.0, 0.0), 1e-3, 1500, kRadius);
-  std::printf("from x1 = 7.5e-4 rad: closed loop enters the 1e-5 rad circle at %.4f s "
-              "(x2 = %.3e rad/s there; last outside it at %.4f s); double-integrator minimum "
-              "to the circle %.4f s (to the origin %.4f s); ratio %.4f; peak |theta1| %.3e, "
-              "|theta2| %.3e, |theta3| %.3e rad\n",
-              r.time_to_circle, r.entry_state.theta_x_dot, r.time_settled, t_min, t_origin,
-              r.time_to_circle / t_min, r.max_abs_theta1, r.max_abs_theta2, r.max_abs_theta3);
+  std::printf(
+      "from x1 = 7.5e-4 rad: closed loop enters the 1e-5 rad circle at %.4f s "
+      "(x2 = %.3e rad/s there; last outside it at %.4f s); double-integrator minimum "
+      "to the circle %.4f s (to the origin %.4f s); ratio %.4f; peak |theta1| %.3e, "
+      "|theta2| %.3e, |theta3| %.3e rad\n",
+      r.time_to_circle, r.entry_state.theta_x_dot, r.time_settled, t_min, t_origin,
+      r.time_to_circle / t_min, r.max_abs_theta1, r.max_abs_theta2, r.max_abs_theta3);
   EXPECT_NEAR(t_min, 1.077, 0.005 * 1.077);
   ASSERT_GT(r.time_to_circle, 0.0) << "never entered the circle";
   EXPECT_LE(r.time_to_circle, 1.10);
@@ -60,9 +61,8 @@ TEST(CmgTimeOptimalReference, TableII_TimeToCircleOverDoubleIntegratorMinimumAtM
     double x1, x2, x3, x4;
   };
   const Case cases[] = {
-      {7.5e-4, 0.0, 7.5e-4, 0.0},       {-6e-4, 3e-4, 4e-4, -2e-4},
-      {2e-4, -6e-4, -7.5e-4, 5e-4},     {-7.5e-4, -4e-4, 0.0, 6e-4},
-      {5e-4, 5e-4, -5e-4, -5e-4},       {0.0, 8e-4, 7.5e-4, 0.0},
+      {7.5e-4, 0.0, 7.5e-4, 0.0},   {-6e-4, 3e-4, 4e-4, -2e-4}, {2e-4, -6e-4, -7.5e-4, 5e-4},
+      {-7.5e-4, -4e-4, 0.0, 6e-4},  {5e-4, 5e-4, -5e-4, -5e-4}, {0.0, 8e-4, 7.5e-4, 0.0},
       {-3e-4, 0.0, -7.5e-4, -3e-4},
   };
   const double a = alpha_bar();
@@ -70,12 +70,12 @@ TEST(CmgTimeOptimalReference, TableII_TimeToCircleOverDoubleIntegratorMinimumAtM
   for (const Case& c : cases) {
     const double t_min =
         double_integrator_pair_time_to_circle(c.x1, c.x2, a, c.x3, c.x4, a, kRadius);
-    const auto r =
-        testing::run_closed_loop(initial(c.x1, c.x2, c.x3, c.x4), 1e-3, 4000, kRadius);
+    const auto r = testing::run_closed_loop(initial(c.x1, c.x2, c.x3, c.x4), 1e-3, 4000, kRadius);
     const double ratio = r.time_to_circle / t_min;
-    std::printf("x0 = (%+.1e, %+.1e, %+.1e, %+.1e): closed loop %.3f s, minimum %.3f s, "
-                "ratio %.3f\n",
-                c.x1, c.x2, c.x3, c.x4, r.time_to_circle, t_min, ratio);
+    std::printf(
+        "x0 = (%+.1e, %+.1e, %+.1e, %+.1e): closed loop %.3f s, minimum %.3f s, "
+        "ratio %.3f\n",
+        c.x1, c.x2, c.x3, c.x4, r.time_to_circle, t_min, ratio);
     ASSERT_GT(r.time_to_circle, 0.0) << "never entered the circle";
     EXPECT_LE(ratio, 1.5);
     worst = std::max(worst, ratio);
@@ -95,18 +95,20 @@ TEST(CmgTimeOptimalReference, TableII_TimeToCircleOverDoubleIntegratorMinimumAtM
 //    order (alpha_bar + M_x/I_x) h^2 = 7e-8 rad times a few steps;
 //  - theta_y, disturbed only through the coupling eps2, below Table I's largest deviation,
 //    1.6e-5 degrees (Table I gives 1.0e-5 deg for this step case).
-TEST(CmgTimeOptimalReference, TableI_StepDisturbance25ftlb_GimbalsNear0p05rad_ThetaYBelow1p6em5deg) {
+TEST(CmgTimeOptimalReference,
+     TableI_StepDisturbance25ftlb_GimbalsNear0p05rad_ThetaYBelow1p6em5deg) {
   const double h = 5e-3;
   const auto r = testing::run_closed_loop(CmgState{}, h, 400, kRadius, [](double) {
     return CmgDisturbance{25.0, 0.0, 0.0};
   });
   const double alpha = CmgTimeOptimalLaw{}.parameters().alpha;
   const double theta2_bound = 0.05 * 1.01 + alpha * h;
-  std::printf("25 ft-lb step, 2 s: peak |theta1| %.5f rad, |theta2| %.5f rad (bound %.5f), "
-              "|theta3| %.5f rad, |theta_x| %.3e rad, |theta_y| %.3e deg (Table I: 1.0e-5); "
-              "final theta2 %.5f rad\n",
-              r.max_abs_theta1, r.max_abs_theta2, theta2_bound, r.max_abs_theta3,
-              r.max_abs_theta_x, r.max_abs_theta_y * kRadToDeg, r.final_state.theta2);
+  std::printf(
+      "25 ft-lb step, 2 s: peak |theta1| %.5f rad, |theta2| %.5f rad (bound %.5f), "
+      "|theta3| %.5f rad, |theta_x| %.3e rad, |theta_y| %.3e deg (Table I: 1.0e-5); "
+      "final theta2 %.5f rad\n",
+      r.max_abs_theta1, r.max_abs_theta2, theta2_bound, r.max_abs_theta3, r.max_abs_theta_x,
+      r.max_abs_theta_y * kRadToDeg, r.final_state.theta2);
   EXPECT_LE(r.max_abs_theta1, 0.05);
   EXPECT_LE(r.max_abs_theta2, theta2_bound);
   EXPECT_LE(r.max_abs_theta_x, 1e-6);

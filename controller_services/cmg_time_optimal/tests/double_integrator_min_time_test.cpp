@@ -42,14 +42,12 @@ TEST(DoubleIntegrator, TimeToCircleFromRest) {
   EXPECT_DOUBLE_EQ(double_integrator_time_to_circle(4.0, 0.0, 1.0, 0.0), 4.0);
   // Entered during the first (accelerating) arc: from p = 4, v = -4 (s = 4 - 8 < 0 -> w = +1
   // first), p(t) = 4 - 4t + t^2/2 reaches 1 at t = 4 - sqrt(10).
-  EXPECT_NEAR(double_integrator_time_to_circle(4.0, -4.0, 1.0, 1.0), 4.0 - std::sqrt(10.0),
-              1e-12);
+  EXPECT_NEAR(double_integrator_time_to_circle(4.0, -4.0, 1.0, 1.0), 4.0 - std::sqrt(10.0), 1e-12);
 }
 
 TEST(DoubleIntegrator, PairTimeToCircleReducesToOneAxis) {
   const double one = double_integrator_time_to_circle(4.0, 0.0, 1.0, 0.5);
-  EXPECT_NEAR(double_integrator_pair_time_to_circle(4.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.5), one,
-              1e-10);
+  EXPECT_NEAR(double_integrator_pair_time_to_circle(4.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.5), one, 1e-10);
   // Symmetric axes: both at p from rest, circle radius r enters when p(t) = r / sqrt 2.
   const double r = 0.5;
   const double expect = 4.0 - std::sqrt(2.0 * (r / std::sqrt(2.0)) / 1.0);

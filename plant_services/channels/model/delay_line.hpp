@@ -40,8 +40,8 @@ class DelayLine {
   T push(const T& input_at_step_k) {
     if (delay_ == 0) return input_at_step_k;
     if (buffer_.empty()) buffer_.assign(delay_, input_at_step_k);  // z_i[0] = u[0]
-    T output = buffer_[head_];         // y[k] = z_0[k]
-    buffer_[head_] = input_at_step_k;  // becomes z_{d-1}[k+1]
+    T output = buffer_[head_];                                     // y[k] = z_0[k]
+    buffer_[head_] = input_at_step_k;                              // becomes z_{d-1}[k+1]
     head_ = (head_ + 1) % delay_;
     return output;
   }

@@ -36,8 +36,8 @@ CmgState CmgSimplifiedModel::derivatives(const CmgState& x, const CmgCommand& u,
   // eq. (23): x5' = x6
   dx.theta_z = x.theta_z_dot;
   // eq. (23): x6' = H/I_z x7 u1 + H/I_z x8 u2 + I/I_z u3;  eq. (20): + M_z / I_z
-  dx.theta_z_dot = hz * x.theta1 * u.u1 + hz * x.theta2 * u.u2 + (p_.i_gimbals / p_.iz) * u.u3 +
-                   d.m_z / p_.iz;
+  dx.theta_z_dot =
+      hz * x.theta1 * u.u1 + hz * x.theta2 * u.u2 + (p_.i_gimbals / p_.iz) * u.u3 + d.m_z / p_.iz;
   // eq. (23): x7' = u1, x8' = u2 (the inner and middle gimbal rates are commanded directly)
   dx.theta1 = u.u1;
   dx.theta2 = u.u2;

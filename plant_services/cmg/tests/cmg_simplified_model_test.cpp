@@ -1,12 +1,13 @@
 // Unit tests of eq. (23) (+ eq. 20 disturbance torques) at hand-computed states, to 1e-15
 // relative. Data: H = 1000 ft-lb-s, I_x = I_y = 40000, I_z = 20000, I = 13 slug-ft^2, so
 // H/I_x = H/I_y = 0.025, H/I_z = 0.05, I/I_z = 6.5e-4 (1/slug-ft^2 units folded in).
+#include "cmg_simplified_model.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "cmg_simplified_model.hpp"
 #include "cmg_state_vector.hpp"
 
 namespace cosim {
@@ -60,8 +61,7 @@ TEST(CmgSimplifiedModel, Eq23AtOuterGimbalAngleZero) {
 
 TEST(CmgSimplifiedModel, Eq23AtOuterGimbalAngleHalfPi) {
   // cos(pi/2) is 6.1e-17 in double, contributing < 1e-19 absolute: below 1e-15 relative.
-  const CmgState dx =
-      CmgSimplifiedModel{}.derivatives(base_state(std::numbers::pi / 2.0), kU, kD);
+  const CmgState dx = CmgSimplifiedModel{}.derivatives(base_state(std::numbers::pi / 2.0), kU, kD);
   // x2' = -0.025 (0 - x8 x10) - 0.025 u1 - 0 + 6.25e-4
   //     = 0.025 * 0.002 - 0.025 * 0.05 + 6.25e-4 = 5e-5 - 1.25e-3 + 6.25e-4 = -5.75e-4
   expect_rel(dx.theta_x_dot, -5.75e-4, "x2'");

@@ -74,8 +74,7 @@ std::string method_name(const ::testing::TestParamInfo<CvodeMethod>& p) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BdfAndAdams, CvodeMethods,
-                         ::testing::Values(CvodeMethod::kBdf, CvodeMethod::kAdams),
-                         method_name);
+                         ::testing::Values(CvodeMethod::kBdf, CvodeMethod::kAdams), method_name);
 
 TEST(CvodeIntegrator, ZeroLengthAdvanceLeavesStateUnchanged) {
   CvodeIntegrator integ(1, [](double, const double* x, double* xdot) { xdot[0] = -x[0]; });
@@ -130,7 +129,8 @@ TEST(CvodeIntegrator, RethrowsExceptionFromFirstRhsCall) {
 TEST(CvodeIntegrator, ReportsCvodeFailureAsCvodeError) {
   CvodeSettings s;
   s.max_num_steps = 5;
-  CvodeIntegrator integ(1, [](double, const double* x, double* xdot) { xdot[0] = -x[0]; }, s);
+  CvodeIntegrator integ(
+      1, [](double, const double* x, double* xdot) { xdot[0] = -x[0]; }, s);
   double x = 1.0;
   try {
     integ.advance(0.0, 100.0, &x);

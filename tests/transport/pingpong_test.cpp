@@ -1,0 +1,55 @@
+// cosim_pingpong end to end (two processes): the JSON it prints is complete and plausible.
+// Wall-clock figures are never asserted, only that they are positive.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <ostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Pair {
+  const char* ping;
+  const char* echo;
+};
+
+class TransportPingPong : public ::testing::TestWithParam<Pair> {};
+
+void PrintTo(const Pair& p, std::ostream* os) { *os << p.ping << "->" << p.echo; }
+
+std::string pair_name(const ::testing::TestParamInfo<Pair>& p) {
+  return std::string(p.param.ping) + "_" + p.param.echo;
+}
+
+std::string run(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
+  EXPECT_EQ(pclose(pipe), 0) << command;
+  return out;
+}
+
+TEST_P(TransportPingPong, PrintsTheSummary) {
+  const char* bin = std::getenv("COSIM_BIN_DIR");
+  ASSERT_NE(bin, nullptr) << "COSIM_BIN_DIR not set";
+  const std::string out = run(std::string(bin) + "/cosim_pingpong --ping-dds " + GetParam().ping +
+                              " --echo-dds " + GetParam().echo + " --count 200 --warmup 20");
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("ping_vendor"), GetParam().ping);
+  EXPECT_EQ(j.at("echo_vendor"), GetParam().echo);
+  EXPECT_EQ(j.at("count"), 200);
+  for (const char* k : {"rtt_us_median", "rtt_us_mean", "rtt_us_p99"}) {
+    EXPECT_GT(j.at(k).get<double>(), 0.0) << k;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, TransportPingPong,
+                         ::testing::Values(Pair{"cyclone", "cyclone"}, Pair{"fast", "cyclone"}),
+                         pair_name);
+
+}  // namespace
