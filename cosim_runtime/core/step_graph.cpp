@@ -13,8 +13,9 @@ const std::set<std::string> kCommonKeys = {"service", "role", "inputs", "dds"};
 const ServiceSpec& service_of(const ParticipantSpec& p) {
   const ServiceSpec* s = find_service(p.service);
   if (!s)
-    p.settings.fail("service", "unknown service '" + p.service + "' (known: " + known_services() +
-                                   ")");
+    throw ScenarioError(p.settings.where("service"), "participant '" + p.name +
+                                                         "': unknown service '" + p.service +
+                                                         "' (known: " + known_services() + ")");
   return *s;
 }
 
@@ -67,6 +68,8 @@ std::vector<std::string> recorded_signals(const Scenario& sc, const ParticipantS
 
 StepGraph StepGraph::build(const Scenario& sc) {
   StepGraph g;
+  // Services first, so an unknown service is reported as such, not as a missing port.
+  for (const auto& p : sc.participants) service_of(p);
   for (const auto& p : sc.participants) {
     const ServiceSpec& svc = service_of(p);
     check_setting_keys(p, svc);
