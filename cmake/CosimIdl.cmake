@@ -23,13 +23,14 @@ function(cosim_idl_fastdds)
     list(APPEND outputs ${A_OUTDIR}/${name}.h ${A_OUTDIR}/${name}.cxx
          ${A_OUTDIR}/${name}PubSubTypes.h ${A_OUTDIR}/${name}PubSubTypes.cxx)
   endforeach()
+  list(JOIN A_IDLS " " idl_list)
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${A_OUTDIR}
     COMMAND ${COSIM_FASTDDSGEN} -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${A_OUTDIR} ${A_IDLS}
     DEPENDS ${A_IDLS}
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-    COMMENT "fastddsgen: ${A_IDLS}"
+    COMMENT "fastddsgen: ${idl_list}"
     VERBATIM)
   add_library(${A_TARGET} STATIC ${outputs})
   get_filename_component(include_root ${A_OUTDIR} DIRECTORY)

@@ -9,8 +9,11 @@ function(cosim_add_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  # Where tests find the binaries and the shipped scenarios ($COSIM_BIN_DIR and
+  # $COSIM_SOURCE_DIR override these, e.g. to test an installed tree).
+  target_compile_definitions(${T_NAME} PRIVATE
+    COSIM_DEFAULT_BIN_DIR="${CMAKE_BINARY_DIR}/bin" COSIM_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${T_NAME}
     PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
-    ENVIRONMENT "COSIM_BIN_DIR=${CMAKE_BINARY_DIR}/bin;COSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
     DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -62,6 +62,7 @@ void apply_override(YAML::Node& root, const Override& ov) {
     chain.push_back(next);
   }
   chain.back()[path.back()] = value;
+  register_override_node(chain.back()[path.back()], where.origin);
 }
 
 SimTimeNs read_duration(const YAML::Node& root, const char* key, const std::string& origin,

@@ -1,6 +1,7 @@
 #include "cosim/core/settings.hpp"
 
 #include <cmath>
+#include <mutex>
 #include <sstream>
 
 #include "cosim/core/duration.hpp"
@@ -19,8 +20,41 @@ std::string SourceLocation::str() const {
 ScenarioError::ScenarioError(const SourceLocation& where, const std::string& message)
     : std::runtime_error(where.str() + ": " + message), where_(where), message_(message) {}
 
+namespace {
+
+// Values that came from `--set KEY=VALUE` carry yaml-cpp marks of their own one-line document;
+// they are remembered here (by node identity) so errors point at "--set KEY" instead.
+struct OverrideNodes {
+  std::mutex mu;
+  std::vector<std::pair<YAML::Node, std::string>> nodes;
+};
+OverrideNodes& override_nodes() {
+  static OverrideNodes o;
+  return o;
+}
+
+void remember(const YAML::Node& node, const std::string& where, OverrideNodes& o) {
+  o.nodes.emplace_back(node, where);
+  if (node.IsSequence() || node.IsMap())
+    for (const auto& child : node) remember(node.IsMap() ? child.second : child, where, o);
+}
+
+}  // namespace
+
+void register_override_node(const YAML::Node& node, const std::string& where) {
+  auto& o = override_nodes();
+  std::lock_guard<std::mutex> lock(o.mu);
+  remember(node, where, o);
+}
+
 SourceLocation location_of(const YAML::Node& node, const std::string& origin) {
   SourceLocation loc{origin, 0, 0};
+  {
+    auto& o = override_nodes();
+    std::lock_guard<std::mutex> lock(o.mu);
+    for (const auto& [n, where] : o.nodes)
+      if (node.is(n)) return SourceLocation{where, 0, 0};
+  }
   if (node.IsDefined()) {
     const YAML::Mark m = node.Mark();
     if (m.line >= 0 && m.pos >= 0) {

@@ -117,23 +117,28 @@ TEST_P(TransportInterop, AnotherPartitionIsNotHeard) {
   EXPECT_GE(reader.matched_writers(), 1);
 }
 
+// Alive goes up when the writer appears and back to 0 once it is gone. Loss is detected by
+// the lease, not by the writer's removal: a Fast DDS 2.9 reader does not notice a deleted
+// Cyclone writer (it stays matched), but its liveliness lapses after one lease.
 TEST_P(TransportInterop, AliveWritersAreReported) {
   TopicQos qos;
   qos.lease = std::chrono::milliseconds(1000);
   std::mutex mutex;
   std::condition_variable cv;
   int alive = -1;
+  bool was_alive = false;  // latched: under load a lapse may follow at once
   auto reader = make_reader<StepGrant>(
       *reader_side_, "cosim/alive", qos, [](const StepGrant&) {},
       [&](int n) {
         std::lock_guard lock(mutex);
         alive = n;
+        was_alive = was_alive || n >= 1;
         cv.notify_all();
       });
   auto writer = make_writer<StepGrant>(*writer_side_, "cosim/alive", qos);
   {
     std::unique_lock lock(mutex);
-    ASSERT_TRUE(cv.wait_for(lock, test::kDdsTimeout, [&] { return alive == 1; }));
+    ASSERT_TRUE(cv.wait_for(lock, test::kDdsTimeout, [&] { return was_alive; }));
   }
   writer = Writer<StepGrant>();  // the writer goes away: its reader is told
   std::unique_lock lock(mutex);
@@ -187,11 +192,11 @@ TEST(TransportMisc, NoCallbackAfterReaderIsDestroyed) {
     std::atomic<int> calls{0};
     std::atomic<bool> destroyed{false};
     std::atomic<bool> called_after_destruction{false};
-    auto doomed = make_reader<StepGrant>(*reader_side, "cosim/grant", TopicQos{},
-                                         [&](const StepGrant&) {
-                                           if (destroyed) called_after_destruction = true;
-                                           ++calls;
-                                         });
+    auto doomed =
+        make_reader<StepGrant>(*reader_side, "cosim/grant", TopicQos{}, [&](const StepGrant&) {
+          if (destroyed) called_after_destruction = true;
+          ++calls;
+        });
     Inbox<StepGrant> survivor;
     auto witness =
         make_reader<StepGrant>(*reader_side, "cosim/grant", TopicQos{}, survivor.callback());

@@ -4,10 +4,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -35,9 +34,10 @@ std::string run(const std::string& command) {
 }
 
 TEST_P(TransportPingPong, PrintsTheSummary) {
-  const char* bin = std::getenv("COSIM_BIN_DIR");
-  ASSERT_NE(bin, nullptr) << "COSIM_BIN_DIR not set";
-  const std::string out = run(std::string(bin) + "/cosim_pingpong --ping-dds " + GetParam().ping +
+  // $COSIM_BIN_DIR overrides the build tree's bin directory (e.g. to test an installed tree).
+  const char* env = std::getenv("COSIM_BIN_DIR");
+  const std::string bin = (env != nullptr && *env != '\0') ? env : COSIM_DEFAULT_BIN_DIR;
+  const std::string out = run(bin + "/cosim_pingpong --ping-dds " + GetParam().ping +
                               " --echo-dds " + GetParam().echo + " --count 200 --warmup 20");
   const auto j = nlohmann::json::parse(out);
   EXPECT_EQ(j.at("ping_vendor"), GetParam().ping);

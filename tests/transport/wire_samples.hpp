@@ -58,8 +58,8 @@ inline Roster sample<Roster>() {
   Roster r;
   r.version = 2;
   r.effective_step = 100;
-  r.entries = {{"plant", "plant", true}, {"ctrl-a", "controller", false},
-               {"ctrl-b", "controller", true}};
+  r.entries = {
+      {"plant", "plant", true}, {"ctrl-a", "controller", false}, {"ctrl-b", "controller", true}};
   return r;
 }
 
@@ -73,7 +73,8 @@ inline Ping sample<Ping>() {
   Ping p;
   p.seq = 123456789;
   p.sent_ns = -5;
-  for (std::size_t i = 0; i < p.payload.size(); ++i) p.payload[i] = static_cast<std::uint8_t>(i * 5);
+  for (std::size_t i = 0; i < p.payload.size(); ++i)
+    p.payload[i] = static_cast<std::uint8_t>(i * 5);
   return p;
 }
 

@@ -8,8 +8,7 @@
 namespace cosim::wire_bounds {
 
 // Throws WireBoundError if bound != 0 and value is longer than bound.
-void check_string(const char* type, const char* field, const std::string& value,
-                  std::size_t bound);
+void check_string(const char* type, const char* field, const std::string& value, std::size_t bound);
 
 // Throws WireBoundError if size > bound.
 void check_sequence(const char* type, const char* field, std::size_t size, std::size_t bound);

@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
@@ -21,13 +22,11 @@
 #include <iostream>
 #include <limits>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "cosim/transport/transport.hpp"
 
@@ -70,15 +69,15 @@ int run_echo(cosim::Vendor vendor, const std::string& partition, pid_t parent) {
   std::mutex mutex;
   std::condition_variable cv;
   bool stop = false;
-  auto ping = cosim::make_reader<cosim::Ping>(
-      *transport, kPingTopic, pingpong_qos(), [&](const cosim::Ping& p) {
-        pong.write(p);
-        if (p.seq == kStopSeq) {
-          std::lock_guard lock(mutex);
-          stop = true;
-          cv.notify_all();
-        }
-      });
+  auto ping = cosim::make_reader<cosim::Ping>(*transport, kPingTopic, pingpong_qos(),
+                                              [&](const cosim::Ping& p) {
+                                                pong.write(p);
+                                                if (p.seq == kStopSeq) {
+                                                  std::lock_guard lock(mutex);
+                                                  stop = true;
+                                                  cv.notify_all();
+                                                }
+                                              });
   std::unique_lock lock(mutex);
   cv.wait(lock, [&] { return stop; });
   return 0;
@@ -89,8 +88,9 @@ int run_echo(cosim::Vendor vendor, const std::string& partition, pid_t parent) {
 pid_t spawn_echo(cosim::Vendor vendor, const std::string& partition) {
   const std::string exe = std::filesystem::read_symlink("/proc/self/exe").string();
   const std::string parent = std::to_string(getpid());
-  std::vector<std::string> args = {exe,           "--echo",      "--echo-dds", cosim::to_string(vendor),
-                                   "--partition", partition,     "--parent-pid", parent};
+  std::vector<std::string> args = {
+      exe,           "--echo",  "--echo-dds",   cosim::to_string(vendor),
+      "--partition", partition, "--parent-pid", parent};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -131,7 +131,8 @@ class Pinger {
     echoed_ = false;
     while (Clock::now() < deadline) {
       lock.unlock();
-      ping_.write(make_ping(seq));
+      // Matching first (a write before it is lost anyway), then the echo proves the path.
+      if (ping_.matched_readers() > 0 && pong_.matched_writers() > 0) ping_.write(make_ping(seq));
       lock.lock();
       if (cv_.wait_for(lock, std::chrono::milliseconds(100), [&] { return echoed_; })) {
         return true;
@@ -255,12 +256,16 @@ int main(int argc, char** argv) {
   pid_t parent_pid = 0;
   const std::vector<std::string> vendors = {"fast", "cyclone"};
   app.add_option("--ping-dds", ping_dds, "vendor of the pinging process")
-      ->check(CLI::IsMember(vendors))->capture_default_str();
-  app.add_option("--echo-dds", echo_dds, "vendor of the echo process")
-      ->check(CLI::IsMember(vendors))->capture_default_str();
-  app.add_option("--count", count, "measured round trips")->check(CLI::PositiveNumber)
+      ->check(CLI::IsMember(vendors))
       ->capture_default_str();
-  app.add_option("--warmup", warmup, "round trips before measuring")->check(CLI::NonNegativeNumber)
+  app.add_option("--echo-dds", echo_dds, "vendor of the echo process")
+      ->check(CLI::IsMember(vendors))
+      ->capture_default_str();
+  app.add_option("--count", count, "measured round trips")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--warmup", warmup, "round trips before measuring")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--partition", partition, "DDS partition (default: unique per run)");
   app.add_flag("--echo", echo, "run as the echo process (spawned by the pinger)")->group("");

@@ -43,5 +43,7 @@ class Settings {
 };
 
 SourceLocation location_of(const YAML::Node& node, const std::string& origin);
+// Marks a node (and its children) as coming from the command line: location_of reports `where`.
+void register_override_node(const YAML::Node& node, const std::string& where);
 
 }  // namespace cosim

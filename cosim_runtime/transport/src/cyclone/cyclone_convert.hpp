@@ -43,18 +43,20 @@ inline void set_string(char*& dst, const std::string& s) {
   // Cyclone only reads the sample on write; the const_cast never leads to a write.
   dst = const_cast<char*>(s.c_str());
 }
-inline std::string get_string(const char* s) { return s != nullptr ? std::string(s) : std::string(); }
+inline std::string get_string(const char* s) {
+  return s != nullptr ? std::string(s) : std::string();
+}
 
 // Per-kind field copies; `in`, `out`, `kType` are in scope of the conversion functions.
 #define COSIM_CYC_TO_num(f, bound) out.f = in.f;
 #define COSIM_CYC_TO_enm(f, bound) out.f = static_cast<std::uint8_t>(in.f);
-#define COSIM_CYC_TO_arr(f, bound)                                   \
-  static_assert(sizeof(out.f) == sizeof(in.f), #f " size differs");  \
+#define COSIM_CYC_TO_arr(f, bound)                                  \
+  static_assert(sizeof(out.f) == sizeof(in.f), #f " size differs"); \
   std::memcpy(out.f, in.f.data(), sizeof(out.f));
-#define COSIM_CYC_TO_str(f, bound)                                                     \
+#define COSIM_CYC_TO_str(f, bound)                                                   \
   static_assert(StringBound<std::remove_cvref_t<decltype(out.f)>>::value == (bound), \
-                "wire_fields.hpp bound of " #f " differs from the IDL");            \
-  wire_bounds::check_string(kType, #f, in.f, (bound));                                \
+                "wire_fields.hpp bound of " #f " differs from the IDL");             \
+  wire_bounds::check_string(kType, #f, in.f, (bound));                               \
   set_string(out.f, in.f);
 #define COSIM_CYC_TO(f, kind, bound) COSIM_CYC_TO_##kind(f, bound)
 
@@ -68,11 +70,11 @@ inline std::string get_string(const char* s) { return s != nullptr ? std::string
 #define COSIM_CYC_FROM_DOUBLE(f) out.value.f = in.f;
 
 // A plain/generated pair whose fields are all listed by one X-macro.
-#define COSIM_CYC_FLAT_CONVERSION(Plain, FIELDS)                                \
-  inline void to_wire(const Plain& in, cosim_wire_##Plain& out, Scratch&) {     \
-    [[maybe_unused]] constexpr const char* kType = #Plain;                      \
-    FIELDS(COSIM_CYC_TO)                                                        \
-  }                                                                             \
+#define COSIM_CYC_FLAT_CONVERSION(Plain, FIELDS)                            \
+  inline void to_wire(const Plain& in, cosim_wire_##Plain& out, Scratch&) { \
+    [[maybe_unused]] constexpr const char* kType = #Plain;                  \
+    FIELDS(COSIM_CYC_TO)                                                    \
+  }                                                                         \
   inline void from_wire(const cosim_wire_##Plain& in, Plain& out) { FIELDS(COSIM_CYC_FROM) }
 
 COSIM_CYC_FLAT_CONVERSION(RunConfig, COSIM_WIRE_RUN_CONFIG_FIELDS)
@@ -107,31 +109,29 @@ inline void from_wire(const cosim_wire_Roster& in, Roster& out) {
 }
 
 // The header is checked under the data type's name, e.g. "CmgState.hdr.source".
-inline void header_to_wire(const char* type, const SampleHeader& in,
-                           cosim_wire_SampleHeader& out) {
+inline void header_to_wire(const char* type, const SampleHeader& in, cosim_wire_SampleHeader& out) {
   const std::string qualified = std::string(type) + ".hdr";
   [[maybe_unused]] const char* kType = qualified.c_str();
   COSIM_WIRE_SAMPLE_HEADER_FIELDS(COSIM_CYC_TO)
 }
 
-inline void header_from_wire(const cosim_wire_SampleHeader& in, SampleHeader& out) {
-  COSIM_WIRE_SAMPLE_HEADER_FIELDS(COSIM_CYC_FROM)
-}
+inline void header_from_wire(const cosim_wire_SampleHeader& in,
+                             SampleHeader& out){COSIM_WIRE_SAMPLE_HEADER_FIELDS(COSIM_CYC_FROM)}
 
-#define COSIM_CYC_STAMPED_CONVERSION(Plain, FIELDS)                                      \
-  inline void to_wire(const Stamped<Plain>& in, cosim_wire_##Plain& out, Scratch&) {     \
-    header_to_wire(#Plain, in.header, out.hdr);                                          \
-    FIELDS(COSIM_CYC_TO_DOUBLE)                                                          \
-  }                                                                                      \
-  inline void from_wire(const cosim_wire_##Plain& in, Stamped<Plain>& out) {             \
-    header_from_wire(in.hdr, out.header);                                                \
-    FIELDS(COSIM_CYC_FROM_DOUBLE)                                                        \
+#define COSIM_CYC_STAMPED_CONVERSION(Plain, FIELDS)                                  \
+  inline void to_wire(const Stamped<Plain>& in, cosim_wire_##Plain& out, Scratch&) { \
+    header_to_wire(#Plain, in.header, out.hdr);                                      \
+    FIELDS(COSIM_CYC_TO_DOUBLE)                                                      \
+  }                                                                                  \
+  inline void from_wire(const cosim_wire_##Plain& in, Stamped<Plain>& out) {         \
+    header_from_wire(in.hdr, out.header);                                            \
+    FIELDS(COSIM_CYC_FROM_DOUBLE)                                                    \
   }
 
 COSIM_CYC_STAMPED_CONVERSION(CmgState, COSIM_CMG_STATE_FIELDS)
-COSIM_CYC_STAMPED_CONVERSION(CmgMeasurement, COSIM_CMG_STATE_FIELDS)
-COSIM_CYC_STAMPED_CONVERSION(CmgCommand, COSIM_CMG_COMMAND_FIELDS)
-COSIM_CYC_STAMPED_CONVERSION(CmgDisturbance, COSIM_CMG_DISTURBANCE_FIELDS)
+    COSIM_CYC_STAMPED_CONVERSION(CmgMeasurement, COSIM_CMG_STATE_FIELDS)
+        COSIM_CYC_STAMPED_CONVERSION(CmgCommand, COSIM_CMG_COMMAND_FIELDS)
+            COSIM_CYC_STAMPED_CONVERSION(CmgDisturbance, COSIM_CMG_DISTURBANCE_FIELDS)
 
 #undef COSIM_CYC_STAMPED_CONVERSION
 #undef COSIM_CYC_FLAT_CONVERSION

@@ -3,11 +3,11 @@
 // process on that domain id (Cyclone allows one explicit dds_create_domain per id and process).
 // Config order: options.config_file, else CYCLONEDDS_URI (Cyclone reads it itself), else
 // deploy/dds/cyclonedds.xml next to the binaries.
+#include <dds/dds.h>
+
 #include <cstdint>
 #include <memory>
 #include <string>
-
-#include <dds/dds.h>
 
 namespace cosim::detail {
 

@@ -37,9 +37,9 @@ dds_entity_t CycloneParticipant::topic(const std::string& name,
     }
     return it->second.first;
   }
-  const dds_entity_t t = cyclone_check(
-      dds_create_topic(participant_, type, name.c_str(), nullptr, nullptr),
-      "create_topic '" + name + "'");
+  const dds_entity_t t =
+      cyclone_check(dds_create_topic(participant_, type, name.c_str(), nullptr, nullptr),
+                    "create_topic '" + name + "'");
   topics_.emplace(name, std::make_pair(t, type));
   return t;
 }

@@ -2,12 +2,12 @@
 // One Cyclone participant with its publisher and subscriber (PARTITION = the run) and the
 // topics created so far. Shared by the transport and every writer/reader it made, so the
 // entities may be destroyed in any order: the participant goes last.
+#include <dds/dds.h>
+
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
-
-#include <dds/dds.h>
 
 #include "cosim/transport/transport.hpp"
 #include "cyclone/cyclone_domain.hpp"

@@ -1,8 +1,8 @@
 #pragma once
 // TopicQos -> Cyclone writer/reader QoS (RELIABLE, KEEP_LAST depth, durability, liveliness).
-#include <memory>
-
 #include <dds/dds.h>
+
+#include <memory>
 
 #include "cosim/transport/transport.hpp"
 

@@ -10,10 +10,10 @@ namespace cosim::cyclone_wire {
 template <class Plain>
 struct CycloneTypes;
 
-#define COSIM_CYC_TYPES(PlainT, WireName)                                               \
-  template <>                                                                           \
-  struct CycloneTypes<PlainT> {                                                         \
-    using Wire = cosim_wire_##WireName;                                                 \
+#define COSIM_CYC_TYPES(PlainT, WireName)                                                       \
+  template <>                                                                                   \
+  struct CycloneTypes<PlainT> {                                                                 \
+    using Wire = cosim_wire_##WireName;                                                         \
     static const dds_topic_descriptor_t* descriptor() { return &cosim_wire_##WireName##_desc; } \
   };
 

@@ -27,8 +27,8 @@ class CycloneWriter final : public RawWriter {
     cyclone_wire::to_wire(*static_cast<const Plain*>(plain), wire, scratch);
     const dds_return_t rc = dds_write(writer_, &wire);
     if (rc < 0) {
-      throw std::runtime_error("Cyclone write on topic '" + topic_ + "' failed: " +
-                               dds_strretcode(rc));
+      throw std::runtime_error("Cyclone write on topic '" + topic_ +
+                               "' failed: " + dds_strretcode(rc));
     }
   }
 

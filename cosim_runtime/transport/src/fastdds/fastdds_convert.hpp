@@ -2,10 +2,9 @@
 // Plain <-> Fast DDS generated types, one to_wire/from_wire pair per wire type. Field lists
 // come from the X-macros (wire_fields.hpp, cosim/types/cmg_types.hpp), never by hand.
 #include <cstdint>
+#include <fastrtps/utils/fixed_size_string.hpp>
 #include <string>
 #include <type_traits>
-
-#include <fastrtps/utils/fixed_size_string.hpp>
 
 #include "cosim/transport/transport.hpp"
 #include "fastdds/cmg.h"
@@ -23,8 +22,7 @@ struct StringBound;
 template <>
 struct StringBound<std::string> : std::integral_constant<std::size_t, 0> {};
 template <std::size_t N>
-struct StringBound<eprosima::fastrtps::fixed_string<N>> : std::integral_constant<std::size_t, N> {
-};
+struct StringBound<eprosima::fastrtps::fixed_string<N>> : std::integral_constant<std::size_t, N> {};
 
 inline std::string to_std(const std::string& s) { return s; }
 template <std::size_t N>
@@ -33,15 +31,15 @@ std::string to_std(const eprosima::fastrtps::fixed_string<N>& s) {
 }
 
 // Per-kind field copies; `in`, `out`, `kType` are in scope of the conversion functions.
-#define COSIM_FAST_BOUND_MATCHES(f, bound)                                                   \
-  static_assert(StringBound<std::remove_cvref_t<decltype(out.f())>>::value == (bound),     \
+#define COSIM_FAST_BOUND_MATCHES(f, bound)                                             \
+  static_assert(StringBound<std::remove_cvref_t<decltype(out.f())>>::value == (bound), \
                 "wire_fields.hpp bound of " #f " differs from the IDL");
 #define COSIM_FAST_TO_num(f, bound) out.f(in.f);
 #define COSIM_FAST_TO_arr(f, bound) out.f(in.f);
 #define COSIM_FAST_TO_enm(f, bound) out.f(static_cast<std::uint8_t>(in.f));
-#define COSIM_FAST_TO_str(f, bound)                         \
-  COSIM_FAST_BOUND_MATCHES(f, bound)                        \
-  wire_bounds::check_string(kType, #f, in.f, (bound));      \
+#define COSIM_FAST_TO_str(f, bound)                    \
+  COSIM_FAST_BOUND_MATCHES(f, bound)                   \
+  wire_bounds::check_string(kType, #f, in.f, (bound)); \
   out.f(in.f);
 #define COSIM_FAST_TO(f, kind, bound) COSIM_FAST_TO_##kind(f, bound)
 
@@ -55,7 +53,7 @@ std::string to_std(const eprosima::fastrtps::fixed_string<N>& s) {
 #define COSIM_FAST_FROM_DOUBLE(f) out.value.f = in.f();
 
 // A plain/generated pair whose fields are all listed by one X-macro.
-#define COSIM_FAST_FLAT_CONVERSION(Plain, FIELDS)         \
+#define COSIM_FAST_FLAT_CONVERSION(Plain, FIELDS)          \
   inline void to_wire(const Plain& in, wire::Plain& out) { \
     [[maybe_unused]] constexpr const char* kType = #Plain; \
     FIELDS(COSIM_FAST_TO)                                  \
@@ -92,24 +90,23 @@ inline void header_to_wire(const char* type, const SampleHeader& in, wire::Sampl
   COSIM_WIRE_SAMPLE_HEADER_FIELDS(COSIM_FAST_TO)
 }
 
-inline void header_from_wire(const wire::SampleHeader& in, SampleHeader& out) {
-  COSIM_WIRE_SAMPLE_HEADER_FIELDS(COSIM_FAST_FROM)
-}
+inline void header_from_wire(const wire::SampleHeader& in,
+                             SampleHeader& out){COSIM_WIRE_SAMPLE_HEADER_FIELDS(COSIM_FAST_FROM)}
 
-#define COSIM_FAST_STAMPED_CONVERSION(Plain, FIELDS)                     \
-  inline void to_wire(const Stamped<Plain>& in, wire::Plain& out) {      \
-    header_to_wire(#Plain, in.header, out.hdr());                        \
-    FIELDS(COSIM_FAST_TO_DOUBLE)                                         \
-  }                                                                      \
-  inline void from_wire(const wire::Plain& in, Stamped<Plain>& out) {    \
-    header_from_wire(in.hdr(), out.header);                              \
-    FIELDS(COSIM_FAST_FROM_DOUBLE)                                       \
+#define COSIM_FAST_STAMPED_CONVERSION(Plain, FIELDS)                  \
+  inline void to_wire(const Stamped<Plain>& in, wire::Plain& out) {   \
+    header_to_wire(#Plain, in.header, out.hdr());                     \
+    FIELDS(COSIM_FAST_TO_DOUBLE)                                      \
+  }                                                                   \
+  inline void from_wire(const wire::Plain& in, Stamped<Plain>& out) { \
+    header_from_wire(in.hdr(), out.header);                           \
+    FIELDS(COSIM_FAST_FROM_DOUBLE)                                    \
   }
 
 COSIM_FAST_STAMPED_CONVERSION(CmgState, COSIM_CMG_STATE_FIELDS)
-COSIM_FAST_STAMPED_CONVERSION(CmgMeasurement, COSIM_CMG_STATE_FIELDS)
-COSIM_FAST_STAMPED_CONVERSION(CmgCommand, COSIM_CMG_COMMAND_FIELDS)
-COSIM_FAST_STAMPED_CONVERSION(CmgDisturbance, COSIM_CMG_DISTURBANCE_FIELDS)
+    COSIM_FAST_STAMPED_CONVERSION(CmgMeasurement, COSIM_CMG_STATE_FIELDS)
+        COSIM_FAST_STAMPED_CONVERSION(CmgCommand, COSIM_CMG_COMMAND_FIELDS)
+            COSIM_FAST_STAMPED_CONVERSION(CmgDisturbance, COSIM_CMG_DISTURBANCE_FIELDS)
 
 #undef COSIM_FAST_STAMPED_CONVERSION
 #undef COSIM_FAST_FLAT_CONVERSION

@@ -1,10 +1,9 @@
 #include "fastdds/fastdds_participant.hpp"
 
-#include <cstdlib>
 #include <cstdio>
-#include <stdexcept>
-
+#include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <stdexcept>
 
 #include "config_path.hpp"
 
@@ -98,7 +97,8 @@ dds::Topic* FastDdsParticipant::topic(const std::string& name, dds::TopicDataTyp
       throw std::runtime_error("register_type " + type_name + " failed");
     }
   }
-  dds::Topic* t = participant_->create_topic(name, type_name, participant_->get_default_topic_qos());
+  dds::Topic* t =
+      participant_->create_topic(name, type_name, participant_->get_default_topic_qos());
   if (t == nullptr) throw std::runtime_error("create_topic '" + name + "' failed");
   topics_.emplace(name, t);
   return t;

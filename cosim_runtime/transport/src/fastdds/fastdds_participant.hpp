@@ -2,16 +2,15 @@
 // One Fast DDS DomainParticipant with its publisher and subscriber (PARTITION = the run) and
 // the topics created so far. Shared by the transport and every writer/reader it made, so the
 // entities may be destroyed in any order: the participant goes last.
-#include <map>
-#include <memory>
-#include <mutex>
-#include <string>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
 
 #include "cosim/transport/transport.hpp"
 

@@ -30,6 +30,9 @@ void apply_common(const TopicQos& in, Qos& out) {
       in.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
   out.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
   if (in.lease.count() > 0) out.liveliness().lease_duration = to_duration(in.lease);
+  // Fast DDS turns on data sharing (segments in /dev/shm) by itself for plain types such as
+  // Ping: those segments outlive a kill -9, and it measured slower here than UDP.
+  out.data_sharing().off();
 }
 
 }  // namespace

@@ -1,13 +1,12 @@
 #pragma once
 // Reader of one plain type over Fast DDS. Listener-driven (measured about twice as fast as a
 // waitset here): on_data_available takes everything, converts, and calls back.
-#include <memory>
-#include <string>
-
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <memory>
+#include <string>
 
 #include "callback_errors.hpp"
 #include "callback_guard.hpp"
@@ -66,7 +65,9 @@ class FastDdsReader final : public RawReader, private eprosima::fastdds::dds::Da
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
                              const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
     if (!cbs_.on_alive_writers_changed) return;
-    guard_.run([&] { invoke_logged("fast", topic_, [&] { cbs_.on_alive_writers_changed(s.alive_count); }); });
+    guard_.run([&] {
+      invoke_logged("fast", topic_, [&] { cbs_.on_alive_writers_changed(s.alive_count); });
+    });
   }
 
   std::shared_ptr<FastDdsParticipant> participant_;

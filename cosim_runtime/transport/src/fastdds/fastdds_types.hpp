@@ -10,11 +10,11 @@ namespace cosim::fastdds_wire {
 template <class Plain>
 struct FastTypes;
 
-#define COSIM_FAST_TYPES(PlainT, WireName)        \
-  template <>                                     \
-  struct FastTypes<PlainT> {                      \
-    using Wire = wire::WireName;                  \
-    using PubSub = wire::WireName##PubSubType;    \
+#define COSIM_FAST_TYPES(PlainT, WireName)     \
+  template <>                                  \
+  struct FastTypes<PlainT> {                   \
+    using Wire = wire::WireName;               \
+    using PubSub = wire::WireName##PubSubType; \
   };
 
 COSIM_FAST_TYPES(RunConfig, RunConfig)

@@ -1,11 +1,10 @@
 #pragma once
 // Writer of one plain type over Fast DDS: convert (bounds checked), then write.
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
 #include <memory>
 #include <stdexcept>
 #include <string>
-
-#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
 
 #include "fastdds/fastdds_convert.hpp"
 #include "fastdds/fastdds_participant.hpp"

@@ -1,0 +1,97 @@
+#include "run_helpers.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace cosim::testing {
+
+std::string bin_dir() {
+  const char* d = std::getenv("COSIM_BIN_DIR");
+  return d ? d : COSIM_DEFAULT_BIN_DIR;
+}
+
+std::string source_dir() {
+  const char* d = std::getenv("COSIM_SOURCE_DIR");
+  return d ? d : COSIM_DEFAULT_SOURCE_DIR;
+}
+
+std::string scenario(const std::string& name) {
+  return source_dir() + "/deploy/scenarios/" + name + ".yaml";
+}
+
+std::string scratch_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("cosim_it_" + std::to_string(getpid())) / name;
+  fs::remove_all(p);
+  fs::create_directories(p.parent_path());
+  return p.string();
+}
+
+CommandResult run_command(const std::string& command_line, int timeout_s) {
+  const std::string cmd =
+      "timeout -k 5 " + std::to_string(timeout_s) + " " + command_line + " 2>&1";
+  CommandResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) throw std::runtime_error("popen failed: " + cmd);
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int st = pclose(p);
+  r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  return r;
+}
+
+CommandResult run_cosim(const std::vector<std::string>& args, int timeout_s) {
+  std::string cmd = bin_dir() + "/cosim";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  return run_command(cmd, timeout_s);
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+nlohmann::json read_manifest(const std::string& run_dir) {
+  return nlohmann::json::parse(read_file(run_dir + "/manifest.json"));
+}
+
+std::vector<int> processes_matching(const std::string& needle) {
+  std::vector<int> out;
+  const int self = getpid();
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const int pid = std::stoi(name);
+    if (pid == self) continue;
+    std::ifstream in(e.path() / "cmdline");
+    std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (auto& c : cmdline)
+      if (c == '\0') c = ' ';
+    if (cmdline.find(needle) != std::string::npos && cmdline.find("timeout") != 0)
+      out.push_back(pid);
+  }
+  return out;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string line;
+  while (std::getline(ss, line))
+    if (!line.empty()) out.push_back(line);
+  return out;
+}
+
+}  // namespace cosim::testing
