@@ -139,7 +139,7 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
       grant_locked(current_);
       last_change = now;
     }
-    if (on_progress && now - last_progress_print >= std::chrono::seconds(1)) {
+    if (on_progress && now - last_progress_print >= std::chrono::milliseconds(250)) {
       last_progress_print = now;
       DriveProgress p{completed_, config_.steps,
                       std::chrono::duration<double>(now - t_first_grant_).count()};
@@ -154,6 +154,13 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
     if (!abort.empty() && failure_.empty() && !finished_) failure_ = abort;
   }
   driving_ = false;
+  if (on_progress && finished_) {
+    DriveProgress p{completed_, config_.steps,
+                    std::chrono::duration<double>(t_last_done_ - t_first_grant_).count()};
+    lock.unlock();
+    on_progress(p);
+    lock.lock();
+  }
   DriveOutcome out;
   out.completed = finished_;
   out.steps_done = completed_;
