@@ -74,8 +74,8 @@ SimTimeNs parse_duration(const std::string& text) {
 
 std::string format_seconds(SimTimeNs ns) {
   const bool negative = ns < 0;
-  const std::uint64_t v = negative ? static_cast<std::uint64_t>(-(ns + 1)) + 1u
-                                   : static_cast<std::uint64_t>(ns);
+  const std::uint64_t v =
+      negative ? static_cast<std::uint64_t>(-(ns + 1)) + 1u : static_cast<std::uint64_t>(ns);
   std::string out = std::to_string(v / 1'000'000'000u);
   std::string frac = std::to_string(v % 1'000'000'000u);
   frac.insert(0, 9 - frac.size(), '0');

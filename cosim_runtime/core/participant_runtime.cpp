@@ -39,30 +39,29 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
   announce_writer_ =
       make_writer<Announcement>(*transport_, topics::kAnnouncement, topics::announcement_qos());
   done_writer_ = make_writer<StepDone>(*transport_, topics::kDone, topics::done_qos());
-  shutdown_reader_ = make_reader<Shutdown>(
-      *transport_, topics::kShutdown, topics::shutdown_qos(), [this](const Shutdown& s) {
-        std::lock_guard<std::mutex> lock(mu_);
-        shutdown_ = true;
-        shutdown_msg_ = s;
-        cv_.notify_all();
-      });
+  shutdown_reader_ = make_reader<Shutdown>(*transport_, topics::kShutdown, topics::shutdown_qos(),
+                                           [this](const Shutdown& s) {
+                                             std::lock_guard<std::mutex> lock(mu_);
+                                             shutdown_ = true;
+                                             shutdown_msg_ = s;
+                                             cv_.notify_all();
+                                           });
   grant_reader_ = make_reader<StepGrant>(
-      *transport_, topics::kGrant, topics::grant_qos(),
-      [this](const StepGrant& g) { on_grant(g); },
+      *transport_, topics::kGrant, topics::grant_qos(), [this](const StepGrant& g) { on_grant(g); },
       [this](int alive) {
         std::lock_guard<std::mutex> lock(mu_);
         if (alive == 0 && alive_orchestrators_ > 0) orchestrator_lost_ = true;
         alive_orchestrators_ = alive;
         cv_.notify_all();
       });
-  config_reader_ = make_reader<RunConfig>(
-      *transport_, topics::kRunConfig, topics::config_qos(), [this](const RunConfig& c) {
-        std::lock_guard<std::mutex> lock(mu_);
-        if (have_config_ || c.run_id != options_.run_id) return;
-        config_ = c;
-        have_config_ = true;
-        cv_.notify_all();
-      });
+  config_reader_ = make_reader<RunConfig>(*transport_, topics::kRunConfig, topics::config_qos(),
+                                          [this](const RunConfig& c) {
+                                            std::lock_guard<std::mutex> lock(mu_);
+                                            if (have_config_ || c.run_id != options_.run_id) return;
+                                            config_ = c;
+                                            have_config_ = true;
+                                            cv_.notify_all();
+                                          });
 
   {
     std::unique_lock<std::mutex> lock(mu_);
@@ -73,7 +72,8 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
                                " ms (is `cosim run`/`cosim orchestrate` running with this run id "
                                "and DDS domain?)");
   }
-  scenario_ = parse_scenario(config_.scenario_yaml, "<run config of " + config_.scenario_name + ">");
+  scenario_ =
+      parse_scenario(config_.scenario_yaml, "<run config of " + config_.scenario_name + ">");
   self_ = scenario_.find(options_.name);
   if (!self_)
     throw ScenarioError(SourceLocation{config_.scenario_name, 0, 0},
@@ -153,8 +153,8 @@ void ParticipantRuntime::progress_locked() {
       d.name = options_.name;
       done_writer_.write(d);
     } catch (const std::exception& e) {
-      fail_locked(k, options_.name + " at step " + std::to_string(k) + " (t = " +
-                         std::to_string(context(k).t()) + " s): " + e.what());
+      fail_locked(k, options_.name + " at step " + std::to_string(k) +
+                         " (t = " + std::to_string(context(k).t()) + " s): " + e.what());
       return;
     }
     next_step_ = k + 1;

@@ -9,8 +9,8 @@
 namespace cosim {
 namespace {
 
-const std::set<std::string> kTopLevelKeys = {"name",   "description",  "step",  "duration",
-                                             "seed",   "participants", "metrics", "swaps"};
+const std::set<std::string> kTopLevelKeys = {"name", "description",  "step",    "duration",
+                                             "seed", "participants", "metrics", "swaps"};
 
 std::vector<std::string> split_dots(const std::string& key) {
   std::vector<std::string> parts;
@@ -186,15 +186,14 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
     p.where = location_of(kv.first, origin);
     const std::string owner = "participant '" + p.name + "'";
     if (p.name.empty() || p.name.size() > 63 ||
-        p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
-            std::string::npos)
+        p.name.find_first_not_of(
+            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos)
       throw ScenarioError(p.where, owner + ": a name is 1-63 letters, digits or '_'");
     const YAML::Node body = kv.second;
     if (!body.IsMap())
       throw ScenarioError(location_of(body, origin), owner + ": expected a mapping with 'service'");
     p.settings = Settings(body, origin, owner);
-    if (!body["service"].IsDefined())
-      throw ScenarioError(p.where, owner + ": missing 'service'");
+    if (!body["service"].IsDefined()) throw ScenarioError(p.where, owner + ": missing 'service'");
     p.service = p.settings.get_string("service", "");
     p.role = p.settings.get_string("role", p.name);
     p.dds = p.settings.get_string("dds", "");
@@ -208,8 +207,7 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
       for (const auto& in : inputs)
         p.inputs.push_back(parse_wire(in.first.as<std::string>(), in.second, origin, owner));
     }
-    if (sc.find(p.name))
-      throw ScenarioError(p.where, owner + ": defined twice");
+    if (sc.find(p.name)) throw ScenarioError(p.where, owner + ": defined twice");
     sc.participants.push_back(std::move(p));
   }
   return sc;

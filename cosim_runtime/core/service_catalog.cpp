@@ -74,17 +74,28 @@ std::vector<ServiceSpec> build_catalog() {
 
 const char* type_name(TypeId t) {
   switch (t) {
-    case TypeId::run_config: return "RunConfig";
-    case TypeId::announcement: return "Announcement";
-    case TypeId::step_grant: return "StepGrant";
-    case TypeId::step_done: return "StepDone";
-    case TypeId::roster: return "Roster";
-    case TypeId::shutdown: return "Shutdown";
-    case TypeId::ping: return "Ping";
-    case TypeId::cmg_state: return "CmgState";
-    case TypeId::cmg_measurement: return "CmgMeasurement";
-    case TypeId::cmg_command: return "CmgCommand";
-    case TypeId::cmg_disturbance: return "CmgDisturbance";
+    case TypeId::run_config:
+      return "RunConfig";
+    case TypeId::announcement:
+      return "Announcement";
+    case TypeId::step_grant:
+      return "StepGrant";
+    case TypeId::step_done:
+      return "StepDone";
+    case TypeId::roster:
+      return "Roster";
+    case TypeId::shutdown:
+      return "Shutdown";
+    case TypeId::ping:
+      return "Ping";
+    case TypeId::cmg_state:
+      return "CmgState";
+    case TypeId::cmg_measurement:
+      return "CmgMeasurement";
+    case TypeId::cmg_command:
+      return "CmgCommand";
+    case TypeId::cmg_disturbance:
+      return "CmgDisturbance";
   }
   return "?";
 }

@@ -13,9 +13,10 @@ namespace cosim {
 
 int service_main(int argc, char** argv, const std::string& service, const std::string& about,
                  const std::function<void(ParticipantRuntime&)>& configure) {
-  CLI::App app{about + "\n\nA participant of a cosim run. `cosim run` starts it; to start it by "
-                       "hand (another host), give the participant name and the run id that "
-                       "`cosim orchestrate` prints."};
+  CLI::App app{about +
+               "\n\nA participant of a cosim run. `cosim run` starts it; to start it by "
+               "hand (another host), give the participant name and the run id that "
+               "`cosim orchestrate` prints."};
   ParticipantOptions opts;
   std::string vendor = std::getenv("COSIM_DDS") ? std::getenv("COSIM_DDS") : "cyclone";
   int config_timeout_s = 30;

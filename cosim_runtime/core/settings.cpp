@@ -129,8 +129,8 @@ bool Settings::get_bool(const std::string& key, bool fallback) const {
   try {
     return n->as<bool>();
   } catch (const YAML::Exception&) {
-    fail(key, "must be true or false, got '" + (n->IsScalar() ? n->Scalar() : "a non-scalar") +
-                  "'");
+    fail(key,
+         "must be true or false, got '" + (n->IsScalar() ? n->Scalar() : "a non-scalar") + "'");
   }
 }
 

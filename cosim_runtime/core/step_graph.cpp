@@ -27,8 +27,8 @@ void check_setting_keys(const ParticipantSpec& p, const ServiceSpec& svc) {
     if (!known) {
       std::string list;
       for (const auto& s : svc.settings) list += (list.empty() ? "" : ", ") + s.key;
-      p.settings.fail(key, "is not a setting of service " + svc.name + " (known: " +
-                               (list.empty() ? "none" : list) + ")");
+      p.settings.fail(key, "is not a setting of service " + svc.name +
+                               " (known: " + (list.empty() ? "none" : list) + ")");
     }
   }
 }
@@ -59,8 +59,8 @@ std::vector<std::string> recorded_signals(const Scenario& sc, const ParticipantS
   for (const auto& sig : rec.settings.get_string_list("record")) {
     const auto dot = sig.find('.');
     if (dot == std::string::npos || !find_output(sc, sig.substr(0, dot), sig.substr(dot + 1)))
-      rec.settings.fail("record", "names '" + sig +
-                                      "', which is no participant's output (PARTICIPANT.PORT)");
+      rec.settings.fail("record",
+                        "names '" + sig + "', which is no participant's output (PARTICIPANT.PORT)");
     out.push_back(sig);
   }
   return out;
@@ -90,8 +90,8 @@ StepGraph StepGraph::build(const Scenario& sc) {
         std::string list;
         for (const auto& i : svc.inputs) list += (list.empty() ? "" : ", ") + i.name;
         throw ScenarioError(w.where, "participant '" + p.name + "': service " + svc.name +
-                                         " has no input '" + w.input + "' (inputs: " +
-                                         (list.empty() ? "none" : list) + ")");
+                                         " has no input '" + w.input +
+                                         "' (inputs: " + (list.empty() ? "none" : list) + ")");
       }
       const ParticipantSpec* src = sc.find(w.source);
       if (!src)
@@ -106,10 +106,9 @@ StepGraph StepGraph::build(const Scenario& sc) {
                                          w.port + "'");
       if (out->type != it->type)
         throw ScenarioError(w.where, "participant '" + p.name + "': input '" + w.input +
-                                         "' expects " + type_name(it->type) + " but " +
-                                         w.signal() + " is " + type_name(out->type));
-      g.edges_.push_back(
-          {w.source, w.port, p.name, w.input, svc.feedthrough(p.settings, w.input)});
+                                         "' expects " + type_name(it->type) + " but " + w.signal() +
+                                         " is " + type_name(out->type));
+      g.edges_.push_back({w.source, w.port, p.name, w.input, svc.feedthrough(p.settings, w.input)});
     }
     for (const auto& i : svc.inputs)
       if (i.required && !p.find_input(i.name))

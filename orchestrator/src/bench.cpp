@@ -3,10 +3,10 @@
 #include <sys/wait.h>
 
 #include <array>
-#include <map>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -32,9 +32,11 @@ std::string self_dir() { return fs::canonical("/proc/self/exe").parent_path().st
 int run_bench(const BenchRequest& rq) {
   const std::string bin = self_dir();
   const std::string scenario =
-      rq.scenario.empty() ? (fs::path(bin) / ".." / "deploy" / "scenarios" / "bench_loop.yaml").string()
-                          : rq.scenario;
-  const fs::path scratch = rq.out_dir.empty() ? fs::temp_directory_path() / "cosim_bench" : fs::path(rq.out_dir);
+      rq.scenario.empty()
+          ? (fs::path(bin) / ".." / "deploy" / "scenarios" / "bench_loop.yaml").string()
+          : rq.scenario;
+  const fs::path scratch =
+      rq.out_dir.empty() ? fs::temp_directory_path() / "cosim_bench" : fs::path(rq.out_dir);
   fs::create_directories(scratch);
 
   struct Pair {
@@ -42,9 +44,8 @@ int run_bench(const BenchRequest& rq) {
     const char* ping;
     const char* echo;
   };
-  const Pair pairs[] = {{"cyclone", "cyclone", "cyclone"},
-                        {"fast", "fast", "fast"},
-                        {"mixed", "fast", "cyclone"}};
+  const Pair pairs[] = {
+      {"cyclone", "cyclone", "cyclone"}, {"fast", "fast", "fast"}, {"mixed", "fast", "cyclone"}};
   nlohmann::json report;
   std::printf("cosim bench: %d pings of 64 bytes per vendor pair; %d lock-step steps per loop\n",
               rq.pings, rq.steps);
@@ -88,7 +89,9 @@ int run_bench(const BenchRequest& rq) {
     const double sps = m["steps_per_s"].get<double>();
     const double us = 1e6 / sps;
     std::printf("  %-8s %10.1f %12.0f %14.1f %18.2f\n", v, us, sps, rtt[v], us / rtt[v]);
-    report["loop"][v] = {{"steps", m["steps"]}, {"steps_per_s", sps}, {"us_per_step", us},
+    report["loop"][v] = {{"steps", m["steps"]},
+                         {"steps_per_s", sps},
+                         {"us_per_step", us},
                          {"round_trips_per_step", us / rtt[v]}};
   }
   std::ofstream(scratch / "bench.json") << report.dump(2) << "\n";

@@ -95,8 +95,8 @@ void Coordinator::on_done(const StepDone& d) {
   if (it == index_.end()) return;  // not in the roster: ignored
   if (d.status == StepStatus::failed) {
     if (failure_.empty()) {
-      failure_ = "participant '" + d.name + "' failed at step " + std::to_string(d.step) + ": " +
-                 d.detail;
+      failure_ =
+          "participant '" + d.name + "' failed at step " + std::to_string(d.step) + ": " + d.detail;
       failed_participant_ = d.name;
     }
     cv_.notify_all();

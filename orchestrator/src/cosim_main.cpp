@@ -16,8 +16,9 @@ namespace {
 void add_run_options(CLI::App& cmd, cosim::RunRequest& rq, std::vector<std::string>& sets) {
   cmd.add_option("scenario", rq.scenario_path, "scenario file (YAML)")->required();
   cmd.add_option("--out", rq.out_dir, "run directory (default runs/<name>-<timestamp>)");
-  cmd.add_option("--set", sets, "override a scenario value: KEY=VALUE (repeatable), e.g. "
-                                "--set sensor.delay_steps=4 --set duration=2s");
+  cmd.add_option("--set", sets,
+                 "override a scenario value: KEY=VALUE (repeatable), e.g. "
+                 "--set sensor.delay_steps=4 --set duration=2s");
   cmd.add_option("--dds", rq.dds, "DDS vendor of the participants: fast | cyclone | mixed")
       ->check(CLI::IsMember({"fast", "cyclone", "mixed"}))
       ->capture_default_str();

@@ -23,9 +23,7 @@ namespace fs = std::filesystem;
 namespace cosim {
 namespace {
 
-std::string bin_dir() {
-  return fs::canonical("/proc/self/exe").parent_path().string();
-}
+std::string bin_dir() { return fs::canonical("/proc/self/exe").parent_path().string(); }
 
 std::string timestamp() {
   const std::time_t now = std::time(nullptr);
@@ -83,14 +81,17 @@ void print_summary(const nlohmann::json& m, const fs::path& dir) {
       std::printf("settle       not settled within radius %.1e rad\n",
                   x["settle_radius"].get<double>());
     else
-      std::printf("settle       %.3f s to enter and stay within %.1e rad of (theta_x, theta_y) = 0\n",
-                  x["settle_time_s"].get<double>(), x["settle_radius"].get<double>());
-    std::printf("peak         |theta_x| %.3e, |theta_y| %.3e rad; gimbals |theta1| %.4f, "
-                "|theta2| %.4f rad\n",
-                x["max_abs_theta_x"].get<double>(), x["max_abs_theta_y"].get<double>(),
-                x["peak_abs_theta1"].get<double>(), x["peak_abs_theta2"].get<double>());
+      std::printf(
+          "settle       %.3f s to enter and stay within %.1e rad of (theta_x, theta_y) = 0\n",
+          x["settle_time_s"].get<double>(), x["settle_radius"].get<double>());
+    std::printf(
+        "peak         |theta_x| %.3e, |theta_y| %.3e rad; gimbals |theta1| %.4f, "
+        "|theta2| %.4f rad\n",
+        x["max_abs_theta_x"].get<double>(), x["max_abs_theta_y"].get<double>(),
+        x["peak_abs_theta1"].get<double>(), x["peak_abs_theta2"].get<double>());
   }
-  if (m.contains("failure")) std::printf("failure      %s\n", m["failure"].get<std::string>().c_str());
+  if (m.contains("failure"))
+    std::printf("failure      %s\n", m["failure"].get<std::string>().c_str());
   std::printf("results      %s\n", fs::absolute(dir).string().c_str());
 }
 
@@ -111,8 +112,8 @@ int execute_run(const RunRequest& rq) {
     std::fprintf(stderr, "error: --dds must be fast, cyclone or mixed, got '%s'\n", rq.dds.c_str());
     return kRunBadInput;
   }
-  const fs::path dir = rq.out_dir.empty() ? fs::path("runs") / (sc.name + "-" + timestamp())
-                                          : fs::path(rq.out_dir);
+  const fs::path dir =
+      rq.out_dir.empty() ? fs::path("runs") / (sc.name + "-" + timestamp()) : fs::path(rq.out_dir);
   std::error_code ec;
   fs::create_directories(dir / "logs", ec);
   if (ec) {
@@ -120,9 +121,7 @@ int execute_run(const RunRequest& rq) {
                  ec.message().c_str());
     return kRunBadInput;
   }
-  {
-    std::ofstream(dir / "scenario.yaml") << sc.to_yaml();
-  }
+  { std::ofstream(dir / "scenario.yaml") << sc.to_yaml(); }
 
   RunConfig cfg;
   cfg.run_id = rq.run_id.empty() ? make_run_id(sc.name) : rq.run_id;
@@ -164,9 +163,14 @@ int execute_run(const RunRequest& rq) {
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
       const auto& p = sc.participants[i];
       const ServiceSpec* svc = find_service(p.service);
-      const std::vector<std::string> args = {"--name",   p.name,      "--run",
-                                             cfg.run_id, "--dds",     vendors[i],
-                                             "--domain", std::to_string(rq.domain),
+      const std::vector<std::string> args = {"--name",
+                                             p.name,
+                                             "--run",
+                                             cfg.run_id,
+                                             "--dds",
+                                             vendors[i],
+                                             "--domain",
+                                             std::to_string(rq.domain),
                                              "--die-with-parent"};
       try {
         launcher.start(p.name, bin + "/" + svc->executable, args,
@@ -189,8 +193,8 @@ int execute_run(const RunRequest& rq) {
 
   StepIndex last_done = 0;
   auto abort_check = [&]() -> std::string {
-    if (signal_flag().raised()) return "interrupted by signal " +
-                                       std::to_string(signal_flag().signal_number());
+    if (signal_flag().raised())
+      return "interrupted by signal " + std::to_string(signal_flag().signal_number());
     for (const auto& c : launcher.poll()) {
       std::string tail = last_line_of(c.log_path);
       return "participant '" + c.name + "' (pid " + std::to_string(c.pid) + ") exited with code " +
@@ -220,8 +224,8 @@ int execute_run(const RunRequest& rq) {
     manifest["participants"] = nlohmann::json::array();
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
       const auto& p = sc.participants[i];
-      nlohmann::json j = {{"name", p.name}, {"role", p.role}, {"service", p.service},
-                          {"dds", vendors[i]}};
+      nlohmann::json j = {
+          {"name", p.name}, {"role", p.role}, {"service", p.service}, {"dds", vendors[i]}};
       auto it = ann.find(p.name);
       if (it != ann.end()) {
         j["pid"] = it->second.pid;

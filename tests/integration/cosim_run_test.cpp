@@ -19,7 +19,7 @@ const std::vector<std::string> kDemoSignals = {"plant.state", "sensor.measuremen
 std::string run_demo(const std::string& name, const std::string& dds,
                      std::vector<std::string> extra = {}) {
   const std::string dir = scratch_dir(name);
-  std::vector<std::string> args = {"run", scenario("cmg_step"), "--out", dir, "--dds", dds,
+  std::vector<std::string> args = {"run",    scenario("cmg_step"), "--out", dir, "--dds", dds,
                                    "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   const auto r = run_cosim(args);
@@ -81,8 +81,7 @@ TEST(CosimRun, SensorDelayShiftsTheMeasurementByExactlyFourSteps) {
   const std::string plain = run_demo("delay_0", "cyclone");
   const std::string delayed = run_demo("delay_4", "cyclone", {"--set", "sensor.delay_steps=4"});
   // The delay changes the closed loop...
-  EXPECT_NE(run_command("cmp -s '" + plain + "/plant.state.csv' '" + delayed +
-                        "/plant.state.csv'")
+  EXPECT_NE(run_command("cmp -s '" + plain + "/plant.state.csv' '" + delayed + "/plant.state.csv'")
                 .exit_code,
             0);
   // ...and the measurement is the state shifted by 4 steps (held at step 0 before that).
@@ -100,8 +99,8 @@ TEST(CosimRun, InitialStateIsDrivenIntoTheCircleAsFastAsTheModelAloneSays) {
   // Same case as the pure closed-loop reference test: (x1, x2) = (7.5e-4 rad, 0), 1 ms steps;
   // the circle of radius 1e-5 rad is entered no later than 1.10 s (minimum 1.077 s).
   const std::string dir = scratch_dir("initial_state");
-  const auto r = run_cosim({"run", scenario("cmg_initial_state"), "--out", dir, "--quiet",
-                            "--set", "step=1ms", "--set", "duration=1.5s"});
+  const auto r = run_cosim({"run", scenario("cmg_initial_state"), "--out", dir, "--quiet", "--set",
+                            "step=1ms", "--set", "duration=1.5s"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto t = cosim::read_csv_table(dir + "/plant.state.csv");
   double entered = -1;
@@ -152,23 +151,32 @@ TEST_P(CosimBadInput, GivesOneLineErrorNamingPlaceAndProblem) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, CosimBadInput,
     ::testing::Values(
-        BadInputCase{"syntax", "name: x\nstep: [5ms\nduration: 1s\n", {}, ".yaml:", "YAML syntax error"},
-        BadInputCase{"unknown_service", "", {"controller.service=cmg_time_optimus"},
-                     "--set controller.service", "unknown service 'cmg_time_optimus'"},
-        BadInputCase{"missing_participant", "", {"plant.inputs.command=ctrl.command"},
-                     "--set plant.inputs.command", "'ctrl', which is not a participant"},
+        BadInputCase{
+            "syntax", "name: x\nstep: [5ms\nduration: 1s\n", {}, ".yaml:", "YAML syntax error"},
+        BadInputCase{"unknown_service",
+                     "",
+                     {"controller.service=cmg_time_optimus"},
+                     "--set controller.service",
+                     "unknown service 'cmg_time_optimus'"},
+        BadInputCase{"missing_participant",
+                     "",
+                     {"plant.inputs.command=ctrl.command"},
+                     "--set plant.inputs.command",
+                     "'ctrl', which is not a participant"},
         BadInputCase{"negative_step", "", {"step=-5ms"}, "--set step", "cannot be negative"},
         BadInputCase{"algebraic_loop",
                      "name: loop\nstep: 5ms\nduration: 1s\nparticipants:\n"
                      "  act_a:\n    service: cmg_actuator\n    inputs: {command: act_b.command}\n"
                      "  act_b:\n    service: cmg_actuator\n    inputs: {command: act_a.command}\n",
-                     {}, ".yaml:5:3", "algebraic loop: act_a -> act_b -> act_a"}),
+                     {},
+                     ".yaml:5:3",
+                     "algebraic loop: act_a -> act_b -> act_a"}),
     [](const auto& test_info) { return test_info.param.name; });
 
 TEST(CosimRun, ParticipantThatFailsAtStartAbortsTheRunNamingIt) {
   const std::string dir = scratch_dir("plant_fails");
-  const auto r = run_cosim({"run", scenario("cmg_step"), "--out", dir, "--quiet", "--set",
-                            "plant.model=warp_drive"});
+  const auto r = run_cosim(
+      {"run", scenario("cmg_step"), "--out", dir, "--quiet", "--set", "plant.model=warp_drive"});
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("participant 'plant'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("unknown CMG model 'warp_drive'"), std::string::npos) << r.output;
@@ -183,11 +191,11 @@ TEST(CosimOrchestrate, ParticipantsStartedByHandRunTheScenario) {
   const std::string run_id = "it_orch_" + std::to_string(::getpid());
   std::string cmd = bin_dir() + "/cosim orchestrate '" + scenario("cmg_initial_state") +
                     "' --quiet --out '" + dir + "' --run " + run_id + " --set duration=0.5s & ";
-  for (const auto& [name, exe] : std::vector<std::pair<std::string, std::string>>{
-           {"plant", "cmg_plant"},
-           {"sensor", "cmg_sensor"},
-           {"controller", "cmg_time_optimal"},
-           {"recorder", "cosim_recorder"}})
+  for (const auto& [name, exe] :
+       std::vector<std::pair<std::string, std::string>>{{"plant", "cmg_plant"},
+                                                        {"sensor", "cmg_sensor"},
+                                                        {"controller", "cmg_time_optimal"},
+                                                        {"recorder", "cosim_recorder"}})
     cmd += bin_dir() + "/" + exe + " --name " + name + " --run " + run_id + " --dds fast > '" +
            dir + "." + name + ".log' 2>&1 & ";
   cmd += "wait\n";

@@ -11,8 +11,8 @@ struct CommandResult {
   std::string output;  // stdout + stderr
 };
 
-std::string bin_dir();     // $COSIM_BIN_DIR
-std::string source_dir();  // $COSIM_SOURCE_DIR
+std::string bin_dir();                          // $COSIM_BIN_DIR
+std::string source_dir();                       // $COSIM_SOURCE_DIR
 std::string scenario(const std::string& name);  // deploy/scenarios/NAME.yaml
 // A fresh directory for this test (removed first if present).
 std::string scratch_dir(const std::string& name);

@@ -1,16 +1,16 @@
-#include <gtest/gtest.h>
-
 #include "cosim/orchestrator/cmg_run_metrics.hpp"
+
+#include <gtest/gtest.h>
 
 namespace {
 
 cosim::CsvTable state_table(const std::vector<std::pair<double, double>>& theta_xy) {
   cosim::CsvTable t;
-  t.header = {"step", "t", "theta_x", "theta_x_dot", "theta_y", "theta_y_dot", "theta_z",
-              "theta_z_dot", "theta1", "theta2", "theta3", "theta3_dot"};
+  t.header = {"step",    "t",           "theta_x", "theta_x_dot", "theta_y", "theta_y_dot",
+              "theta_z", "theta_z_dot", "theta1",  "theta2",      "theta3",  "theta3_dot"};
   for (std::size_t k = 0; k < theta_xy.size(); ++k)
-    t.rows.push_back({double(k), 0.1 * double(k), theta_xy[k].first, 0, theta_xy[k].second, 0, 0,
-                      0, 0.01 * double(k), -0.02, 0, 0.5});
+    t.rows.push_back({double(k), 0.1 * double(k), theta_xy[k].first, 0, theta_xy[k].second, 0, 0, 0,
+                      0.01 * double(k), -0.02, 0, 0.5});
   return t;
 }
 
@@ -32,7 +32,8 @@ TEST(CmgRunMetrics, SettleTimeIsEnterAndStay) {
 TEST(CmgRunMetrics, NeverSettledAndMaximaAfterATime) {
   cosim::CmgMetricsOptions o;
   o.after_s = 0.15;
-  const auto m = cosim::compute_cmg_metrics(state_table({{1e-3, 0}, {1e-4, 0}, {2e-4, 0}}), nullptr, o);
+  const auto m =
+      cosim::compute_cmg_metrics(state_table({{1e-3, 0}, {1e-4, 0}, {2e-4, 0}}), nullptr, o);
   EXPECT_FALSE(m.settle_time_s.has_value());
   EXPECT_DOUBLE_EQ(m.max_abs_theta_x, 2e-4);
 }
@@ -47,7 +48,8 @@ TEST(CmgRunMetrics, EnergyIsEq25WithHeldCommands) {
   o.k_time = 1.0;
   const auto m = cosim::compute_cmg_metrics(s, &c, o);
   ASSERT_TRUE(m.energy_eq25.has_value());
-  const double expected = (2 * 1000 * 0.01 * 0.02 + 13 * 0.5 * 0.1 + 1.0) * 0.1 + (0 + 0 + 1.0) * 0.1;
+  const double expected =
+      (2 * 1000 * 0.01 * 0.02 + 13 * 0.5 * 0.1 + 1.0) * 0.1 + (0 + 0 + 1.0) * 0.1;
   EXPECT_NEAR(*m.energy_eq25, expected, 1e-15);
   EXPECT_DOUBLE_EQ(m.peak_abs_u2, 0.02);
 }

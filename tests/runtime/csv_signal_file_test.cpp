@@ -1,3 +1,5 @@
+#include "cosim/core/csv_signal_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -5,11 +7,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "cosim/core/csv_signal_file.hpp"
-
 TEST(CsvSignalFile, WritesRoundTripPrecisionAndExactTime) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("csv_test_" + std::to_string(::getpid()) + ".csv");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("csv_test_" + std::to_string(::getpid()) + ".csv");
   {
     cosim::CsvSignalFile f(path.string(), {"a", "b"});
     f.write_row(0, 0, {0.1, -2.5e-300});

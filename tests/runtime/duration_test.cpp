@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "cosim/core/duration.hpp"
+
+#include <gtest/gtest.h>
 
 using cosim::format_seconds;
 using cosim::parse_duration;

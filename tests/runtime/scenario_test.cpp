@@ -1,7 +1,7 @@
 // Scenario parsing: structure, overrides, and errors that name the place.
-#include <gtest/gtest.h>
-
 #include "cosim/core/scenario.hpp"
+
+#include <gtest/gtest.h>
 
 using cosim::parse_scenario;
 using cosim::ScenarioError;

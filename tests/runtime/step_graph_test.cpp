@@ -1,10 +1,10 @@
 // Validation against the service catalog and the algebraic-loop check (cf. Drake's
 // DiagramBuilder::ThrowIfAlgebraicLoopsExist).
+#include "cosim/core/step_graph.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
-#include "cosim/core/step_graph.hpp"
 
 using cosim::parse_scenario;
 using cosim::ScenarioError;
@@ -92,13 +92,15 @@ TEST(StepGraph, MissingParticipantIsNamedWithTheWire) {
 }
 
 TEST(StepGraph, TypeMismatchIsRefused) {
-  const std::string e = build_error(replaced(kDemo, "{state: plant.state}", "{state: controller.command}"));
-  EXPECT_NE(e.find("expects CmgState but controller.command is CmgCommand"), std::string::npos) << e;
+  const std::string e =
+      build_error(replaced(kDemo, "{state: plant.state}", "{state: controller.command}"));
+  EXPECT_NE(e.find("expects CmgState but controller.command is CmgCommand"), std::string::npos)
+      << e;
 }
 
 TEST(StepGraph, UnknownSettingAndMissingRequiredInput) {
-  EXPECT_NE(build_error(replaced(kDemo, "preset: step25", "presett: step25")).find(
-                "'presett' is not a setting of service cmg_disturbance"),
+  EXPECT_NE(build_error(replaced(kDemo, "preset: step25", "presett: step25"))
+                .find("'presett' is not a setting of service cmg_disturbance"),
             std::string::npos);
   EXPECT_NE(build_error(replaced(kDemo, "inputs: {measurement: sensor.measurement}", "alpha: 0.1"))
                 .find("required input 'measurement'"),
@@ -106,6 +108,7 @@ TEST(StepGraph, UnknownSettingAndMissingRequiredInput) {
 }
 
 TEST(StepGraph, RecorderSignalsMustExist) {
-  const std::string text = replaced(kDemo, "service: recorder", "service: recorder\n    record: [plant.stat]");
+  const std::string text =
+      replaced(kDemo, "service: recorder", "service: recorder\n    record: [plant.stat]");
   EXPECT_NE(build_error(text).find("'plant.stat'"), std::string::npos);
 }

@@ -20,9 +20,9 @@ void configure_delay_channel(ParticipantRuntime& rt, const std::string& input_po
   if (delay < 0) s.fail("delay_steps", "must be >= 0, got " + std::to_string(delay));
   if (capacity < 1) s.fail("buffer_steps", "must be >= 1, got " + std::to_string(capacity));
   if (delay > capacity)
-    s.fail("delay_steps", "= " + std::to_string(delay) + " is longer than the channel's buffer of " +
-                              std::to_string(capacity) +
-                              " steps (raise buffer_steps or shorten the delay)");
+    s.fail("delay_steps",
+           "= " + std::to_string(delay) + " is longer than the channel's buffer of " +
+               std::to_string(capacity) + " steps (raise buffer_steps or shorten the delay)");
   auto line = std::make_shared<DelayLine<In>>(static_cast<std::size_t>(delay),
                                               static_cast<std::size_t>(capacity));
   auto& in = rt.input<In>(input_port);

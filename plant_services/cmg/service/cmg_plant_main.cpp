@@ -60,9 +60,8 @@ void configure(cosim::ParticipantRuntime& rt) {
   const std::string model = s.get_string("model", "simplified");
   if (model != "simplified")
     s.fail("model", "unknown CMG model '" + model + "' (known: simplified)");
-  auto plant = std::make_shared<PlantState>(
-      PlantState{cosim::CmgPlantStepper(cosim::CmgParameters{}, cvode_from(s)),
-                 initial_state_from(s)});
+  auto plant = std::make_shared<PlantState>(PlantState{
+      cosim::CmgPlantStepper(cosim::CmgParameters{}, cvode_from(s)), initial_state_from(s)});
   auto& command = rt.input<CmgCommand>("command");
   auto& disturbance = rt.input<CmgDisturbance>("disturbance");
   auto& state = rt.output<CmgState>("state");

@@ -11,17 +11,31 @@ CmgDisturbance DisturbanceSchedule::at(double t) const {
   if (t >= start) {
     const double tau = t - start;
     switch (kind) {
-      case Kind::none: m = 0.0; break;
-      case Kind::step: m = magnitude; break;
-      case Kind::ramp: m = slope * tau; break;
-      case Kind::sine: m = amplitude * std::sin(omega * tau); break;
+      case Kind::none:
+        m = 0.0;
+        break;
+      case Kind::step:
+        m = magnitude;
+        break;
+      case Kind::ramp:
+        m = slope * tau;
+        break;
+      case Kind::sine:
+        m = amplitude * std::sin(omega * tau);
+        break;
     }
   }
   CmgDisturbance d;
   switch (axis) {
-    case Axis::x: d.m_x = m; break;
-    case Axis::y: d.m_y = m; break;
-    case Axis::z: d.m_z = m; break;
+    case Axis::x:
+      d.m_x = m;
+      break;
+    case Axis::y:
+      d.m_y = m;
+      break;
+    case Axis::z:
+      d.m_z = m;
+      break;
   }
   return d;
 }
@@ -52,7 +66,8 @@ DisturbanceSchedule::Kind DisturbanceSchedule::parse_kind(const std::string& s) 
   if (s == "step") return Kind::step;
   if (s == "ramp") return Kind::ramp;
   if (s == "sine") return Kind::sine;
-  throw std::invalid_argument("unknown disturbance kind '" + s + "' (known: none, step, ramp, sine)");
+  throw std::invalid_argument("unknown disturbance kind '" + s +
+                              "' (known: none, step, ramp, sine)");
 }
 
 DisturbanceSchedule::Axis DisturbanceSchedule::parse_axis(const std::string& s) {

@@ -27,13 +27,13 @@ cosim::DisturbanceSchedule schedule_from(const cosim::Settings& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cosim::service_main(
-      argc, argv, "cmg_disturbance", "cmg_disturbance: step/ramp/sine torques on the platform",
-      [](cosim::ParticipantRuntime& rt) {
-        const auto schedule = schedule_from(rt.settings());
-        auto& out = rt.output<cosim::CmgDisturbance>("torque");
-        rt.on_outputs([&out, schedule](const cosim::StepContext& ctx) {
-          out.publish(ctx, schedule.at(ctx.t()));
-        });
-      });
+  return cosim::service_main(argc, argv, "cmg_disturbance",
+                             "cmg_disturbance: step/ramp/sine torques on the platform",
+                             [](cosim::ParticipantRuntime& rt) {
+                               const auto schedule = schedule_from(rt.settings());
+                               auto& out = rt.output<cosim::CmgDisturbance>("torque");
+                               rt.on_outputs([&out, schedule](const cosim::StepContext& ctx) {
+                                 out.publish(ctx, schedule.at(ctx.t()));
+                               });
+                             });
 }

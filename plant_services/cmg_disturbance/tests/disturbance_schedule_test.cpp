@@ -1,10 +1,10 @@
 // The disturbance cases of NASA CR-66904 section IV-D / Table I.
+#include "disturbance_schedule.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "disturbance_schedule.hpp"
 
 using cosim::DisturbanceSchedule;
 

@@ -11,14 +11,22 @@ namespace cosim {
 template <class F>
 void with_data_type(TypeId t, F&& f) {
   switch (t) {
-    case TypeId::cmg_state: f(CmgState{}); return;
-    case TypeId::cmg_measurement: f(CmgMeasurement{}); return;
-    case TypeId::cmg_command: f(CmgCommand{}); return;
-    case TypeId::cmg_disturbance: f(CmgDisturbance{}); return;
-    default: break;
+    case TypeId::cmg_state:
+      f(CmgState{});
+      return;
+    case TypeId::cmg_measurement:
+      f(CmgMeasurement{});
+      return;
+    case TypeId::cmg_command:
+      f(CmgCommand{});
+      return;
+    case TypeId::cmg_disturbance:
+      f(CmgDisturbance{});
+      return;
+    default:
+      break;
   }
-  throw std::logic_error("type id " + std::to_string(static_cast<int>(t)) +
-                         " is not a data type");
+  throw std::logic_error("type id " + std::to_string(static_cast<int>(t)) + " is not a data type");
 }
 
 }  // namespace cosim

@@ -236,8 +236,8 @@ Output<T>& ParticipantRuntime::output(const std::string& name) {
   auto out = std::make_shared<Output<T>>();
   names_.push_back(std::make_unique<std::string>(options_.name));
   out->name_ = names_.back().get();
-  out->writer_ = make_writer<Stamped<T>>(*transport_, topics::data(options_.name, name),
-                                         topics::data_qos());
+  out->writer_ =
+      make_writer<Stamped<T>>(*transport_, topics::data(options_.name, name), topics::data_qos());
   outputs_.push_back(out);
   return *out;
 }

@@ -13,10 +13,10 @@ struct RecordFields;
 
 #define COSIM_FIELD_NAME(f) #f,
 #define COSIM_FIELD_VALUE(f) v.f,
-#define COSIM_RECORD_FIELDS(Type, FIELDS)                                   \
-  template <>                                                               \
-  struct RecordFields<Type> {                                               \
-    static std::vector<std::string> names() { return {FIELDS(COSIM_FIELD_NAME)}; } \
+#define COSIM_RECORD_FIELDS(Type, FIELDS)                                                    \
+  template <>                                                                                \
+  struct RecordFields<Type> {                                                                \
+    static std::vector<std::string> names() { return {FIELDS(COSIM_FIELD_NAME)}; }           \
     static std::vector<double> values(const Type& v) { return {FIELDS(COSIM_FIELD_VALUE)}; } \
   };
 

@@ -25,11 +25,11 @@ struct InputWire {
 
 struct ParticipantSpec {
   std::string name;
-  std::string role;     // defaults to the name
+  std::string role;  // defaults to the name
   std::string service;
-  std::string dds;      // optional per-participant vendor override ("fast" | "cyclone")
+  std::string dds;  // optional per-participant vendor override ("fast" | "cyclone")
   std::vector<InputWire> inputs;
-  Settings settings;    // the participant's whole mapping
+  Settings settings;  // the participant's whole mapping
   SourceLocation where;
   const InputWire* find_input(const std::string& input) const;
 };

@@ -116,14 +116,14 @@ class RawReader {
 };
 
 struct ReaderCallbacks {
-  std::function<void(const void* plain)> on_sample;                   // required
+  std::function<void(const void* plain)> on_sample;                 // required
   std::function<void(int alive_writers)> on_alive_writers_changed;  // optional
 };
 
 struct TransportOptions {
-  std::string partition;      // one per run: two runs on one host never see each other
-  std::uint32_t domain = 0;   // DDS domain id
-  std::string config_file;    // vendor XML; empty = deploy default found next to the binaries
+  std::string partition;     // one per run: two runs on one host never see each other
+  std::uint32_t domain = 0;  // DDS domain id
+  std::string config_file;   // vendor XML; empty = deploy default found next to the binaries
 };
 
 class Transport {

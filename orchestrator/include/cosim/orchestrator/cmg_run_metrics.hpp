@@ -24,7 +24,7 @@ struct CmgRunMetrics {
   double max_abs_theta_x = 0, max_abs_theta_y = 0, max_abs_theta_z = 0;
   double peak_abs_theta1 = 0, peak_abs_theta2 = 0, peak_abs_theta3 = 0;
   double peak_abs_u1 = 0, peak_abs_u2 = 0, peak_abs_u3 = 0;  // only with a command table
-  std::optional<double> energy_eq25;                          // only with a command table
+  std::optional<double> energy_eq25;                         // only with a command table
   nlohmann::json to_json() const;
 };
 

@@ -15,7 +15,7 @@ struct ChildProcess {
   pid_t pid = -1;
   std::string log_path;
   bool exited = false;
-  int exit_code = 0;    // valid when exited; 128 + signal when killed by a signal
+  int exit_code = 0;  // valid when exited; 128 + signal when killed by a signal
 };
 
 class ProcessLauncher {

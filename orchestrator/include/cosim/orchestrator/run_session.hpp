@@ -15,10 +15,10 @@ struct RunRequest {
   std::string out_dir;          // empty: runs/<name>-<timestamp>
   std::string dds = "cyclone";  // fast | cyclone | mixed
   std::uint32_t domain = 0;
-  std::string run_id;           // empty: generated
+  std::string run_id;  // empty: generated
   bool launch = true;
   int join_timeout_s = 30;
-  bool quiet = false;           // no progress lines
+  bool quiet = false;  // no progress lines
 };
 
 enum RunExit : int {
