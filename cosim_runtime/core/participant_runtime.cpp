@@ -47,7 +47,7 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
                                              cv_.notify_all();
                                            });
   grant_reader_ = make_reader<StepGrant>(
-      *transport_, topics::kGrant, topics::grant_qos(), [this](const StepGrant& g) { on_grant(g); },
+      *transport_, topics::grant(options_.name), topics::grant_qos(), [this](const StepGrant& g) { on_grant(g); },
       [this](int alive) {
         std::lock_guard<std::mutex> lock(mu_);
         if (alive == 0 && alive_orchestrators_ > 0) orchestrator_lost_ = true;
@@ -80,6 +80,7 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
                         "no participant named '" + options_.name + "' in the scenario");
   service_ = find_service(self_->service);
   if (!service_) throw std::runtime_error("unknown service '" + self_->service + "'");
+  role_ = step_roles(scenario_, StepGraph::build(scenario_)).at(options_.name);
 }
 
 ParticipantRuntime::~ParticipantRuntime() {
@@ -133,6 +134,7 @@ void ParticipantRuntime::progress_locked() {
   if (!stepping_ || failed_ || shutdown_) return;
   while (next_step_ < config_.steps && granted_ >= next_step_) {
     const StepIndex k = next_step_;
+    StepIndex at = k;  // the step a failure belongs to
     try {
       if (!outputs_done_) {
         for (const auto& in : inputs_)
@@ -144,17 +146,22 @@ void ParticipantRuntime::progress_locked() {
         if (!in->has(k)) return;
       if (update_fn_) update_fn_(context(k));
       for (const auto& in : inputs_) in->drop_through(k);
+      // Done first: it is on the step's critical path (done -> orchestrator -> grant), while
+      // the early outputs of step k+1 are needed only once grant k+1 has made that trip.
+      if (role_.reports_done) {
+        StepDone d;
+        d.step = k;
+        d.name = options_.name;
+        done_writer_.write(d);
+      }
       if (!any_feedthrough_ && k + 1 < config_.steps && outputs_fn_) {
+        at = k + 1;
         outputs_fn_(context(k + 1));
         early_published_ = k + 1;
       }
-      StepDone d;
-      d.step = k;
-      d.name = options_.name;
-      done_writer_.write(d);
     } catch (const std::exception& e) {
-      fail_locked(k, options_.name + " at step " + std::to_string(k) +
-                         " (t = " + std::to_string(context(k).t()) + " s): " + e.what());
+      fail_locked(at, options_.name + " at step " + std::to_string(at) + " (t = " +
+                          std::to_string(context(at).t()) + " s): " + e.what());
       return;
     }
     next_step_ = k + 1;
@@ -163,6 +170,10 @@ void ParticipantRuntime::progress_locked() {
 }
 
 int ParticipantRuntime::run() {
+  if (update_fn_ && !service_->has_update)
+    throw std::logic_error("service " + service_->name +
+                           " sets an update() but the catalog says it has none: its done would "
+                           "be implied before its update ran");
   announce(ParticipantState::joined, "");
   {
     // Ready = every reader we depend on has matched its writer(s). Data topics are

@@ -22,7 +22,9 @@ std::vector<ServiceSpec> build_catalog() {
        {{"model", SettingKind::string, "simplified (eq. 23)"},
         {"initial_state", SettingKind::mapping, "theta_x, theta_x_dot, ... (rad, rad/s)"},
         {"cvode", SettingKind::mapping, "rtol, atol, max_steps"}},
-       never},
+       never,
+       false,
+       true},
       {"cmg_sensor",
        "cmg_sensor",
        "passes the CMG state on as a measurement, delayed by delay_steps",
@@ -66,6 +68,7 @@ std::vector<ServiceSpec> build_catalog() {
        {{"record", SettingKind::list, "signals to record, e.g. [plant.state]; default all"},
         {"flush_every", SettingKind::integer, "flush files every N steps (default 1)"}},
        never,
+       true,
        true},
   };
 }

@@ -159,3 +159,46 @@ int StepGraph::readers_of(const std::string& signal) const {
 }
 
 }  // namespace cosim
+
+namespace cosim {
+
+std::map<std::string, StepRole> step_roles(const Scenario& sc, const StepGraph& g) {
+  std::map<std::string, bool> any_feedthrough;
+  for (const auto& p : sc.participants) any_feedthrough[p.name] = false;
+  for (const auto& e : g.edges())
+    if (e.feedthrough) any_feedthrough[e.consumer] = true;
+
+  std::map<std::string, StepRole> roles;
+  for (const auto& p : sc.participants) {
+    StepRole r;
+    const ServiceSpec* svc = find_service(p.service);
+    r.reports_done = svc->has_update;
+    r.needs_grant = true;
+    for (const auto& e : g.edges()) {
+      if (e.consumer != p.name || !any_feedthrough[e.source]) continue;
+      if (e.feedthrough || !any_feedthrough[p.name]) {
+        r.needs_grant = false;
+        r.grant_implying_inputs.push_back(e.input);
+      }
+    }
+    roles[p.name] = r;
+  }
+  // Implied dones, from the participants that report outward (fixpoint over the graph).
+  bool changed = true;
+  std::map<std::string, bool> done_known;
+  for (const auto& [name, r] : roles) done_known[name] = r.reports_done;
+  while (changed) {
+    changed = false;
+    for (const auto& e : g.edges()) {
+      if (done_known[e.source] || !done_known[e.consumer]) continue;
+      done_known[e.source] = true;
+      changed = true;
+    }
+  }
+  // A participant whose done nobody can imply (no consumer) reports it itself.
+  for (auto& [name, r] : roles)
+    if (!done_known[name]) r.reports_done = true;
+  return roles;
+}
+
+}  // namespace cosim

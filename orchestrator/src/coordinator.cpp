@@ -17,7 +17,11 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
   transport_ = make_transport(vendor, topts);
   config_writer_ = make_writer<RunConfig>(*transport_, topics::kRunConfig, topics::config_qos());
   roster_writer_ = make_writer<Roster>(*transport_, topics::kRoster, topics::roster_qos());
-  grant_writer_ = make_writer<StepGrant>(*transport_, topics::kGrant, topics::grant_qos());
+  for (const auto& e : expected_) {
+    grant_writers_.push_back(
+        make_writer<StepGrant>(*transport_, topics::grant(e.name), topics::grant_qos()));
+    if (e.reports_done) ++reporters_;
+  }
   shutdown_writer_ = make_writer<Shutdown>(*transport_, topics::kShutdown, topics::shutdown_qos());
   announce_reader_ = make_reader<Announcement>(
       *transport_, topics::kAnnouncement, topics::announcement_qos(),
@@ -81,12 +85,13 @@ std::optional<std::string> Coordinator::wait_ready(
   }
 }
 
-void Coordinator::grant_locked(StepIndex k) {
+void Coordinator::grant_locked(StepIndex k, bool to_all) {
   StepGrant g;
   g.step = k;
   g.t_ns = step_start(k, config_.step_ns);
   g.roster_version = 1;
-  grant_writer_.write(g);
+  for (std::size_t i = 0; i < expected_.size(); ++i)
+    if (to_all || expected_[i].needs_grant) grant_writers_[i].write(g);
 }
 
 void Coordinator::on_done(const StepDone& d) {
@@ -103,8 +108,9 @@ void Coordinator::on_done(const StepDone& d) {
     return;
   }
   if (!driving_ || d.step != current_ || done_flags_[it->second]) return;  // duplicate or stale
+  if (!expected_[it->second].reports_done) return;
   done_flags_[it->second] = 1;
-  if (++done_count_ < expected_.size()) return;
+  if (++done_count_ < reporters_) return;
   completed_ = current_ + 1;
   t_last_done_ = std::chrono::steady_clock::now();
   if (completed_ >= config_.steps) {
@@ -115,7 +121,7 @@ void Coordinator::on_done(const StepDone& d) {
   ++current_;
   std::fill(done_flags_.begin(), done_flags_.end(), 0);
   done_count_ = 0;
-  grant_locked(current_);
+  grant_locked(current_, false);
 }
 
 DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>& on_progress,
@@ -124,7 +130,7 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
   driving_ = true;
   current_ = 0;
   t_first_grant_ = t_last_done_ = std::chrono::steady_clock::now();
-  grant_locked(0);
+  grant_locked(0, true);
   StepIndex last_seen = -1;
   auto last_progress_print = std::chrono::steady_clock::now();
   auto last_change = last_progress_print;
@@ -136,7 +142,7 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
       last_change = now;
     } else if (now - last_change > std::chrono::milliseconds(500) && !finished_) {
       // No step completed for a while: re-send the grant (idempotent for participants).
-      grant_locked(current_);
+      grant_locked(current_, true);
       last_change = now;
     }
     if (on_progress && now - last_progress_print >= std::chrono::milliseconds(250)) {

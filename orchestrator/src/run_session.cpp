@@ -134,7 +134,11 @@ int execute_run(const RunRequest& rq) {
 
   const auto vendors = assign_vendors(sc, rq.dds);
   std::vector<ExpectedParticipant> expected;
-  for (const auto& p : sc.participants) expected.push_back({p.name, p.role, p.service});
+  const auto roles = step_roles(sc, graph);
+  for (const auto& p : sc.participants) {
+    const StepRole& r = roles.at(p.name);
+    expected.push_back({p.name, p.role, p.service, r.needs_grant, r.reports_done});
+  }
   const Vendor own_vendor = rq.dds == "fast" || rq.dds == "mixed" ? Vendor::fast : Vendor::cyclone;
 
   nlohmann::json manifest;

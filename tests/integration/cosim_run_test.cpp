@@ -208,3 +208,20 @@ TEST(CosimOrchestrate, ParticipantsStartedByHandRunTheScenario) {
   EXPECT_EQ(lines_of(read_file(dir + "/plant.state.csv")).size(), 101u);
   EXPECT_TRUE(processes_matching(run_id).empty());
 }
+
+TEST(CosimRun, StepThatFailsInsideAParticipantAbortsWithTheReasonAndKeepsTheRecording) {
+  // One CVODE step per 5 ms step is far too few: the plant's integrator fails in step 0.
+  const std::string dir = scratch_dir("cvode_fails");
+  const auto r = run_cosim({"run", scenario("cmg_step"), "--out", dir, "--quiet", "--set",
+                            "plant.cvode.max_steps=1"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("participant 'plant' failed at step 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.output;
+  const auto m = read_manifest(dir);
+  EXPECT_EQ(m["status"], "aborted");
+  EXPECT_EQ(m["steps"], 0);
+  ASSERT_FALSE(m["events"].empty());
+  EXPECT_EQ(m["events"][0]["kind"], "fault");
+  EXPECT_TRUE(fs::exists(dir + "/plant.state.csv"));
+  EXPECT_TRUE(processes_matching(m["run_id"].get<std::string>()).empty());
+}

@@ -28,6 +28,7 @@
 #include "cosim/core/protocol_topics.hpp"
 #include "cosim/core/scenario.hpp"
 #include "cosim/core/service_catalog.hpp"
+#include "cosim/core/step_graph.hpp"
 #include "cosim/transport/transport.hpp"
 
 namespace cosim {
@@ -61,11 +62,13 @@ class InputPortBase {
   const std::string& name() const { return name_; }
   bool feedthrough() const { return feedthrough_; }
   bool wired() const { return wired_; }
+  bool implies_grant() const { return implies_grant_; }
 
  protected:
   std::string name_;
   bool feedthrough_ = false;
   bool wired_ = false;
+  bool implies_grant_ = false;  // its samples of step k prove that step k was granted
 };
 
 template <class T>
@@ -158,6 +161,7 @@ class ParticipantRuntime {
   Scenario scenario_;
   const ParticipantSpec* self_ = nullptr;
   const ServiceSpec* service_ = nullptr;
+  StepRole role_;
 
   Writer<Announcement> announce_writer_;
   Writer<StepDone> done_writer_;
@@ -201,6 +205,8 @@ Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std
   raw->feedthrough_ = feedthrough;
   raw->wired_ = !source.empty();
   raw->source_ = source;
+  for (const auto& n : role_.grant_implying_inputs)
+    if (n == port_name) raw->implies_grant_ = true;
   if (feedthrough) any_feedthrough_ = true;
   if (raw->wired_) {
     raw->reader_ = make_reader<Stamped<T>>(
@@ -211,6 +217,7 @@ Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std
           if (s.header.source != raw->source_ || s.header.shadow || s.header.step < next_step_)
             return;
           raw->samples_.emplace(s.header.step, s);
+          if (raw->implies_grant_ && s.header.step > granted_) granted_ = s.header.step;
           progress_locked();
         });
   }

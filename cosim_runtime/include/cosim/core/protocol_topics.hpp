@@ -8,7 +8,9 @@ namespace cosim::topics {
 
 inline const std::string kRunConfig = "cosim/run_config";
 inline const std::string kAnnouncement = "cosim/announcement";
-inline const std::string kGrant = "cosim/grant";
+// Grants go to each participant on its own topic, so the orchestrator can leave out the ones
+// whose grants are implied by their inputs (see StepRole in step_graph.hpp).
+inline std::string grant(const std::string& participant) { return "cosim/grant/" + participant; }
 inline const std::string kDone = "cosim/done";
 inline const std::string kRoster = "cosim/roster";
 inline const std::string kShutdown = "cosim/shutdown";

@@ -45,6 +45,10 @@ struct ServiceSpec {
   std::function<bool(const Settings& settings, const std::string& input)> feedthrough;
   // The recorder's inputs are the signals it records (`record:`), not a fixed list.
   bool records_signals = false;
+  // Whether the service does work in update(k) (a plant integrates, the recorder writes). A
+  // service without it finishes step k when it has published its outputs of step k, so its
+  // done can be implied by a consumer's (see StepRoles in step_graph.hpp).
+  bool has_update = false;
 };
 
 const std::vector<ServiceSpec>& service_catalog();

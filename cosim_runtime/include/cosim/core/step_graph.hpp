@@ -4,6 +4,7 @@
 // input; it is a *feedthrough* edge when the consumer needs that input before it can publish its
 // own outputs of the same step. A cycle of feedthrough edges is an algebraic loop: no
 // participant on it could ever start the step.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,28 @@ class StepGraph {
   std::vector<StepEdge> edges_;
   std::vector<std::string> order_;
 };
+
+// Who needs which protocol messages, derived once from the graph (orchestrator and participants
+// compute the same thing from the same scenario). Fewer messages per step is most of the step
+// rate on a 2-core host, where the loop is bound by socket system calls.
+//
+// Implied grant: a sample of step k from a producer that has a feedthrough input was written in
+// its outputs(k), which ran only after that producer had grant k. A participant with such an
+// input (feedthrough for it, or any input if it has no feedthrough input at all, so that it never
+// waits on it before the grant) learns "grant k" from the sample and is not sent grants after
+// step 0. Producers without feedthrough publish step k early (after update(k-1)), so their
+// samples imply nothing.
+//
+// Implied done: a participant without update work (has_update false) has finished step k once
+// its outputs of step k exist; if some consumer of its outputs reports done (or has its done
+// implied in turn), that consumer's done(k) proves it. Such a participant sends a done only to
+// report a failure. Plants and the recorder always report done.
+struct StepRole {
+  bool needs_grant = true;   // sent grants for every step (all get step 0 and re-sends)
+  bool reports_done = true;  // sends StepDone on success
+  std::vector<std::string> grant_implying_inputs;  // its input names (recorder: signal names)
+};
+std::map<std::string, StepRole> step_roles(const Scenario& scenario, const StepGraph& graph);
 
 // The signals a recorder participant records: its `record:` list, or every output of every
 // participant when the list is absent. Throws ScenarioError for an unknown signal.

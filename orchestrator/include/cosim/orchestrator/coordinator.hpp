@@ -26,6 +26,8 @@ struct ExpectedParticipant {
   std::string name;
   std::string role;
   std::string service;
+  bool needs_grant = true;   // see StepRole: grants after step 0 only to these
+  bool reports_done = true;  // dones counted only from these
 };
 
 struct DriveProgress {
@@ -65,7 +67,8 @@ class Coordinator {
 
  private:
   void on_done(const StepDone& d);
-  void grant_locked(StepIndex k);
+  // To every participant (step 0, re-sends) or only to those whose grant is not implied.
+  void grant_locked(StepIndex k, bool to_all);
 
   RunConfig config_;
   std::vector<ExpectedParticipant> expected_;
@@ -73,7 +76,7 @@ class Coordinator {
   std::unique_ptr<Transport> transport_;
   Writer<RunConfig> config_writer_;
   Writer<Roster> roster_writer_;
-  Writer<StepGrant> grant_writer_;
+  std::vector<Writer<StepGrant>> grant_writers_;  // one per expected participant
   Writer<Shutdown> shutdown_writer_;
   Reader<Announcement> announce_reader_;
   Reader<StepDone> done_reader_;
@@ -86,6 +89,7 @@ class Coordinator {
   StepIndex current_ = -1;
   std::vector<char> done_flags_;
   std::size_t done_count_ = 0;
+  std::size_t reporters_ = 0;  // participants that report done
   StepIndex completed_ = 0;
   bool finished_ = false;
   std::string failure_;
