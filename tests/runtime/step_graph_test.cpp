@@ -112,3 +112,37 @@ TEST(StepGraph, RecorderSignalsMustExist) {
       replaced(kDemo, "service: recorder", "service: recorder\n    record: [plant.stat]");
   EXPECT_NE(build_error(text).find("'plant.stat'"), std::string::npos);
 }
+
+TEST(StepRoles, DemoSendsGrantsOnlyWhereNoInputImpliesThem) {
+  const auto sc = parse_scenario(kDemo, "g.yaml");
+  const auto roles = cosim::step_roles(sc, StepGraph::build(sc));
+  // The sensor reads the plant's early-published state: it needs grants. So does the
+  // disturbance (no inputs). The controller learns grant k from measurement k, the plant from
+  // command k, the recorder from the measurement and command it records.
+  EXPECT_TRUE(roles.at("sensor").needs_grant);
+  EXPECT_TRUE(roles.at("disturbance").needs_grant);
+  EXPECT_FALSE(roles.at("controller").needs_grant);
+  EXPECT_FALSE(roles.at("plant").needs_grant);
+  EXPECT_FALSE(roles.at("recorder").needs_grant);
+  EXPECT_EQ(roles.at("plant").grant_implying_inputs, std::vector<std::string>{"command"});
+  // Plants and the recorder report done; the others' dones are implied by their consumers'.
+  EXPECT_TRUE(roles.at("plant").reports_done);
+  EXPECT_TRUE(roles.at("recorder").reports_done);
+  EXPECT_FALSE(roles.at("sensor").reports_done);
+  EXPECT_FALSE(roles.at("controller").reports_done);
+  EXPECT_FALSE(roles.at("disturbance").reports_done);
+}
+
+TEST(StepRoles, AnOutputNobodyReadsStillReportsDone) {
+  const std::string text = R"(name: lone
+step: 5ms
+duration: 1s
+participants:
+  disturbance:
+    service: cmg_disturbance
+)";
+  const auto sc = parse_scenario(text, "g.yaml");
+  const auto roles = cosim::step_roles(sc, StepGraph::build(sc));
+  EXPECT_TRUE(roles.at("disturbance").reports_done);
+  EXPECT_TRUE(roles.at("disturbance").needs_grant);
+}
