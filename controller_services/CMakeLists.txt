@@ -1,1 +1,6 @@
-cosim_add_subdirs(cmg_time_optimal/law cmg_time_optimal/tests cmg_time_optimal/service)
+cosim_add_subdirs(
+  cmg_time_optimal/law cmg_time_optimal/tests cmg_time_optimal/service
+  cmg_outer_gimbal/law cmg_outer_gimbal/tests
+  cmg_time_energy/law cmg_time_energy/tests
+  cmg_polar/law cmg_polar/tests
+  cmg_laws/service)

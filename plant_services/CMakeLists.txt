@@ -1,1 +1,2 @@
-cosim_add_subdirs(integrator cmg/model channels/model cmg/tests channels/tests cmg/service channels/service cmg_disturbance recorder)
+cosim_add_subdirs(integrator cmg/model channels/model cmg/tests channels/tests cmg/service
+  channels/service cmg_disturbance recorder tendon/model tendon/tests tendon/service)
