@@ -99,6 +99,14 @@ const char* type_name(TypeId t) {
       return "CmgCommand";
     case TypeId::cmg_disturbance:
       return "CmgDisturbance";
+    case TypeId::cmg_saturation:
+      return "CmgSaturationFlags";
+    case TypeId::tendon_state:
+      return "TendonArmState";
+    case TypeId::tendon_command:
+      return "TendonArmCommand";
+    case TypeId::tendon_outputs:
+      return "TendonArmOutputs";
   }
   return "?";
 }

@@ -37,7 +37,9 @@ class TransportWireRoundTrip : public ::testing::Test {};
 
 using AllTypes = ::testing::Types<RunConfig, Announcement, StepGrant, StepDone, Roster, Shutdown,
                                   Ping, Stamped<CmgState>, Stamped<CmgMeasurement>,
-                                  Stamped<CmgCommand>, Stamped<CmgDisturbance>>;
+                                  Stamped<CmgCommand>, Stamped<CmgDisturbance>,
+                                  Stamped<CmgSaturationFlags>, Stamped<TendonArmState>,
+                                  Stamped<TendonArmCommand>, Stamped<TendonArmOutputs>>;
 TYPED_TEST_SUITE(TransportWireRoundTrip, AllTypes);
 
 TYPED_TEST(TransportWireRoundTrip, FastDdsGivesBackTheSameValue) {

@@ -110,6 +110,38 @@ inline Stamped<CmgDisturbance> sample<Stamped<CmgDisturbance>>() {
   Stamped<CmgDisturbance> s{sample_header(), {}};
   double v = 100.0;
   COSIM_CMG_DISTURBANCE_FIELDS(COSIM_TEST_SET)
+  return s;
+}
+
+template <>
+inline Stamped<CmgSaturationFlags> sample<Stamped<CmgSaturationFlags>>() {
+  Stamped<CmgSaturationFlags> s{sample_header(), {}};
+  double v = -0.5;
+  COSIM_CMG_SATURATION_FIELDS(COSIM_TEST_SET)
+  return s;
+}
+
+template <>
+inline Stamped<TendonArmState> sample<Stamped<TendonArmState>>() {
+  Stamped<TendonArmState> s{sample_header(), {}};
+  double v = 0.125;
+  COSIM_TENDON_STATE_FIELDS(COSIM_TEST_SET)
+  return s;
+}
+
+template <>
+inline Stamped<TendonArmCommand> sample<Stamped<TendonArmCommand>>() {
+  Stamped<TendonArmCommand> s{sample_header(), {}};
+  double v = 4.0;
+  COSIM_TENDON_COMMAND_FIELDS(COSIM_TEST_SET)
+  return s;
+}
+
+template <>
+inline Stamped<TendonArmOutputs> sample<Stamped<TendonArmOutputs>>() {
+  Stamped<TendonArmOutputs> s{sample_header(), {}};
+  double v = 7.0;
+  COSIM_TENDON_OUTPUT_FIELDS(COSIM_TEST_SET)
 #undef COSIM_TEST_SET
   return s;
 }

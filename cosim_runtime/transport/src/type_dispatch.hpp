@@ -34,6 +34,14 @@ decltype(auto) visit_type(TypeId id, F&& f) {
       return f(std::type_identity<Stamped<CmgCommand>>{});
     case TypeId::cmg_disturbance:
       return f(std::type_identity<Stamped<CmgDisturbance>>{});
+    case TypeId::cmg_saturation:
+      return f(std::type_identity<Stamped<CmgSaturationFlags>>{});
+    case TypeId::tendon_state:
+      return f(std::type_identity<Stamped<TendonArmState>>{});
+    case TypeId::tendon_command:
+      return f(std::type_identity<Stamped<TendonArmCommand>>{});
+    case TypeId::tendon_outputs:
+      return f(std::type_identity<Stamped<TendonArmOutputs>>{});
   }
   throw std::invalid_argument("unknown cosim::TypeId " + std::to_string(static_cast<int>(id)));
 }

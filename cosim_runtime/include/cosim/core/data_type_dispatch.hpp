@@ -23,6 +23,18 @@ void with_data_type(TypeId t, F&& f) {
     case TypeId::cmg_disturbance:
       f(CmgDisturbance{});
       return;
+    case TypeId::cmg_saturation:
+      f(CmgSaturationFlags{});
+      return;
+    case TypeId::tendon_state:
+      f(TendonArmState{});
+      return;
+    case TypeId::tendon_command:
+      f(TendonArmCommand{});
+      return;
+    case TypeId::tendon_outputs:
+      f(TendonArmOutputs{});
+      return;
     default:
       break;
   }

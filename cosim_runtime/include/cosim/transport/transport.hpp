@@ -16,6 +16,7 @@
 #include "cosim/types/ping.hpp"
 #include "cosim/types/protocol_types.hpp"
 #include "cosim/types/sample_header.hpp"
+#include "cosim/types/tendon_types.hpp"
 
 namespace cosim {
 
@@ -37,6 +38,10 @@ enum class TypeId : std::uint8_t {
   cmg_measurement,
   cmg_command,
   cmg_disturbance,
+  cmg_saturation,
+  tendon_state,
+  tendon_command,
+  tendon_outputs,
 };
 
 template <class T>
@@ -84,6 +89,23 @@ struct TypeIdOf<Stamped<CmgCommand>> {
 template <>
 struct TypeIdOf<Stamped<CmgDisturbance>> {
   static constexpr TypeId value = TypeId::cmg_disturbance;
+};
+
+template <>
+struct TypeIdOf<Stamped<CmgSaturationFlags>> {
+  static constexpr TypeId value = TypeId::cmg_saturation;
+};
+template <>
+struct TypeIdOf<Stamped<TendonArmState>> {
+  static constexpr TypeId value = TypeId::tendon_state;
+};
+template <>
+struct TypeIdOf<Stamped<TendonArmCommand>> {
+  static constexpr TypeId value = TypeId::tendon_command;
+};
+template <>
+struct TypeIdOf<Stamped<TendonArmOutputs>> {
+  static constexpr TypeId value = TypeId::tendon_outputs;
 };
 
 // QoS is always RELIABLE. Durability and history depth vary per topic kind.

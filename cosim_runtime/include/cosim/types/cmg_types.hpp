@@ -29,6 +29,14 @@
   X(m_y)                                \
   X(m_z)
 
+// Which actuator limits of section IV-D were active over a step (1 = active, 0 = not):
+// |theta1_dot|, |theta2_dot| <= 5 deg/s, |theta3_ddot| <= beta, |theta3_dot| <= 20 deg/s.
+#define COSIM_CMG_SATURATION_FIELDS(X) \
+  X(u1)                                \
+  X(u2)                                \
+  X(u3)                                \
+  X(theta3_dot)
+
 namespace cosim {
 
 #define COSIM_DECLARE_DOUBLE_FIELD(name) double name = 0.0;
@@ -52,6 +60,11 @@ struct CmgCommand {
 struct CmgDisturbance {
   COSIM_CMG_DISTURBANCE_FIELDS(COSIM_DECLARE_DOUBLE_FIELD)
   bool operator==(const CmgDisturbance&) const = default;
+};
+
+struct CmgSaturationFlags {
+  COSIM_CMG_SATURATION_FIELDS(COSIM_DECLARE_DOUBLE_FIELD)
+  bool operator==(const CmgSaturationFlags&) const = default;
 };
 
 #undef COSIM_DECLARE_DOUBLE_FIELD

@@ -4,6 +4,7 @@
 #include "cyclone/cmg.h"
 #include "cyclone/cosim_protocol.h"
 #include "cyclone/ping.h"
+#include "cyclone/tendon.h"
 
 namespace cosim::cyclone_wire {
 
@@ -28,6 +29,10 @@ COSIM_CYC_TYPES(Stamped<CmgState>, CmgState)
 COSIM_CYC_TYPES(Stamped<CmgMeasurement>, CmgMeasurement)
 COSIM_CYC_TYPES(Stamped<CmgCommand>, CmgCommand)
 COSIM_CYC_TYPES(Stamped<CmgDisturbance>, CmgDisturbance)
+COSIM_CYC_TYPES(Stamped<CmgSaturationFlags>, CmgSaturationFlags)
+COSIM_CYC_TYPES(Stamped<TendonArmState>, TendonArmState)
+COSIM_CYC_TYPES(Stamped<TendonArmCommand>, TendonArmCommand)
+COSIM_CYC_TYPES(Stamped<TendonArmOutputs>, TendonArmOutputs)
 
 #undef COSIM_CYC_TYPES
 

@@ -4,6 +4,7 @@
 #include "fastdds/cmgPubSubTypes.h"
 #include "fastdds/cosim_protocolPubSubTypes.h"
 #include "fastdds/pingPubSubTypes.h"
+#include "fastdds/tendonPubSubTypes.h"
 
 namespace cosim::fastdds_wire {
 
@@ -28,6 +29,10 @@ COSIM_FAST_TYPES(Stamped<CmgState>, CmgState)
 COSIM_FAST_TYPES(Stamped<CmgMeasurement>, CmgMeasurement)
 COSIM_FAST_TYPES(Stamped<CmgCommand>, CmgCommand)
 COSIM_FAST_TYPES(Stamped<CmgDisturbance>, CmgDisturbance)
+COSIM_FAST_TYPES(Stamped<CmgSaturationFlags>, CmgSaturationFlags)
+COSIM_FAST_TYPES(Stamped<TendonArmState>, TendonArmState)
+COSIM_FAST_TYPES(Stamped<TendonArmCommand>, TendonArmCommand)
+COSIM_FAST_TYPES(Stamped<TendonArmOutputs>, TendonArmOutputs)
 
 #undef COSIM_FAST_TYPES
 
