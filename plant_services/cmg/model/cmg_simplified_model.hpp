@@ -8,19 +8,22 @@
 // slug-ft^2 for inertias; ft-lb-s for H.
 
 #include "cmg_parameters.hpp"
+#include "cmg_plant_model.hpp"
 #include "cosim/types/cmg_types.hpp"
 
 namespace cosim {
 
-class CmgSimplifiedModel {
+class CmgSimplifiedModel final : public CmgPlantModel {
  public:
   explicit CmgSimplifiedModel(CmgParameters p = {}) : p_(p) {}
 
   // dx/dt of eq. (23) at state x with command u (u1 = theta1_dot, u2 = theta2_dot,
   // u3 = theta3_ddot) and disturbance torques d (ft-lb, about the platform x, y, z axes).
-  CmgState derivatives(const CmgState& x, const CmgCommand& u, const CmgDisturbance& d) const;
+  CmgState derivatives(const CmgState& x, const CmgCommand& u,
+                       const CmgDisturbance& d) const override;
 
-  const CmgParameters& parameters() const noexcept { return p_; }
+  std::string_view name() const noexcept override { return "simplified"; }
+  const CmgParameters& parameters() const noexcept override { return p_; }
 
  private:
   CmgParameters p_;
