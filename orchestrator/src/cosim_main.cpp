@@ -9,6 +9,7 @@
 #include "cosim/core/service_catalog.hpp"
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/bench.hpp"
+#include "cosim/orchestrator/cmg_studies.hpp"
 #include "cosim/orchestrator/run_session.hpp"
 
 namespace {
@@ -63,6 +64,20 @@ int main(int argc, char** argv) {
   bench->add_option("--scenario", bench_rq.scenario, "loop scenario (default bench_loop.yaml)");
   bench->add_option("--out", bench_rq.out_dir, "scratch directory");
 
+  cosim::StudyOptions study_opts;
+  std::string study_name;
+  auto* study = app.add_subcommand(
+      "study", "reproduce a report table or run a study from real co-simulations");
+  study->add_option("name", study_name,
+                    "table1 (CMG Table I), table2 (CMG Table II), delay (sensor delay study)")
+      ->required()
+      ->check(CLI::IsMember({"table1", "table2", "delay"}));
+  study->add_option("--out", study_opts.out_dir, "directory for the runs and results")
+      ->capture_default_str();
+  study->add_option("--dds", study_opts.dds, "DDS vendor of the runs")
+      ->check(CLI::IsMember({"fast", "cyclone", "mixed"}))
+      ->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
 
   auto overrides = [](const std::vector<std::string>& sets) {
@@ -103,9 +118,17 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*bench) return cosim::run_bench(bench_rq);
+    if (*study) {
+      if (study_name == "table1") return cosim::cmg_table1_study(study_opts);
+      if (study_name == "table2") return cosim::cmg_table2_study(study_opts);
+      if (study_name == "delay") return cosim::cmg_delay_study(study_opts);
+    }
   } catch (const cosim::ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return cosim::kRunBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
   }
   return 0;
 }
