@@ -1,0 +1,6 @@
+cosim_add_test(NAME cmg_outer_gimbal_law_test LABEL unit
+  SOURCES cmg_outer_gimbal_law_test.cpp
+  LIBS cosim_cmg_outer_gimbal_law cosim_cmg_time_optimal_law)
+cosim_add_test(NAME cmg_outer_gimbal_reference_test LABEL reference
+  SOURCES cmg_outer_gimbal_reference_test.cpp
+  LIBS cosim_cmg_outer_gimbal_law cosim_cmg_model)

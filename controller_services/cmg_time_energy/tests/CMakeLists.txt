@@ -1,0 +1,6 @@
+cosim_add_test(NAME cmg_time_energy_law_test LABEL unit
+  SOURCES cmg_time_energy_law_test.cpp cmg_energy_time_cost_test.cpp
+  LIBS cosim_cmg_time_energy_law cosim_cmg_time_optimal_law)
+cosim_add_test(NAME cmg_time_energy_reference_test LABEL reference
+  SOURCES cmg_time_energy_reference_test.cpp
+  LIBS cosim_cmg_time_energy_law cosim_cmg_model)
