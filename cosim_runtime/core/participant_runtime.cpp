@@ -4,6 +4,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <sstream>
 
 #include "cosim/core/signal_flag.hpp"
 
@@ -72,8 +73,16 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
                                " ms (is `cosim run`/`cosim orchestrate` running with this run id "
                                "and DDS domain?)");
   }
-  scenario_ =
-      parse_scenario(config_.scenario_yaml, "<run config of " + config_.scenario_name + ">");
+  std::vector<Override> overrides;
+  {
+    std::stringstream ss(config_.overrides);
+    std::string line;
+    while (std::getline(ss, line))
+      if (!line.empty()) overrides.push_back(parse_override(line));
+  }
+  scenario_ = parse_scenario(
+      config_.scenario_yaml,
+      config_.scenario_origin.empty() ? "<run config>" : config_.scenario_origin, overrides);
   self_ = scenario_.find(options_.name);
   if (!self_)
     throw ScenarioError(SourceLocation{config_.scenario_name, 0, 0},

@@ -15,7 +15,7 @@ int need(const CsvTable& t, const std::string& col) {
 }  // namespace
 
 CmgRunMetrics compute_cmg_metrics(const CsvTable& state, const CsvTable* command,
-                                  const CmgMetricsOptions& o) {
+                                  const CmgMetricsOptions& o, const CsvTable* saturation) {
   CmgRunMetrics m;
   if (state.rows.empty()) return m;
   const int ct = need(state, "t"), cx = need(state, "theta_x"), cy = need(state, "theta_y"),
@@ -66,6 +66,23 @@ CmgRunMetrics compute_cmg_metrics(const CsvTable& state, const CsvTable* command
     }
     m.energy_eq25 = j;
   }
+  if (saturation && !saturation->rows.empty()) {
+    nlohmann::json events = nlohmann::json::object();
+    long total = 0;
+    for (const char* flag : {"u1", "u2", "u3", "theta3_dot"}) {
+      const int c = need(*saturation, flag);
+      long n = 0;
+      double prev = 0.0;
+      for (const auto& r : saturation->rows) {
+        if (r[c] > 0.5 && prev <= 0.5) ++n;
+        prev = r[c];
+      }
+      events[flag] = n;
+      total += n;
+    }
+    events["total"] = total;
+    m.saturation_events = events;
+  }
   return m;
 }
 
@@ -85,6 +102,7 @@ nlohmann::json CmgRunMetrics::to_json() const {
   j["peak_abs_u2"] = peak_abs_u2;
   j["peak_abs_u3"] = peak_abs_u3;
   j["energy_eq25"] = energy_eq25 ? nlohmann::json(*energy_eq25) : nlohmann::json(nullptr);
+  j["saturation_events"] = saturation_events ? *saturation_events : nlohmann::json(nullptr);
   return j;
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
+#include <sstream>
 
 #include "cosim/core/duration.hpp"
 #include "cosim/core/signal_flag.hpp"
@@ -126,7 +127,14 @@ int execute_run(const RunRequest& rq) {
   RunConfig cfg;
   cfg.run_id = rq.run_id.empty() ? make_run_id(sc.name) : rq.run_id;
   cfg.scenario_name = sc.name;
-  cfg.scenario_yaml = sc.to_yaml();
+  {
+    std::ifstream in(rq.scenario_path);
+    std::stringstream text;
+    text << in.rdbuf();
+    cfg.scenario_yaml = text.str();
+  }
+  cfg.scenario_origin = rq.scenario_path;
+  for (const auto& ov : rq.overrides) cfg.overrides += ov.key + "=" + ov.value + "\n";
   cfg.step_ns = sc.step_ns;
   cfg.steps = sc.steps;
   cfg.seed = sc.seed;
@@ -260,7 +268,12 @@ int execute_run(const RunRequest& rq) {
           const fs::path cmd_csv = dir / (w->signal() + ".csv");
           if (fs::exists(cmd_csv)) command = read_csv_table(cmd_csv.string());
         }
-        metrics = compute_cmg_metrics(state, command ? &*command : nullptr, mo).to_json();
+        std::optional<CsvTable> saturation;
+        const fs::path sat_csv = dir / (p.name + ".saturation.csv");
+        if (fs::exists(sat_csv)) saturation = read_csv_table(sat_csv.string());
+        metrics = compute_cmg_metrics(state, command ? &*command : nullptr, mo,
+                                      saturation ? &*saturation : nullptr)
+                      .to_json();
         metrics["settle_radius"] = mo.settle_radius;
         metrics["signal"] = p.name + ".state";
       } catch (const std::exception& e) {

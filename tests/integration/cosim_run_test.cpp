@@ -13,7 +13,7 @@ using namespace cosim::testing;
 
 namespace {
 
-const std::vector<std::string> kDemoSignals = {"plant.state", "sensor.measurement",
+const std::vector<std::string> kDemoSignals = {"plant.state", "plant.saturation", "sensor.measurement",
                                                "controller.command", "disturbance.torque"};
 
 std::string run_demo(const std::string& name, const std::string& dds,
@@ -179,7 +179,7 @@ TEST(CosimRun, ParticipantThatFailsAtStartAbortsTheRunNamingIt) {
       {"run", scenario("cmg_step"), "--out", dir, "--quiet", "--set", "plant.model=warp_drive"});
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("participant 'plant'"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("unknown CMG model 'warp_drive'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--set plant.model"), std::string::npos) << r.output;
   const auto m = read_manifest(dir);
   EXPECT_EQ(m["status"], "aborted");
   EXPECT_TRUE(processes_matching(m["run_id"].get<std::string>()).empty());

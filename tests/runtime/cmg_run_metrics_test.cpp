@@ -53,3 +53,16 @@ TEST(CmgRunMetrics, EnergyIsEq25WithHeldCommands) {
   EXPECT_NEAR(*m.energy_eq25, expected, 1e-15);
   EXPECT_DOUBLE_EQ(m.peak_abs_u2, 0.02);
 }
+
+TEST(CmgRunMetrics, SaturationEventsCountRisingEdges) {
+  cosim::CsvTable sat;
+  sat.header = {"step", "t", "u1", "u2", "u3", "theta3_dot"};
+  sat.rows = {{0, 0, 0, 0, 0, 0}, {1, 1, 1, 0, 1, 0}, {2, 2, 1, 0, 0, 0}, {3, 3, 0, 0, 1, 0},
+              {4, 4, 1, 0, 1, 0}};
+  const auto m = cosim::compute_cmg_metrics(state_table({{0, 0}}), nullptr, {}, &sat);
+  ASSERT_TRUE(m.saturation_events.has_value());
+  EXPECT_EQ((*m.saturation_events)["u1"], 2);
+  EXPECT_EQ((*m.saturation_events)["u3"], 2);
+  EXPECT_EQ((*m.saturation_events)["u2"], 0);
+  EXPECT_EQ((*m.saturation_events)["total"], 4);
+}

@@ -15,7 +15,9 @@ inline RunConfig sample<RunConfig>() {
   RunConfig c;
   c.run_id = "run-42";
   c.scenario_name = std::string(64, 's');
-  c.scenario_yaml = "name: cmg\nsteps: 1000\n" + std::string(20000, '#');  // fragmented on the wire
+  c.scenario_yaml = "name: cmg\nsteps: 1000\n" + std::string(20000, '#');
+  c.scenario_origin = "deploy/scenarios/cmg_step.yaml";
+  c.overrides = "sensor.delay_steps=4\nstep=1ms\n";  // fragmented on the wire
   c.step_ns = 10'000'000;
   c.steps = 1000;
   c.seed = 0xdeadbeefcafeULL;

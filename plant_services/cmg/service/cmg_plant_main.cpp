@@ -3,9 +3,13 @@
 // held over [t_k, t_k + h] and CVODE integrates eq. (23) (with eq. 20's disturbance torques).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <memory>
 #include <stdexcept>
 
+#include "cmg_actuator_limits.hpp"
+#include "cmg_model_factory.hpp"
 #include "cmg_plant_stepper.hpp"
 #include "cosim/core/record_fields.hpp"
 #include "cosim/core/service_main.hpp"
@@ -53,26 +57,68 @@ void require_finite(const T& v, const std::string& what, cosim::StepIndex k) {
 struct PlantState {
   cosim::CmgPlantStepper stepper;
   CmgState x;
+  bool limits_on = true;
+  cosim::CmgActuatorLimits limits;
+  cosim::CmgSaturation saturation;       // of the step being integrated
+  cosim::CmgSaturation ever_saturated;   // for the log: first activation of each limit
 };
+
+cosim::CmgSaturationFlags to_flags(const cosim::CmgSaturation& s) {
+  return {s.u1 ? 1.0 : 0.0, s.u2 ? 1.0 : 0.0, s.u3 ? 1.0 : 0.0, s.theta3_dot ? 1.0 : 0.0};
+}
+
+// "Reported when active": the first activation of each limit goes to the plant's log; every
+// step's flags go to the `saturation` output (recorded, counted in the manifest's metrics).
+void log_first_activations(PlantState& p, const cosim::StepContext& ctx) {
+  auto report = [&](bool now, bool& seen, const char* what) {
+    if (now && !seen) {
+      seen = true;
+      std::fprintf(stderr, "plant: actuator limit %s active from step %lld (t = %s s)\n", what,
+                   static_cast<long long>(ctx.step), std::to_string(ctx.t()).c_str());
+    }
+  };
+  report(p.saturation.u1, p.ever_saturated.u1, "|theta1_dot| <= 5 deg/s");
+  report(p.saturation.u2, p.ever_saturated.u2, "|theta2_dot| <= 5 deg/s");
+  report(p.saturation.u3, p.ever_saturated.u3, "|theta3_ddot| <= beta");
+  report(p.saturation.theta3_dot, p.ever_saturated.theta3_dot, "|theta3_dot| <= 20 deg/s");
+}
 
 void configure(cosim::ParticipantRuntime& rt) {
   const cosim::Settings& s = rt.settings();
   const std::string model = s.get_string("model", "simplified");
-  if (model != "simplified")
-    s.fail("model", "unknown CMG model '" + model + "' (known: simplified)");
-  auto plant = std::make_shared<PlantState>(PlantState{
-      cosim::CmgPlantStepper(cosim::CmgParameters{}, cvode_from(s)), initial_state_from(s)});
+  std::unique_ptr<cosim::CmgPlantModel> m;
+  try {
+    m = cosim::make_cmg_model(model, cosim::CmgParameters{});
+  } catch (const std::invalid_argument& e) {
+    s.fail("model", e.what());
+  }
+  auto plant = std::make_shared<PlantState>(
+      PlantState{cosim::CmgPlantStepper(std::move(m), cvode_from(s)), initial_state_from(s),
+                 s.get_bool("limits", true), cosim::CmgActuatorLimits{}, {}, {}});
   auto& command = rt.input<CmgCommand>("command");
   auto& disturbance = rt.input<CmgDisturbance>("disturbance");
   auto& state = rt.output<CmgState>("state");
+  auto& saturation = rt.output<cosim::CmgSaturationFlags>("saturation");
   const std::string command_source = rt.self().find_input("command")->signal();
-  rt.on_outputs([plant, &state](const cosim::StepContext& ctx) { state.publish(ctx, plant->x); });
+  // Outputs of step k: x(t_k) and the limits that were active over step k-1 (none at step 0).
+  rt.on_outputs([plant, &state, &saturation](const cosim::StepContext& ctx) {
+    state.publish(ctx, plant->x);
+    saturation.publish(ctx, to_flags(plant->saturation));
+  });
   rt.on_update([plant, &command, &disturbance, command_source](const cosim::StepContext& ctx) {
     const CmgCommand& u = command.at(ctx.step);
     require_finite(u, "command " + command_source, ctx.step);
     const CmgDisturbance d = disturbance.wired() ? disturbance.at(ctx.step) : CmgDisturbance{};
     require_finite(d, "disturbance", ctx.step);
-    plant->x = plant->stepper.step(plant->x, u, d, ctx.t(), ctx.h());
+    CmgCommand applied = u;
+    plant->saturation = {};
+    if (plant->limits_on) {
+      const auto limited = plant->limits.apply(plant->x, u, ctx.h());
+      applied = limited.applied;
+      plant->saturation = limited.saturation;
+      log_first_activations(*plant, ctx);
+    }
+    plant->x = plant->stepper.step(plant->x, applied, d, ctx.t(), ctx.h());
     require_finite(plant->x, "plant state at the end", ctx.step);
   });
 }
@@ -81,5 +127,7 @@ void configure(cosim::ParticipantRuntime& rt) {
 
 int main(int argc, char** argv) {
   return cosim::service_main(argc, argv, "cmg_plant",
-                             "cmg_plant: NASA CR-66904 CMG + platform, eq. (23), CVODE", configure);
+                             "cmg_plant: NASA CR-66904 CMG + platform (simplified eq. 23, nonlinear eqs. "
+                             "110-112, gimbal_inertia eqs. 16-18), CVODE, actuator limits of "
+                             "section IV-D", configure);
 }

@@ -15,11 +15,16 @@ namespace cosim {
 struct RunConfig {
   std::string run_id;
   std::string scenario_name;
-  std::string scenario_yaml;  // resolved scenario text
+  // The scenario file's own text, where it came from, and the --set overrides (one KEY=VALUE
+  // per line): participants apply them exactly as the orchestrator did, so their errors name
+  // the same places ("cmg_step.yaml:12:5", "--set plant.model").
+  std::string scenario_yaml;
   SimTimeNs step_ns = 0;
   StepIndex steps = 0;  // steps 0..steps-1 are granted
   std::uint64_t seed = 0;
   std::string out_dir;  // where the recorder writes (on the recorder's host)
+  std::string scenario_origin;
+  std::string overrides;
   bool operator==(const RunConfig&) const = default;
 };
 

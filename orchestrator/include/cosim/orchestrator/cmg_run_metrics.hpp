@@ -25,12 +25,16 @@ struct CmgRunMetrics {
   double peak_abs_theta1 = 0, peak_abs_theta2 = 0, peak_abs_theta3 = 0;
   double peak_abs_u1 = 0, peak_abs_u2 = 0, peak_abs_u3 = 0;  // only with a command table
   std::optional<double> energy_eq25;                         // only with a command table
+  // Saturation events: how many times each actuator limit became active (a run of consecutive
+  // saturated steps is one event); only with the plant's saturation table.
+  std::optional<nlohmann::json> saturation_events;
   nlohmann::json to_json() const;
 };
 
 // `state`: a CmgState CSV (step,t,theta_x,...); `command`: a CmgCommand CSV of the same run or
 // nullptr. Throws std::runtime_error on a missing column.
 CmgRunMetrics compute_cmg_metrics(const CsvTable& state, const CsvTable* command,
-                                  const CmgMetricsOptions& options);
+                                  const CmgMetricsOptions& options,
+                                  const CsvTable* saturation = nullptr);
 
 }  // namespace cosim
