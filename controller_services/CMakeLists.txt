@@ -3,4 +3,5 @@ cosim_add_subdirs(
   cmg_outer_gimbal/law cmg_outer_gimbal/tests
   cmg_time_energy/law cmg_time_energy/tests
   cmg_polar/law cmg_polar/tests
-  cmg_laws/service)
+  cmg_laws/service
+  tendon_constant_current)

@@ -1,2 +1,7 @@
 cosim_add_test(NAME cosim_run_integration_test LABEL integration TIMEOUT 600
   SOURCES cosim_run_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+cosim_add_test(NAME tendon_run_integration_test LABEL integration TIMEOUT 300
+  SOURCES tendon_run_test.cpp run_helpers.cpp
+  LIBS cosim_core cosim_tendon_model nlohmann_json::nlohmann_json)
+target_include_directories(tendon_run_integration_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/plant_services/tendon/tests)

@@ -1,3 +1,4 @@
 add_executable(cmg_time_optimal cmg_time_optimal_main.cpp)
+target_include_directories(cmg_time_optimal PRIVATE ${PROJECT_SOURCE_DIR}/controller_services/cmg_laws/service)
 target_link_libraries(cmg_time_optimal PRIVATE cosim_cmg_time_optimal_law cosim_participant
   cosim_warnings)

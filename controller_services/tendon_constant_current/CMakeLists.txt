@@ -1,0 +1,2 @@
+add_executable(tendon_constant_current tendon_constant_current_main.cpp)
+target_link_libraries(tendon_constant_current PRIVATE cosim_participant cosim_warnings)
