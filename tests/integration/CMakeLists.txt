@@ -5,3 +5,6 @@ cosim_add_test(NAME tendon_run_integration_test LABEL integration TIMEOUT 300
   LIBS cosim_core cosim_tendon_model nlohmann_json::nlohmann_json)
 target_include_directories(tendon_run_integration_test PRIVATE
   ${PROJECT_SOURCE_DIR}/plant_services/tendon/tests)
+cosim_add_test(NAME cmg_report_reference_test LABEL reference TIMEOUT 600
+  SOURCES cmg_report_test.cpp run_helpers.cpp
+  LIBS cosim_core cosim_cmg_outer_gimbal_law nlohmann_json::nlohmann_json)
