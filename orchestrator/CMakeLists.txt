@@ -8,10 +8,12 @@ add_library(cosim_orchestrator
   studies/cmg_table1_study.cpp
   studies/cmg_table2_study.cpp
   studies/cmg_delay_study.cpp
+  studies/cmg_energy_study.cpp
+  studies/cmg_polar_study.cpp
 )
 target_include_directories(cosim_orchestrator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cosim_orchestrator PUBLIC cosim_core cosim_transport nlohmann_json::nlohmann_json
-  Threads::Threads PRIVATE cosim_cmg_time_optimal_law cosim_warnings)
+  Threads::Threads PRIVATE cosim_cmg_time_optimal_law cosim_cmg_polar_law cosim_warnings)
 
 add_executable(cosim src/cosim_main.cpp)
 target_link_libraries(cosim PRIVATE cosim_orchestrator CLI11::CLI11 cosim_warnings)

@@ -69,9 +69,10 @@ int main(int argc, char** argv) {
   auto* study = app.add_subcommand(
       "study", "reproduce a report table or run a study from real co-simulations");
   study->add_option("name", study_name,
-                    "table1 (CMG Table I), table2 (CMG Table II), delay (sensor delay study)")
+                    "table1 (CMG Table I), table2 (CMG Table II), delay (sensor delay study), "
+                    "energy (time + energy k_bar sweep, PNG), polar (polar law trajectories, PNG)")
       ->required()
-      ->check(CLI::IsMember({"table1", "table2", "delay"}));
+      ->check(CLI::IsMember({"table1", "table2", "delay", "energy", "polar"}));
   study->add_option("--out", study_opts.out_dir, "directory for the runs and results")
       ->capture_default_str();
   study->add_option("--dds", study_opts.dds, "DDS vendor of the runs")
@@ -122,6 +123,8 @@ int main(int argc, char** argv) {
       if (study_name == "table1") return cosim::cmg_table1_study(study_opts);
       if (study_name == "table2") return cosim::cmg_table2_study(study_opts);
       if (study_name == "delay") return cosim::cmg_delay_study(study_opts);
+      if (study_name == "energy") return cosim::cmg_energy_study(study_opts);
+      if (study_name == "polar") return cosim::cmg_polar_study(study_opts);
     }
   } catch (const cosim::ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -13,7 +13,7 @@
 namespace cosim {
 
 int cmg_delay_study(const StudyOptions& o) {
-  const int delays_ms[] = {0, 1, 2, 5, 10, 20, 30, 50};
+  const int delays_ms[] = {0, 1, 2, 5, 10, 15, 20, 25, 30, 50};
   const double alpha_bar = (std::numbers::pi / 36.0) * 1000.0 / 40000.0;
   const double radius = 1e-5;
   const double t_cycle = 4.0;  // the limit cycle is measured over [4 s, 6 s]
@@ -67,7 +67,7 @@ int cmg_delay_study(const StudyOptions& o) {
   runner.write_file("delay.md", md.str());
   runner.write_file("delay.dat", dat.str());
   runner.gnuplot("delay.gp",
-                 "set terminal pngcairo size 900,600\n"
+                 "set terminal pngcairo size 900,600 noenhanced\n"
                  "set output '" + runner.path("delay_amplitude.png") + "'\n"
                  "set title 'CMG time-optimal law with sensor delay: limit-cycle amplitude'\n"
                  "set xlabel 'sensor delay tau (s)'\nset ylabel 'amplitude of (theta_x, theta_y) (rad)'\n"

@@ -72,6 +72,18 @@ void validate(std::size_t n, const Rhs& rhs, const CvodeSettings& s) {
   if (!(s.max_step >= 0.0)) {
     throw std::invalid_argument("CvodeIntegrator: max_step must be >= 0 (0 = no limit)");
   }
+  if (!(s.init_step >= 0.0) || !std::isfinite(s.init_step)) {
+    throw std::invalid_argument("CvodeIntegrator: init_step must be finite and >= 0 (0 = estimate)");
+  }
+  const int order_limit = s.method == CvodeMethod::kBdf ? 5 : 12;
+  if (s.max_order < 0 || s.max_order > order_limit) {
+    throw std::invalid_argument("CvodeIntegrator: max_order must be in 0.." +
+                                std::to_string(order_limit) + " (0 = the method's maximum), got " +
+                                std::to_string(s.max_order));
+  }
+  if (s.max_nonlin_iters < 0) {
+    throw std::invalid_argument("CvodeIntegrator: max_nonlin_iters must be >= 0 (0 = default)");
+  }
 }
 
 }  // namespace
@@ -155,6 +167,13 @@ struct CvodeIntegrator::Impl {
     check(CVodeSStolerances(mem.get(), settings.rtol, settings.atol), "CVodeSStolerances");
     check(CVodeSetMaxNumSteps(mem.get(), settings.max_num_steps), "CVodeSetMaxNumSteps");
     check(CVodeSetMaxStep(mem.get(), settings.max_step), "CVodeSetMaxStep");
+    // Optional inputs persist across CVodeReInit, so they apply to every advance().
+    if (settings.init_step > 0.0) {
+      check(CVodeSetInitStep(mem.get(), settings.init_step), "CVodeSetInitStep");
+    }
+    if (settings.max_order > 0) {
+      check(CVodeSetMaxOrd(mem.get(), settings.max_order), "CVodeSetMaxOrd");
+    }
 
     if (bdf) {
       // Newton iteration (CVODE's default nonlinear solver) with a dense direct linear solver;
@@ -175,6 +194,10 @@ struct CvodeIntegrator::Impl {
         throw CvodeError(CV_MEM_FAIL, "CV_MEM_FAIL", 0.0, "SUNNonlinSol_FixedPoint failed");
       }
       check(CVodeSetNonlinearSolver(mem.get(), nonlinear_solver.get()), "CVodeSetNonlinearSolver");
+    }
+    // After attaching the nonlinear solver (CVodeSetNonlinearSolver resets it to the default).
+    if (settings.max_nonlin_iters > 0) {
+      check(CVodeSetMaxNonlinIters(mem.get(), settings.max_nonlin_iters), "CVodeSetMaxNonlinIters");
     }
   }
 

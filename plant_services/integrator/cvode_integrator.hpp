@@ -39,6 +39,17 @@ struct CvodeSettings {
   double atol = 1e-14;
   long max_num_steps = 10000;  // internal steps per advance() (CVODE's default is 500).
   double max_step = 0.0;       // largest internal step (s); 0 = no limit.
+  // Options below default to CVODE's own behaviour (today's results, bit for bit); a plant opts
+  // in explicitly.
+  // First internal step of every advance() (s); 0 = CVODE estimates it (CVodeSetInitStep(0),
+  // which costs extra RHS evaluations per advance). CVODE still error-tests the first step and
+  // shrinks it on failure, so a value too large costs only a retry, never accuracy.
+  double init_step = 0.0;
+  // Largest method order; 0 = the method's maximum (Adams 12, BDF 5). CVodeSetMaxOrd.
+  int max_order = 0;
+  // Fixed-point / Newton iterations per step before CVODE declares a convergence failure and
+  // retries with a smaller step; 0 = CVODE's default (3). CVodeSetMaxNonlinIters.
+  int max_nonlin_iters = 0;
 };
 
 // Counters accumulated over all advance() calls (CVODE resets its own at every CVodeReInit).

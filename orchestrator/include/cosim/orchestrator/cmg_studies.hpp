@@ -14,5 +14,7 @@ struct StudyOptions {
 int cmg_table1_study(const StudyOptions& o);  // Table I: max theta_y from coupling, 5 cases
 int cmg_table2_study(const StudyOptions& o);  // Table II: time to the 1e-5 rad circle / minimum
 int cmg_delay_study(const StudyOptions& o);   // section IV-F: sensor delay and the limit cycle
+int cmg_energy_study(const StudyOptions& o);  // section IV-E: k_bar sweep, energy vs time
+int cmg_polar_study(const StudyOptions& o);   // section IV-G: polar feedback trajectories
 
 }  // namespace cosim
