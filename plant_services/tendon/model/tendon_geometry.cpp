@@ -30,6 +30,12 @@ Vec3 moment_vector(const Vec3& x, const Vec3& p) {
   return {c[0] / len, c[1] / len, c[2] / len};
 }
 
+// sin and cos together: one std::sin and one std::cos per angle, also for jets.
+struct SinCos {
+  double sin, cos;
+};
+inline SinCos sincos(double x) { return {std::sin(x), std::cos(x)}; }
+
 // The tendon lengths, written once for double and for TendonJet.
 template <class T>
 std::array<T, 4> full_lengths(const TendonParameters& p, const T& th, const T& ph, const T& ps,
@@ -40,7 +46,8 @@ std::array<T, 4> full_lengths(const TendonParameters& p, const T& th, const T& p
   using std::sin;
   using std::sqrt;
   using std::tan;
-  const T sth = sin(th), cth = cos(th), sph = sin(ph), cph = cos(ph);
+  const auto sc_th = sincos(th), sc_ph = sincos(ph);
+  const T &sth = sc_th.sin, &cth = sc_th.cos, &sph = sc_ph.sin, &cph = sc_ph.cos;
   const double rho2 = p.rho * p.rho;
   std::array<T, 4> l;
   if (!unwrapped12) {
@@ -56,7 +63,8 @@ std::array<T, 4> full_lengths(const TendonParameters& p, const T& th, const T& p
     l[1] = sqrt(h2 * h2 + rw2);
   } else {
     // Eqs. (A.1), (A.2): straight from Q_i to P_i.
-    const T sps = sin(ps), cps = cos(ps);
+    const auto sc_ps = sincos(ps);
+    const T &sps = sc_ps.sin, &cps = sc_ps.cos;
     const T common =
         p.a * p.a + p.b * p.b + rho2 + std::numbers::sqrt2 * p.rho * p.a * (cth * (cps - sps));
     const T ab2 = 2.0 * p.a * p.b * sth;
@@ -77,7 +85,8 @@ std::array<T, 4> full_lengths(const TendonParameters& p, const T& th, const T& p
     l[3] = sqrt(h4 * h4 + rw2);
   } else {
     // Eqs. (A.7), (A.8).
-    const T sps = sin(ps), cps = cos(ps);
+    const auto sc_ps = sincos(ps);
+    const T &sps = sc_ps.sin, &cps = sc_ps.cos;
     const T common = p.s * p.s + p.t * p.t + rho2 +
                      std::numbers::sqrt2 * p.rho * p.s * (cph * (cps + sps)) +
                      std::numbers::sqrt2 * p.rho * p.s * (sph * sth * (sps - cps));

@@ -79,11 +79,43 @@ inline TendonJet operator*(const TendonJet& a, const TendonJet& b) {
   }
   return y;
 }
+// Mixed jet-constant operations. They give the same numbers as promoting the constant to a jet
+// (zero gradient and Hessian) and using the jet operations above, up to the sign of zero
+// entries, without multiplying the zero derivatives out: most operations of the tendon lengths
+// involve one constant.
+inline TendonJet operator+(const TendonJet& a, double c) {
+  TendonJet y = a;
+  y.v = a.v + c;
+  return y;
+}
+inline TendonJet operator+(double c, const TendonJet& a) {
+  TendonJet y = a;
+  y.v = c + a.v;
+  return y;
+}
+inline TendonJet operator-(const TendonJet& a, double c) { return a + (-c); }
+inline TendonJet operator-(double c, const TendonJet& a) { return c + (-a); }
+inline TendonJet operator*(double c, const TendonJet& a) {
+  TendonJet y(c * a.v);
+  for (std::size_t k = 0; k < 3; ++k) y.g[k] = c * a.g[k];
+  for (std::size_t k = 0; k < 6; ++k) y.h[k] = c * a.h[k];
+  return y;
+}
+inline TendonJet operator*(const TendonJet& a, double c) {
+  TendonJet y(a.v * c);
+  for (std::size_t k = 0; k < 3; ++k) y.g[k] = a.g[k] * c;
+  for (std::size_t k = 0; k < 6; ++k) y.h[k] = a.h[k] * c;
+  return y;
+}
+// a / c = a * (1/c), as the jet division a * inverse(c) computes it.
+inline TendonJet operator/(const TendonJet& a, double c) { return a * (1.0 / c); }
+
 inline TendonJet inverse(const TendonJet& x) {
   const double r = 1.0 / x.v;
   return jet_detail::apply(x, r, -r * r, 2.0 * r * r * r);
 }
 inline TendonJet operator/(const TendonJet& a, const TendonJet& b) { return a * inverse(b); }
+inline TendonJet operator/(double c, const TendonJet& b) { return c * inverse(b); }
 
 inline TendonJet sqrt(const TendonJet& x) {
   const double s = std::sqrt(x.v);
@@ -96,6 +128,14 @@ inline TendonJet sin(const TendonJet& x) {
 inline TendonJet cos(const TendonJet& x) {
   const double s = std::sin(x.v), c = std::cos(x.v);
   return jet_detail::apply(x, c, -s, -c);
+}
+// sin(x) and cos(x) from one std::sin and one std::cos (same numbers as sin(x), cos(x)).
+struct TendonJetSinCos {
+  TendonJet sin, cos;
+};
+inline TendonJetSinCos sincos(const TendonJet& x) {
+  const double s = std::sin(x.v), c = std::cos(x.v);
+  return {jet_detail::apply(x, s, c, -s), jet_detail::apply(x, c, -s, -c)};
 }
 inline TendonJet tan(const TendonJet& x) {
   const double t = std::tan(x.v);

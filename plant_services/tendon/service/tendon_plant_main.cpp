@@ -72,6 +72,12 @@ void configure(cosim::ParticipantRuntime& rt) {
                                 " is not finite");
     const auto r = plant->stepper->step(plant->x, from_wire(u), ctx.t(), ctx.h());
     plant->x = r.state;
+    // A switch between the wrapped and unwrapped cases of appendix A is an event worth a line.
+    if (r.outputs.wrapping != plant->outputs.wrapping)
+      std::fprintf(stderr, "plant: tendon wrapping changed in step %lld (t = %.3f s): %s -> %s\n",
+                   static_cast<long long>(ctx.step), ctx.t() + ctx.h(),
+                   std::string(cosim::to_string(plant->outputs.wrapping)).c_str(),
+                   std::string(cosim::to_string(r.outputs.wrapping)).c_str());
     plant->outputs = r.outputs;
     // Reported, not silent: the first violation with its values, then a count at the end.
     if (r.violation) {
