@@ -81,6 +81,11 @@ void validate(std::size_t n, const Rhs& rhs, const CvodeSettings& s) {
                                 std::to_string(order_limit) + " (0 = the method's maximum), got " +
                                 std::to_string(s.max_order));
   }
+  for (const double eta : {s.eta_max_first_step, s.eta_max_early_step, s.eta_max}) {
+    if (!(eta == 0.0 || (eta > 1.0 && std::isfinite(eta)))) {
+      throw std::invalid_argument("CvodeIntegrator: eta_max limits must be 0 (default) or > 1");
+    }
+  }
   if (s.max_nonlin_iters < 0) {
     throw std::invalid_argument("CvodeIntegrator: max_nonlin_iters must be >= 0 (0 = default)");
   }
@@ -171,6 +176,15 @@ struct CvodeIntegrator::Impl {
     if (settings.init_step > 0.0) {
       check(CVodeSetInitStep(mem.get(), settings.init_step), "CVodeSetInitStep");
     }
+    if (settings.eta_max_first_step > 0.0) {
+      check(CVodeSetEtaMaxFirstStep(mem.get(), settings.eta_max_first_step),
+            "CVodeSetEtaMaxFirstStep");
+    }
+    if (settings.eta_max_early_step > 0.0) {
+      check(CVodeSetEtaMaxEarlyStep(mem.get(), settings.eta_max_early_step),
+            "CVodeSetEtaMaxEarlyStep");
+    }
+    if (settings.eta_max > 0.0) check(CVodeSetEtaMax(mem.get(), settings.eta_max), "CVodeSetEtaMax");
     if (settings.max_order > 0) {
       check(CVodeSetMaxOrd(mem.get(), settings.max_order), "CVodeSetMaxOrd");
     }

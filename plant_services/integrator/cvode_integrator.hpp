@@ -47,6 +47,13 @@ struct CvodeSettings {
   double init_step = 0.0;
   // Largest method order; 0 = the method's maximum (Adams 12, BDF 5). CVodeSetMaxOrd.
   int max_order = 0;
+  // Step-growth limits of CVODE's step-size controller (the factor eta = h_new / h_old); 0 =
+  // CVODE's defaults (1e4 after the first step, 10 during the early steps, 10 afterwards).
+  // CVodeSetEtaMaxFirstStep, CVodeSetEtaMaxEarlyStep, CVodeSetEtaMax. Smaller limits trade
+  // rejected steps (local error test failures) for a slower ramp-up.
+  double eta_max_first_step = 0.0;
+  double eta_max_early_step = 0.0;
+  double eta_max = 0.0;
   // Fixed-point / Newton iterations per step before CVODE declares a convergence failure and
   // retries with a smaller step; 0 = CVODE's default (3). CVodeSetMaxNonlinIters.
   int max_nonlin_iters = 0;

@@ -8,3 +8,7 @@ add_library(cosim_tendon_model
 target_include_directories(cosim_tendon_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cosim_tendon_model PUBLIC cosim_cvode_integrator
                                          PRIVATE Eigen3::Eigen cosim_warnings)
+# The RHS (tendon-length jets, eq. B.6 solve) runs ~20 times per 5 ms step: -O3 (vectorised jet
+# loops) makes a step ~20 % cheaper. IEEE semantics are kept (no -ffast-math, no -march, so no
+# FMA contraction): the results are bit-identical to -O2 and across x86-64 machines.
+target_compile_options(cosim_tendon_model PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)

@@ -13,7 +13,9 @@ FullTendonModel::FullTendonModel(TendonParameters p) : p_(p), l0_(full_rest_leng
 TendonEvaluation FullTendonModel::evaluate(const TendonState& x, const TendonCommand& u) const {
   TendonEvaluation e;
   const TendonParameters& p = p_;
-  if (auto why = full_geometry_domain_error(p, x.theta, x.phi)) {
+  // One sin/cos per angle for the whole evaluation (domain check, geometry, dynamics).
+  const TendonAngleTrig tr = tendon_angle_trig(x.theta, x.phi, x.psi);
+  if (auto why = full_geometry_domain_error(p, x.theta, x.phi, tr)) {
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     e.state_dot = {nan, nan, nan, nan, nan, nan};
     e.outputs.F.fill(nan);
@@ -22,9 +24,9 @@ TendonEvaluation FullTendonModel::evaluate(const TendonState& x, const TendonCom
     e.violation = make_singular_angle_violation(x.theta, x.phi, x.psi, *why);
     return e;
   }
-  const double sth = std::sin(x.theta), cth = std::cos(x.theta);
-  const double sph = std::sin(x.phi), cph = std::cos(x.phi);
-  const double sps = std::sin(x.psi), cps = std::cos(x.psi);
+  const double sth = tr.sth, cth = tr.cth;
+  const double sph = tr.sph, cph = tr.cph;
+  const double sps = tr.sps, cps = tr.cps;
   const double thd = x.theta_dot, phd = x.phi_dot, psd = x.psi_dot;
   const Eigen::Vector3d qd(thd, phd, psd);
 
@@ -48,7 +50,7 @@ TendonEvaluation FullTendonModel::evaluate(const TendonState& x, const TendonCom
   rhs += Eigen::Vector3d(mgd * (sph * sps + cph * sth * cps), mgd * (sph * cps - cph * sth * sps),
                          0.0);
 
-  const TendonGeometry geo = full_tendon_geometry(p, x.theta, x.phi, x.psi);
+  const TendonGeometry geo = full_tendon_geometry(p, x.theta, x.phi, x.psi, tr);
   const std::array<double, 4> I{u.I1, u.I2, u.I3, u.I4};
   const double r2 = p.r * p.r;
   std::array<Eigen::Vector3d, 4> grad;

@@ -30,24 +30,30 @@ Vec3 moment_vector(const Vec3& x, const Vec3& p) {
   return {c[0] / len, c[1] / len, c[2] / len};
 }
 
-// sin and cos together: one std::sin and one std::cos per angle, also for jets.
-struct SinCos {
-  double sin, cos;
+// The trigonometric functions of q as jets, from values computed once per evaluation: the same
+// numbers as sin(TendonJet::variable(k, q_k)) etc. would give, without recomputing them.
+struct AngleJets {
+  TendonJet sth, cth, sph, cph, sps, cps, tph;
 };
-inline SinCos sincos(double x) { return {std::sin(x), std::cos(x)}; }
+AngleJets angle_jets(const TendonAngleTrig& tr, const TendonJet& th, const TendonJet& ph,
+                     const TendonJet& ps) {
+  using jet_detail::apply;
+  const double sec2 = 1.0 + tr.tph * tr.tph;
+  return {apply(th, tr.sth, tr.cth, -tr.sth), apply(th, tr.cth, -tr.sth, -tr.cth),
+          apply(ph, tr.sph, tr.cph, -tr.sph), apply(ph, tr.cph, -tr.sph, -tr.cph),
+          apply(ps, tr.sps, tr.cps, -tr.sps), apply(ps, tr.cps, -tr.sps, -tr.cps),
+          apply(ph, tr.tph, sec2, 2.0 * tr.tph * sec2)};
+}
 
-// The tendon lengths, written once for double and for TendonJet.
+// The tendon lengths with their exact derivatives (T = TendonJet).
 template <class T>
-std::array<T, 4> full_lengths(const TendonParameters& p, const T& th, const T& ph, const T& ps,
+std::array<T, 4> full_lengths(const TendonParameters& p, const T& ps, const AngleJets& aj,
                               bool unwrapped12, bool unwrapped34) {
   using std::acos;
   using std::atan;
-  using std::cos;
-  using std::sin;
   using std::sqrt;
   using std::tan;
-  const auto sc_th = sincos(th), sc_ph = sincos(ph);
-  const T &sth = sc_th.sin, &cth = sc_th.cos, &sph = sc_ph.sin, &cph = sc_ph.cos;
+  const T &sth = aj.sth, &cth = aj.cth, &sph = aj.sph, &cph = aj.cph;
   const double rho2 = p.rho * p.rho;
   std::array<T, 4> l;
   if (!unwrapped12) {
@@ -63,8 +69,7 @@ std::array<T, 4> full_lengths(const TendonParameters& p, const T& th, const T& p
     l[1] = sqrt(h2 * h2 + rw2);
   } else {
     // Eqs. (A.1), (A.2): straight from Q_i to P_i.
-    const auto sc_ps = sincos(ps);
-    const T &sps = sc_ps.sin, &cps = sc_ps.cos;
+    const T &sps = aj.sps, &cps = aj.cps;
     const T common =
         p.a * p.a + p.b * p.b + rho2 + std::numbers::sqrt2 * p.rho * p.a * (cth * (cps - sps));
     const T ab2 = 2.0 * p.a * p.b * sth;
@@ -76,7 +81,7 @@ std::array<T, 4> full_lengths(const TendonParameters& p, const T& th, const T& p
     // and lambda' of eq. (2.22).
     const T k = sqrt(cph * cph + sph * sph * (sth * sth));
     const T lam = acos(p.rho / (p.s * k));
-    const T mu = atan(tan(ph) * sth);
+    const T mu = atan(aj.tph * sth);  // tan(phi) of the angle jets
     const T w = kInsertion - (mu - ps) - lam + tan(lam);
     const T rw2 = rho2 * (w * w);
     const T h3 = p.t + p.s * (sph * cth);
@@ -85,8 +90,7 @@ std::array<T, 4> full_lengths(const TendonParameters& p, const T& th, const T& p
     l[3] = sqrt(h4 * h4 + rw2);
   } else {
     // Eqs. (A.7), (A.8).
-    const auto sc_ps = sincos(ps);
-    const T &sps = sc_ps.sin, &cps = sc_ps.cos;
+    const T &sps = aj.sps, &cps = aj.cps;
     const T common = p.s * p.s + p.t * p.t + rho2 +
                      std::numbers::sqrt2 * p.rho * p.s * (cph * (cps + sps)) +
                      std::numbers::sqrt2 * p.rho * p.s * (sph * sth * (sps - cps));
@@ -112,23 +116,41 @@ std::array<T, 4> reduced_lengths(const TendonParameters& p, const T& th, const T
 
 }  // namespace
 
+TendonAngleTrig tendon_angle_trig(double theta, double phi, double psi) {
+  TendonAngleTrig t;
+  t.sth = std::sin(theta), t.cth = std::cos(theta);
+  t.sph = std::sin(phi), t.cph = std::cos(phi);
+  t.sps = std::sin(psi), t.cps = std::cos(psi);
+  t.tph = std::tan(phi);
+  return t;
+}
+
 std::optional<std::string> full_geometry_domain_error(const TendonParameters& p, double theta,
                                                       double phi) {
+  return full_geometry_domain_error(p, theta, phi, tendon_angle_trig(theta, phi, 0.0));
+}
+
+std::optional<std::string> full_geometry_domain_error(const TendonParameters& p, double theta,
+                                                      double phi, const TendonAngleTrig& tr) {
   const double half_pi = 0.5 * std::numbers::pi;
   if (!(std::abs(theta) < half_pi)) return "|theta| >= pi/2: eq. (2.41) singular";
   if (!(std::abs(phi) < half_pi)) return "|phi| >= pi/2: eqs. (2.19)-(2.20) singular";
-  if (!(p.a * std::cos(theta) > p.rho)) return "a cos(theta) <= rho: lambda of eq. (2.8) undefined";
-  const double k = std::sqrt(std::cos(phi) * std::cos(phi) +
-                             std::sin(phi) * std::sin(phi) * std::sin(theta) * std::sin(theta));
+  if (!(p.a * tr.cth > p.rho)) return "a cos(theta) <= rho: lambda of eq. (2.8) undefined";
+  const double k = std::sqrt(tr.cph * tr.cph + tr.sph * tr.sph * tr.sth * tr.sth);
   if (!(p.s * k > p.rho)) return "s k <= rho: lambda' of eq. (2.22) undefined";
   return std::nullopt;
 }
 
 TendonGeometry full_tendon_geometry(const TendonParameters& p, double theta, double phi,
                                     double psi) {
-  const double sth = std::sin(theta), cth = std::cos(theta);
-  const double sph = std::sin(phi), cph = std::cos(phi);
-  const double sps = std::sin(psi), cps = std::cos(psi);
+  return full_tendon_geometry(p, theta, phi, psi, tendon_angle_trig(theta, phi, psi));
+}
+
+TendonGeometry full_tendon_geometry(const TendonParameters& p, double theta, double phi,
+                                    double psi, const TendonAngleTrig& tr) {
+  const double sth = tr.sth, cth = tr.cth;
+  const double sph = tr.sph, cph = tr.cph;
+  const double sps = tr.sps, cps = tr.cps;
   TendonGeometry geo;
 
   // Pair 1-2: omega = psi (2.7), lambda (2.8).
@@ -137,15 +159,16 @@ TendonGeometry full_tendon_geometry(const TendonParameters& p, double theta, dou
   // Pair 3-4: omega' = mu' - psi (2.21), lambda' (2.22).
   const double k = std::sqrt(cph * cph + sph * sph * sth * sth);
   const double lam34 = std::acos(p.rho / (p.s * k));
-  const double mu = std::atan(std::tan(phi) * sth);
+  const double mu = std::atan(tr.tph * sth);
   geo.wrap34 = mu - psi + lam34;
   const bool un12 = geo.wrap12 >= kInsertion;
   const bool un34 = geo.wrap34 >= kInsertion;
   geo.wrapping = un12 ? (un34 ? TendonWrapping::kBothUnwrapped : TendonWrapping::kPair12Unwrapped)
                       : (un34 ? TendonWrapping::kPair34Unwrapped : TendonWrapping::kBothWrapped);
 
-  geo.l = full_lengths<TendonJet>(p, TendonJet::variable(0, theta), TendonJet::variable(1, phi),
-                                  TendonJet::variable(2, psi), un12, un34);
+  const TendonJet jth = TendonJet::variable(0, theta), jph = TendonJet::variable(1, phi),
+                  jps = TendonJet::variable(2, psi);
+  geo.l = full_lengths<TendonJet>(p, jps, angle_jets(tr, jth, jph, jps), un12, un34);
 
   // P'_1 = -P'_2 and P'_3 = -P'_4 in arm axes, eq. (2.6).
   const Vec3 p1{p.a * cth * sps, p.a * cth * cps, -p.a * sth};

@@ -26,14 +26,28 @@ struct TendonGeometry {
   double wrap34 = 0.0;  // omega' + lambda' (rad), eqs. (2.21)-(2.22); pair 3-4 likewise
 };
 
+// sin, cos of theta, phi, psi and tan(phi), computed once per model evaluation and shared by
+// the domain check, the geometry and the equations of motion (they are the same numbers as
+// std::sin(theta) etc. at every use, so sharing them changes no result).
+struct TendonAngleTrig {
+  double sth = 0.0, cth = 1.0, sph = 0.0, cph = 1.0, sps = 0.0, cps = 1.0, tph = 0.0;
+};
+TendonAngleTrig tendon_angle_trig(double theta, double phi, double psi);
+
 // Why (theta, phi) is outside the full model's domain, or nothing when it is inside.
 std::optional<std::string> full_geometry_domain_error(const TendonParameters& p, double theta,
                                                       double phi);
+// The same with precomputed trigonometric functions: tr = tendon_angle_trig(theta, phi, any).
+std::optional<std::string> full_geometry_domain_error(const TendonParameters& p, double theta,
+                                                      double phi, const TendonAngleTrig& tr);
 
 // Section 2.2.2 / appendix A geometry at q = (theta, phi, psi). The unwrapped cases of
 // appendix A are selected by omega + lambda >= 3pi/4 and omega' + lambda' >= 3pi/4.
 TendonGeometry full_tendon_geometry(const TendonParameters& p, double theta, double phi,
                                     double psi);
+// The same with tr = tendon_angle_trig(theta, phi, psi).
+TendonGeometry full_tendon_geometry(const TendonParameters& p, double theta, double phi,
+                                    double psi, const TendonAngleTrig& tr);
 
 // l_0 = l_i(0, 0, 0) of eq. (2.43), per tendon (pairs 1-2 and 3-4 differ unless a, b = s, t).
 std::array<double, 4> full_rest_lengths(const TendonParameters& p);

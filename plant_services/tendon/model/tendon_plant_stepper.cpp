@@ -10,6 +10,11 @@ CvodeSettings default_tendon_cvode_settings() {
   s.rtol = 1e-8;
   s.atol = 1e-10;
   s.max_num_steps = 10000;
+  // Every step restarts Adams at order 1 from a tiny step; CVODE's default lets the early steps
+  // grow 10x at a time, which overshoots and costs ~2.6 rejected steps per 5 ms step. Doubling
+  // at most ramps up with (almost) no rejections: 28 -> 19 RHS calls per step at the same
+  // tolerances, and a slightly smaller error (see default_tendon_cvode_settings() in the header).
+  s.eta_max_early_step = 2.0;
   return s;
 }
 

@@ -27,6 +27,13 @@ namespace cosim {
 // integration error ~1e-4 of the last printed digit. atol 1e-10 (rad, rad/s) covers states
 // that start at exactly 0 (psi). The right-hand side is only piecewise smooth at a wrapping
 // switch (d2l/dq2 jumps there); Adams recovers by local error test failures.
+// Step growth: eta_max_early_step = 2. Each 5 ms step restarts Adams at order 1 from CVODE's
+// estimated first step (~1e-5 s); CVODE's default growth of 10x per early step overshoots and
+// was rejected ~2.6 times per step. Doubling at most: 28 -> 19 RHS calls per step (20.8 on
+// average over Table 2-1's 5 ms trajectory), no rejections, and a slightly smaller error
+// (largest state error over Table 2-1 vs rtol 1e-13: 1.4e-6, was 2.2e-6). Measured and rejected:
+// rtol 1e-6/1e-7 (errors 1.7e-4/2e-5, outside the tests' budget), BDF (40 RHS calls),
+// CVodeSetInitStep (CVODE's own estimate is as good), lower max orders (no gain or worse).
 CvodeSettings default_tendon_cvode_settings();
 
 struct TendonStepResult {

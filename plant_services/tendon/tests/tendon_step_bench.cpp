@@ -17,8 +17,10 @@ TendonState moving_state() {
   return x;
 }
 
-// Arg 0: default settings (rtol 1e-8); arg 1: rtol 1e-6, atol 1e-8 (still ~100x below the 4th
-// decimal of Table 2-1).
+// Arg 0: default settings (rtol 1e-8); arg 1: rtol 1e-6, atol 1e-8 for comparison only. That is
+// NOT accurate enough: over Table 2-1's 180 ms its largest state error is ~1.7e-4 (rad/s), the
+// size of the tests' 1.5e-4 tolerance, and psi_dot is off by ~1e-4 against the stepper test's
+// 1e-5 budget (the default's errors are ~1.4e-6).
 template <class Model>
 void BM_Step(benchmark::State& state) {
   const Model model;

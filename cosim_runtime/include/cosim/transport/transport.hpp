@@ -46,67 +46,28 @@ enum class TypeId : std::uint8_t {
 
 template <class T>
 struct TypeIdOf;
-template <>
-struct TypeIdOf<RunConfig> {
-  static constexpr TypeId value = TypeId::run_config;
-};
-template <>
-struct TypeIdOf<Announcement> {
-  static constexpr TypeId value = TypeId::announcement;
-};
-template <>
-struct TypeIdOf<StepGrant> {
-  static constexpr TypeId value = TypeId::step_grant;
-};
-template <>
-struct TypeIdOf<StepDone> {
-  static constexpr TypeId value = TypeId::step_done;
-};
-template <>
-struct TypeIdOf<Roster> {
-  static constexpr TypeId value = TypeId::roster;
-};
-template <>
-struct TypeIdOf<Shutdown> {
-  static constexpr TypeId value = TypeId::shutdown;
-};
-template <>
-struct TypeIdOf<Ping> {
-  static constexpr TypeId value = TypeId::ping;
-};
-template <>
-struct TypeIdOf<Stamped<CmgState>> {
-  static constexpr TypeId value = TypeId::cmg_state;
-};
-template <>
-struct TypeIdOf<Stamped<CmgMeasurement>> {
-  static constexpr TypeId value = TypeId::cmg_measurement;
-};
-template <>
-struct TypeIdOf<Stamped<CmgCommand>> {
-  static constexpr TypeId value = TypeId::cmg_command;
-};
-template <>
-struct TypeIdOf<Stamped<CmgDisturbance>> {
-  static constexpr TypeId value = TypeId::cmg_disturbance;
-};
 
-template <>
-struct TypeIdOf<Stamped<CmgSaturationFlags>> {
-  static constexpr TypeId value = TypeId::cmg_saturation;
-};
-template <>
-struct TypeIdOf<Stamped<TendonArmState>> {
-  static constexpr TypeId value = TypeId::tendon_state;
-};
-template <>
-struct TypeIdOf<Stamped<TendonArmCommand>> {
-  static constexpr TypeId value = TypeId::tendon_command;
-};
-template <>
-struct TypeIdOf<Stamped<TendonArmOutputs>> {
-  static constexpr TypeId value = TypeId::tendon_outputs;
-};
+#define COSIM_TYPE_ID(Plain, id)                    \
+  template <>                                       \
+  struct TypeIdOf<Plain> {                          \
+    static constexpr TypeId value = TypeId::id;     \
+  };
+COSIM_TYPE_ID(RunConfig, run_config)
+COSIM_TYPE_ID(Announcement, announcement)
+COSIM_TYPE_ID(StepGrant, step_grant)
+COSIM_TYPE_ID(StepDone, step_done)
+COSIM_TYPE_ID(Roster, roster)
+COSIM_TYPE_ID(Shutdown, shutdown)
+COSIM_TYPE_ID(Ping, ping)
+COSIM_TYPE_ID(Stamped<CmgState>, cmg_state)
+COSIM_TYPE_ID(Stamped<CmgMeasurement>, cmg_measurement)
+COSIM_TYPE_ID(Stamped<CmgCommand>, cmg_command)
+COSIM_TYPE_ID(Stamped<CmgDisturbance>, cmg_disturbance)
+COSIM_TYPE_ID(Stamped<CmgSaturationFlags>, cmg_saturation)
+COSIM_TYPE_ID(Stamped<TendonArmState>, tendon_state)
+COSIM_TYPE_ID(Stamped<TendonArmCommand>, tendon_command)
+COSIM_TYPE_ID(Stamped<TendonArmOutputs>, tendon_outputs)
+#undef COSIM_TYPE_ID
 
 // QoS is always RELIABLE. Durability and history depth vary per topic kind.
 struct TopicQos {
