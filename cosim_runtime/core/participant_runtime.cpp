@@ -40,6 +40,7 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
   announce_writer_ =
       make_writer<Announcement>(*transport_, topics::kAnnouncement, topics::announcement_qos());
   done_writer_ = make_writer<StepDone>(*transport_, topics::kDone, topics::done_qos());
+  event_writer_ = make_writer<ParticipantEvent>(*transport_, topics::kEvent, topics::event_qos());
   shutdown_reader_ = make_reader<Shutdown>(*transport_, topics::kShutdown, topics::shutdown_qos(),
                                            [this](const Shutdown& s) {
                                              std::lock_guard<std::mutex> lock(mu_);
@@ -116,6 +117,16 @@ void ParticipantRuntime::announce(ParticipantState state, const std::string& det
   a.state = state;
   a.detail = detail.substr(0, 1000);
   announce_writer_.write(a);
+}
+
+void ParticipantRuntime::report_event(StepIndex step, const std::string& kind,
+                                      const std::string& detail) {
+  ParticipantEvent e;
+  e.step = step;
+  e.name = options_.name;
+  e.kind = kind.substr(0, 63);
+  e.detail = detail.substr(0, 1000);
+  event_writer_.write(e);
 }
 
 void ParticipantRuntime::on_grant(const StepGrant& g) {

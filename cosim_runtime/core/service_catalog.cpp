@@ -135,6 +135,8 @@ const char* type_name(TypeId t) {
       return "StepGrant";
     case TypeId::step_done:
       return "StepDone";
+    case TypeId::participant_event:
+      return "ParticipantEvent";
     case TypeId::roster:
       return "Roster";
     case TypeId::shutdown:

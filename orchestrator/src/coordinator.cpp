@@ -42,6 +42,11 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
       });
   done_reader_ = make_reader<StepDone>(*transport_, topics::kDone, topics::done_qos(),
                                        [this](const StepDone& d) { on_done(d); });
+  event_reader_ = make_reader<ParticipantEvent>(
+      *transport_, topics::kEvent, topics::event_qos(), [this](const ParticipantEvent& e) {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (index_.count(e.name)) events_.push_back(e);  // roster members only
+      });
   config_writer_.write(config_);
   Roster roster;
   roster.version = 1;
@@ -50,6 +55,7 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
 }
 
 Coordinator::~Coordinator() {
+  event_reader_ = {};
   done_reader_ = {};
   announce_reader_ = {};
 }
@@ -201,6 +207,11 @@ bool Coordinator::wait_finished(std::chrono::milliseconds timeout) {
 std::map<std::string, Announcement> Coordinator::announcements() const {
   std::lock_guard<std::mutex> lock(mu_);
   return announcements_;
+}
+
+std::vector<ParticipantEvent> Coordinator::events() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return events_;
 }
 
 std::vector<std::string> Coordinator::strays() const {

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -248,6 +249,16 @@ int execute_run(const RunRequest& rq) {
         if (c.name == p.name && c.exited) j["exit_code"] = c.exit_code;
       manifest["participants"].push_back(j);
     }
+    // Participants' events, ordered by step (arrival order differs between runs; the order
+    // written must not).
+    auto events = coord->events();
+    std::stable_sort(events.begin(), events.end(),
+                     [](const ParticipantEvent& a, const ParticipantEvent& b) {
+                       return a.step != b.step ? a.step < b.step : a.name < b.name;
+                     });
+    for (const auto& e : events)
+      manifest["events"].push_back(
+          {{"step", e.step}, {"kind", e.kind}, {"participant", e.name}, {"detail", e.detail}});
     for (const auto& s : coord->strays())
       manifest["events"].push_back(
           {{"kind", "stray"}, {"detail", "ignored samples of '" + s + "', not in the roster"}});

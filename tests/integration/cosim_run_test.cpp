@@ -71,6 +71,11 @@ TEST(CosimRun, DemoRecordingsAreByteIdenticalAcrossVendorsAndRepeats) {
     EXPECT_GT(p["pid"].get<int>(), 0);
     EXPECT_FALSE(p["host"].get<std::string>().empty());
   }
+  // The plant reports the first activation of each actuator limit (section IV-D) as an event.
+  bool saturation_event = false;
+  for (const auto& e : m["events"]) saturation_event |= e["kind"] == "saturation";
+  EXPECT_TRUE(saturation_event) << m["events"].dump();
+  EXPECT_GT(m["metrics"]["saturation_events"]["total"].get<int>(), 0);
   // The demo keeps the inner gimbals within +-0.05 rad (section IV-D) and theta_x small.
   EXPECT_LT(m["metrics"]["peak_abs_theta1"].get<double>(), 0.05);
   EXPECT_LT(m["metrics"]["peak_abs_theta2"].get<double>(), 0.05);

@@ -16,8 +16,11 @@ using namespace cosim::testing;
 
 namespace {
 
+std::string last_dir;
+
 cosim::CsvTable run_tendon(const std::string& name, const std::string& model) {
   const std::string dir = scratch_dir(name);
+  last_dir = dir;
   const auto r = run_cosim({"run", scenario("tendon_step"), "--out", dir, "--quiet", "--set",
                             "plant.model=" + model});
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -71,6 +74,15 @@ TEST(TendonRun, FullModelThroughDdsIsTheModelAloneAndTable21aTo80ms) {
     EXPECT_EQ(t.rows[k][4], ref[k].psi) << "step " << k;
     EXPECT_EQ(t.rows[k][7], ref[k].psi_dot) << "step " << k;
   }
+  // The memo's run continues past a pushing tendon and unwraps pair 3-4: both are events.
+  const auto events = read_manifest(last_dir)["events"];
+  bool violation = false, wrapping = false;
+  for (const auto& e : events) {
+    violation |= e["kind"] == "domain_violation";
+    wrapping |= e["kind"] == "wrapping";
+  }
+  EXPECT_TRUE(violation) << events.dump();
+  EXPECT_TRUE(wrapping) << events.dump();
   // Table 2-1(a): theta, phi, psi, theta_dot to the last printed digit up to 80 ms.
   for (const auto& row : cosim::tendon_memo::kTable21a) {
     if (row[0] > 80) break;

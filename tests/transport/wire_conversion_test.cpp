@@ -35,7 +35,8 @@ T cyclone_round_trip(const T& in) {
 template <class T>
 class TransportWireRoundTrip : public ::testing::Test {};
 
-using AllTypes = ::testing::Types<RunConfig, Announcement, StepGrant, StepDone, Roster, Shutdown,
+using AllTypes = ::testing::Types<RunConfig, Announcement, StepGrant, StepDone, ParticipantEvent,
+                                  Roster, Shutdown,
                                   Ping, Stamped<CmgState>, Stamped<CmgMeasurement>,
                                   Stamped<CmgCommand>, Stamped<CmgDisturbance>,
                                   Stamped<CmgSaturationFlags>, Stamped<TendonArmState>,

@@ -46,6 +46,16 @@ inline StepGrant sample<StepGrant>() {
 }
 
 template <>
+inline ParticipantEvent sample<ParticipantEvent>() {
+  ParticipantEvent e;
+  e.step = 1234;
+  e.name = std::string(64, 'n');
+  e.kind = "saturation";
+  e.detail = std::string(1024, 'd');
+  return e;
+}
+
+template <>
 inline StepDone sample<StepDone>() {
   StepDone d;
   d.step = 7;

@@ -20,6 +20,8 @@ decltype(auto) visit_type(TypeId id, F&& f) {
       return f(std::type_identity<StepGrant>{});
     case TypeId::step_done:
       return f(std::type_identity<StepDone>{});
+    case TypeId::participant_event:
+      return f(std::type_identity<ParticipantEvent>{});
     case TypeId::roster:
       return f(std::type_identity<Roster>{});
     case TypeId::shutdown:

@@ -42,6 +42,12 @@
   X(status, enm, 0)                    \
   X(detail, str, 1024)
 
+#define COSIM_WIRE_PARTICIPANT_EVENT_FIELDS(X) \
+  X(step, num, 0)                              \
+  X(name, str, 64)                             \
+  X(kind, str, 64)                             \
+  X(detail, str, 1024)
+
 #define COSIM_WIRE_ROSTER_ENTRY_FIELDS(X) \
   X(name, str, 64)                        \
   X(role, str, 64)                        \

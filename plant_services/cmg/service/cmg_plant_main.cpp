@@ -69,12 +69,16 @@ cosim::CmgSaturationFlags to_flags(const cosim::CmgSaturation& s) {
 
 // "Reported when active": the first activation of each limit goes to the plant's log; every
 // step's flags go to the `saturation` output (recorded, counted in the manifest's metrics).
-void log_first_activations(PlantState& p, const cosim::StepContext& ctx) {
+void log_first_activations(PlantState& p, const cosim::StepContext& ctx,
+                           cosim::ParticipantRuntime& rt) {
   auto report = [&](bool now, bool& seen, const char* what) {
     if (now && !seen) {
       seen = true;
-      std::fprintf(stderr, "plant: actuator limit %s active from step %lld (t = %s s)\n", what,
-                   static_cast<long long>(ctx.step), std::to_string(ctx.t()).c_str());
+      const std::string detail = std::string("actuator limit ") + what + " first active (t = " +
+                                 std::to_string(ctx.t()) + " s)";
+      std::fprintf(stderr, "plant: %s at step %lld\n", detail.c_str(),
+                   static_cast<long long>(ctx.step));
+      rt.report_event(ctx.step, "saturation", detail);
     }
   };
   report(p.saturation.u1, p.ever_saturated.u1, "|theta1_dot| <= 5 deg/s");
@@ -105,7 +109,8 @@ void configure(cosim::ParticipantRuntime& rt) {
     state.publish(ctx, plant->x);
     saturation.publish(ctx, to_flags(plant->saturation));
   });
-  rt.on_update([plant, &command, &disturbance, command_source](const cosim::StepContext& ctx) {
+  rt.on_update([plant, &rt, &command, &disturbance,
+                command_source](const cosim::StepContext& ctx) {
     const CmgCommand& u = command.at(ctx.step);
     require_finite(u, "command " + command_source, ctx.step);
     const CmgDisturbance d = disturbance.wired() ? disturbance.at(ctx.step) : CmgDisturbance{};
@@ -116,7 +121,7 @@ void configure(cosim::ParticipantRuntime& rt) {
       const auto limited = plant->limits.apply(plant->x, u, ctx.h());
       applied = limited.applied;
       plant->saturation = limited.saturation;
-      log_first_activations(*plant, ctx);
+      log_first_activations(*plant, ctx, rt);
     }
     plant->x = plant->stepper.step(plant->x, applied, d, ctx.t(), ctx.h());
     require_finite(plant->x, "plant state at the end", ctx.step);

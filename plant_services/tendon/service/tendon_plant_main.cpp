@@ -64,7 +64,7 @@ void configure(cosim::ParticipantRuntime& rt) {
     state.publish(ctx, to_wire(plant->x));
     outputs.publish(ctx, to_wire(plant->outputs));
   });
-  rt.on_update([plant, &command, source](const cosim::StepContext& ctx) {
+  rt.on_update([plant, &rt, &command, source](const cosim::StepContext& ctx) {
     const TendonArmCommand& u = command.at(ctx.step);
     for (double v : {u.I1, u.I2, u.I3, u.I4})
       if (!std::isfinite(v))
@@ -73,14 +73,21 @@ void configure(cosim::ParticipantRuntime& rt) {
     const auto r = plant->stepper->step(plant->x, from_wire(u), ctx.t(), ctx.h());
     plant->x = r.state;
     // A switch between the wrapped and unwrapped cases of appendix A is an event worth a line.
-    if (r.outputs.wrapping != plant->outputs.wrapping)
-      std::fprintf(stderr, "plant: tendon wrapping changed in step %lld (t = %.3f s): %s -> %s\n",
-                   static_cast<long long>(ctx.step), ctx.t() + ctx.h(),
-                   std::string(cosim::to_string(plant->outputs.wrapping)).c_str(),
-                   std::string(cosim::to_string(r.outputs.wrapping)).c_str());
+    if (r.outputs.wrapping != plant->outputs.wrapping) {
+      const std::string detail = std::string(cosim::to_string(plant->outputs.wrapping)) + " -> " +
+                                 std::string(cosim::to_string(r.outputs.wrapping)) +
+                                 " (t = " + std::to_string(ctx.t() + ctx.h()) + " s)";
+      std::fprintf(stderr, "plant: tendon wrapping changed in step %lld: %s\n",
+                   static_cast<long long>(ctx.step), detail.c_str());
+      rt.report_event(ctx.step, "wrapping", detail);
+    }
     plant->outputs = r.outputs;
     // Reported, not silent: the first violation with its values, then a count at the end.
     if (r.violation) {
+      if (plant->violation_steps == 0)
+        rt.report_event(ctx.step, "domain_violation",
+                        "continued past (on_domain_violation: continue): " +
+                            r.violation->description);
       if (plant->violation_steps++ == 0)
         std::fprintf(stderr,
                      "plant: domain violation in step %lld ([%.3f, %.3f] s), continuing as the "

@@ -142,6 +142,10 @@ class ParticipantRuntime {
   void on_update(std::function<void(const StepContext&)> f) { update_fn_ = std::move(f); }
   void on_finish(std::function<void()> f) { finish_fn_ = std::move(f); }
 
+  // Puts an event in the run's record (manifest.json "events"), e.g. a limit that became
+  // active. Callable from the step handlers. `detail` is cut to 1000 characters.
+  void report_event(StepIndex step, const std::string& kind, const std::string& detail);
+
   // Joins, steps until shutdown, returns an ExitCode.
   int run();
 
@@ -165,6 +169,7 @@ class ParticipantRuntime {
 
   Writer<Announcement> announce_writer_;
   Writer<StepDone> done_writer_;
+  Writer<ParticipantEvent> event_writer_;
   Reader<RunConfig> config_reader_;
   Reader<StepGrant> grant_reader_;
   Reader<Shutdown> shutdown_reader_;

@@ -14,6 +14,7 @@ inline std::string grant(const std::string& participant) { return "cosim/grant/"
 inline const std::string kDone = "cosim/done";
 inline const std::string kRoster = "cosim/roster";
 inline const std::string kShutdown = "cosim/shutdown";
+inline const std::string kEvent = "cosim/event";
 
 // The topic of a participant's output port: "cosim/d/plant/state".
 inline std::string data(const std::string& source, const std::string& port) {
@@ -34,6 +35,8 @@ inline TopicQos shutdown_qos() { return {true, 1, kLease}; }
 // Grants are volatile: a grant is re-sent until every done arrives, never replayed to a joiner.
 inline TopicQos grant_qos() { return {false, 8, kLease}; }
 inline TopicQos done_qos() { return {false, 256, kLease}; }
+// Events are rare; reliable and deep so a burst is not lost.
+inline TopicQos event_qos() { return {false, 256, kLease}; }
 // Data is transient-local so that a sample written just before a reader matched still reaches it
 // (the first samples after matching can otherwise be lost across vendors).
 inline TopicQos data_qos() { return {true, 32, std::chrono::milliseconds{0}}; }

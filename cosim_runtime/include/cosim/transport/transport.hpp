@@ -31,6 +31,7 @@ enum class TypeId : std::uint8_t {
   announcement,
   step_grant,
   step_done,
+  participant_event,
   roster,
   shutdown,
   ping,
@@ -56,6 +57,7 @@ COSIM_TYPE_ID(RunConfig, run_config)
 COSIM_TYPE_ID(Announcement, announcement)
 COSIM_TYPE_ID(StepGrant, step_grant)
 COSIM_TYPE_ID(StepDone, step_done)
+COSIM_TYPE_ID(ParticipantEvent, participant_event)
 COSIM_TYPE_ID(Roster, roster)
 COSIM_TYPE_ID(Shutdown, shutdown)
 COSIM_TYPE_ID(Ping, ping)

@@ -69,6 +69,16 @@ struct StepDone {
   bool operator==(const StepDone&) const = default;
 };
 
+// Something a participant wants in the run's record (the manifest's events): an actuator limit
+// that became active, a tendon wrapping switch, a domain violation it continued past, ...
+struct ParticipantEvent {
+  StepIndex step = 0;
+  std::string name;    // participant
+  std::string kind;    // e.g. "saturation", "wrapping", "domain_violation"
+  std::string detail;  // with the values
+  bool operator==(const ParticipantEvent&) const = default;
+};
+
 struct RosterEntry {
   std::string name;
   std::string role;

@@ -64,6 +64,7 @@ class Coordinator {
 
   std::map<std::string, Announcement> announcements() const;
   std::vector<std::string> strays() const;  // names that announced but are not in the scenario
+  std::vector<ParticipantEvent> events() const;  // reported by participants, in arrival order
 
  private:
   void on_done(const StepDone& d);
@@ -80,11 +81,13 @@ class Coordinator {
   Writer<Shutdown> shutdown_writer_;
   Reader<Announcement> announce_reader_;
   Reader<StepDone> done_reader_;
+  Reader<ParticipantEvent> event_reader_;
 
   mutable std::mutex mu_;
   std::condition_variable cv_;
   std::map<std::string, Announcement> announcements_;
   std::vector<std::string> strays_;
+  std::vector<ParticipantEvent> events_;
   bool driving_ = false;
   StepIndex current_ = -1;
   std::vector<char> done_flags_;
