@@ -2,8 +2,16 @@
 // No test sleeps to wait for DDS: each waits for a process to exit, under a hard timeout.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "cosim/core/csv_signal_file.hpp"
 #include "run_helpers.hpp"
@@ -228,5 +236,70 @@ TEST(CosimRun, StepThatFailsInsideAParticipantAbortsWithTheReasonAndKeepsTheReco
   ASSERT_FALSE(m["events"].empty());
   EXPECT_EQ(m["events"][0]["kind"], "fault");
   EXPECT_TRUE(fs::exists(dir + "/plant.state.csv"));
+  EXPECT_TRUE(processes_matching(m["run_id"].get<std::string>()).empty());
+}
+
+namespace {
+
+// Children of `parent` whose command line starts with `exe_path`.
+std::vector<int> children_running(int parent, const std::string& exe_path) {
+  std::vector<int> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string pid, comm, state;
+    int ppid = 0;
+    stat >> pid >> comm >> state >> ppid;
+    if (ppid != parent) continue;
+    std::ifstream cmd(e.path() / "cmdline");
+    std::string first;
+    std::getline(cmd, first, '\0');
+    if (first == exe_path) out.push_back(std::stoi(name));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(CosimRun, ParticipantKilledMidRunEndsTheRunAbortedKeepingEveryCompletedStep) {
+  const std::string dir = scratch_dir("killed");
+  const std::string cosim = bin_dir() + "/cosim";
+  const std::string sc = scenario("cmg_initial_state");
+  const std::string out_log = dir + ".log";
+  pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int fd = ::open(out_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    execl(cosim.c_str(), cosim.c_str(), "run", sc.c_str(), "--out", dir.c_str(), "--quiet",
+          "--set", "duration=600s", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait (on a condition, with a deadline) until the run has recorded a few hundred steps.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  std::vector<int> controller;
+  while (std::chrono::steady_clock::now() < deadline) {
+    controller = children_running(pid, bin_dir() + "/cmg_time_optimal");
+    std::ifstream csv(dir + "/plant.state.csv");
+    const auto rows = std::count(std::istreambuf_iterator<char>(csv),
+                                 std::istreambuf_iterator<char>(), '\n');
+    if (!controller.empty() && rows > 300) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(controller.size(), 1u) << "controller process not found";
+  ::kill(controller[0], SIGKILL);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << read_file(out_log);
+  const auto m = read_manifest(dir);
+  EXPECT_EQ(m["status"], "aborted");
+  EXPECT_NE(m["failure"].get<std::string>().find("participant 'controller'"), std::string::npos);
+  EXPECT_NE(m["failure"].get<std::string>().find("code 137"), std::string::npos);
+  // Every completed step is on disk: one row per completed step (plus the header).
+  const auto steps = m["steps"].get<std::size_t>();
+  EXPECT_GE(lines_of(read_file(dir + "/plant.state.csv")).size(), steps + 1);
   EXPECT_TRUE(processes_matching(m["run_id"].get<std::string>()).empty());
 }
