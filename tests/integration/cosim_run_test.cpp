@@ -303,3 +303,15 @@ TEST(CosimRun, ParticipantKilledMidRunEndsTheRunAbortedKeepingEveryCompletedStep
   EXPECT_GE(lines_of(read_file(dir + "/plant.state.csv")).size(), steps + 1);
   EXPECT_TRUE(processes_matching(m["run_id"].get<std::string>()).empty());
 }
+
+TEST(CosimOrchestrate, MissingParticipantsAreNamedWhenTheJoinTimesOut) {
+  // Nobody is started by hand: after the join timeout the orchestrator names who is missing.
+  const std::string dir = scratch_dir("join_timeout");
+  const auto r = run_cosim({"orchestrate", scenario("cmg_initial_state"), "--out", dir, "--quiet",
+                            "--join-timeout", "2", "--run", "it_nobody_" + std::to_string(::getpid())},
+                           60);
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("plant (never joined)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("controller (never joined)"), std::string::npos) << r.output;
+  EXPECT_EQ(read_manifest(dir)["status"], "aborted");
+}
