@@ -5,3 +5,5 @@ cosim_add_subdirs(
   cmg_polar/law cmg_polar/tests
   cmg_laws/service
   tendon_constant_current)
+cosim_add_subdirs(tendon_lqr)
+cosim_add_subdirs(tendon_planner)

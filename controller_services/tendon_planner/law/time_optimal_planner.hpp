@@ -1,0 +1,84 @@
+#pragma once
+// The free-final-time, time-optimal problem of chapter 3 solved as in section 4.3: a sequence
+// of fixed-t_f problems with the terminal penalty J = 1/2 e^T Q e (eq. 4.11), each solved by the
+// bounded conjugate gradient (eqs. 4.1-4.10), with t_f = N dt searched upward from three steps
+// below the one-axis bang-bang estimate; T_min = the smallest N whose terminal error is within
+// the tolerance ("J is zero within a certain tolerance").
+//
+// x0 = 0 (upright, section 4.3), x_f = (theta_f, phi_f, 0, 0). Q is diagonal, q on every
+// component and 2 q on the angle of the bang-bang axis (section 4.3, "Choice of Q"); the
+// bang-bang axis is the one whose one-axis estimate is the larger (it limits t_f).
+//
+// Units: SI (rad, rad/s, A, s).
+
+#include <vector>
+
+#include "axis_bang_bang.hpp"
+#include "bounded_conjugate_gradient.hpp"
+#include "planner_types.hpp"
+#include "solution_analysis.hpp"
+#include "tendon_types.hpp"
+
+namespace cosim {
+
+struct PlannerOptions {
+  TendonParameters parameters{};
+  double u_max = 4.4;             // A, eq. (3.16)
+  double dt = 0.005;              // s, the control cell (section 4.3)
+  int substeps = 2;               // RK4 steps per cell (2.5 ms)
+  double jacobian_step = 1e-5;    // rad, rad/s (see planner_dynamics.hpp)
+  double q = 1.0;                 // Q entries (rad^-2, (rad/s)^-2 taken alike)
+  double bang_bang_weight = 2.0;  // factor on the bang-bang angle's q (section 4.3)
+  // Rounds: the memo starts three steps below the estimate and needs at most three rounds
+  // (N_est - 3, - 2, - 1). When none of those reaches x_f within the tolerance, up to
+  // `extra_rounds` more (N_est, N_est + 1, ...) are run and `memo_round_limit_held` is false.
+  int steps_below_estimate = 3;
+  int max_rounds = 3;
+  int extra_rounds = 2;
+  // Decision: each round after the first starts from the previous round's control stretched to
+  // the new N (the memo restarts from u ~ 0, eq. 4.12, every round; this only saves iterations).
+  bool warm_start = true;
+  double initial_current = 0.0;   // A, eq. (4.12): u ~ 0
+  ConjugateGradientOptions cg{};  // cg.u_max is overwritten by u_max
+};
+
+struct PlanRound {
+  int steps = 0;
+  double J = 0.0;
+  PlanVec terminal_error{};
+  int iterations = 0;
+  bool reached = false;
+  ControlSequence controls;        // the round's final control
+  std::vector<double> J_history;   // J per iteration
+  HamiltonianProfile hamiltonian;  // eq. (3.10) check on the round's final control
+};
+
+struct PlanResult {
+  double theta_f = 0.0, phi_f = 0.0;          // rad
+  double u_max = 0.0;                         // A
+  double dt = 0.0;                            // s
+  int steps = 0;                              // N: T_min = N dt
+  double t_min = 0.0;                         // s
+  bool reached = false;                       // terminal error within the tolerance at N
+  bool memo_round_limit_held = false;         // found within the memo's three rounds
+  ControlSequence controls;                   // N x 4 currents (A)
+  std::vector<PlanVec> states;                // N + 1 states at the cell boundaries
+  PlanVec terminal_error{};                   // x(t_f) - x_f (rad, rad, rad/s, rad/s)
+  double J = 0.0;                             // eq. (4.11) at the solution
+  PlanVec q_diag{};                           // the Q used
+  AxisBangBang estimate_theta, estimate_phi;  // the one-axis estimates of section 4.3
+  int estimated_steps = 0;                    // max of the two
+  TendonPair estimated_bang_bang_pair = TendonPair::k12;  // the axis whose estimate is larger
+  PairAnalysis bang_bang;          // the pair found bang-bang in the solution (and its switch)
+  PairAnalysis other_pair;         // the other pair
+  HamiltonianProfile hamiltonian;  // eq. (3.10) check on the solution
+  int iterations = 0;              // CG iterations, all rounds
+  std::vector<double> J_history;   // the accepted round's J per iteration
+  std::vector<PlanRound> rounds;   // every round, in order
+};
+
+// Plans the move from upright rest to (theta_f, phi_f) at rest. Throws std::invalid_argument
+// for |theta_f| or |phi_f| >= pi/2 or non-positive u_max / dt.
+PlanResult plan_time_optimal(double theta_f, double phi_f, const PlannerOptions& options = {});
+
+}  // namespace cosim
