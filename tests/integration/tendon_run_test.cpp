@@ -103,3 +103,31 @@ TEST(TendonRun, DomainViolationStopsTheRunWithTheValuesByDefault) {
   EXPECT_NE(r.output.find("F3 = -"), std::string::npos) << r.output;
   EXPECT_EQ(read_manifest(dir)["status"], "aborted");
 }
+
+TEST(TendonRun, LqrRegulatorHoldsTheFigure41TargetOnTheFullPlant) {
+  // Chapter 5 / eq. (6.3) through DDS: from 0.05 rad away the regulator brings the full plant to
+  // (theta, phi, psi) = (0.3614, 0.3876, 0) rad, the (30 deg, 45 deg) target of Figure 4-1.
+  const std::string dir = scratch_dir("tendon_regulate");
+  const auto r = run_cosim({"run", scenario("tendon_regulate"), "--out", dir, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto t = cosim::read_csv_table(dir + "/plant.state.csv");
+  const auto& last = t.rows.back();
+  EXPECT_NEAR(last[2], 0.3614, 1e-3);   // theta (the figure's 4 digits)
+  EXPECT_NEAR(last[3], 0.3876, 1e-3);   // phi
+  EXPECT_NEAR(last[4], 0.0, 1e-6);      // psi
+  EXPECT_NEAR(last[5], 0.0, 1e-6);      // theta_dot
+}
+
+TEST(TendonDesign, GainsCommandPrintsOneJsonObjectWithAStableDesign) {
+  const auto r = run_command(bin_dir() + "/tendon_design gains --alpha 30 --beta 45 --psi 0");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  ASSERT_EQ(j["u_f"].size(), 4u);
+  ASSERT_EQ(j["G"].size(), 4u);
+  for (const auto& row : j["G"]) EXPECT_EQ(row.size(), 6u);
+  ASSERT_EQ(j["eigenvalues"].size(), 6u);
+  for (const auto& ev : j["eigenvalues"]) EXPECT_LT(ev[0].get<double>(), 0.0);
+  double sum = 0;
+  for (const auto& u : j["u_f"]) sum += u.get<double>();
+  EXPECT_NEAR(sum, 7.0, 1e-9);  // eq. (5.14), k = 7
+}

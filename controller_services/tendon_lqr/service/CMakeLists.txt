@@ -1,0 +1,3 @@
+add_executable(tendon_lqr_regulator tendon_lqr_regulator_main.cpp)
+target_link_libraries(tendon_lqr_regulator PRIVATE cosim_tendon_lqr cosim_participant
+  cosim_warnings)
