@@ -213,12 +213,16 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
   return sc;
 }
 
-Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides) {
+std::string read_scenario_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ScenarioError(SourceLocation{path, 0, 0}, "cannot open the scenario file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_scenario(ss.str(), path, overrides);
+  return ss.str();
+}
+
+Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides) {
+  return parse_scenario(read_scenario_file(path), path, overrides);
 }
 
 }  // namespace cosim

@@ -1,8 +1,5 @@
 #include "cosim/orchestrator/bench.hpp"
 
-#include <sys/wait.h>
-
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,27 +7,14 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "cosim/orchestrator/shell_command.hpp"
+
 namespace fs = std::filesystem;
 
 namespace cosim {
-namespace {
-
-std::string run_capture(const std::string& cmd, int* status) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) throw std::runtime_error("cannot run: " + cmd);
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  *status = pclose(p);
-  return out;
-}
-
-std::string self_dir() { return fs::canonical("/proc/self/exe").parent_path().string(); }
-
-}  // namespace
 
 int run_bench(const BenchRequest& rq) {
-  const std::string bin = self_dir();
+  const std::string bin = executable_dir();
   const std::string scenario =
       rq.scenario.empty()
           ? (fs::path(bin) / ".." / "deploy" / "scenarios" / "bench_loop.yaml").string()
@@ -52,11 +36,11 @@ int run_bench(const BenchRequest& rq) {
   std::printf("(a) DDS round trip between two processes\n");
   std::map<std::string, double> rtt;
   for (const auto& p : pairs) {
-    int st = 0;
-    const std::string out =
-        run_capture(bin + "/cosim_pingpong --ping-dds " + p.ping + " --echo-dds " + p.echo +
-                        " --count " + std::to_string(rq.pings),
-                    &st);
+    const ShellResult r = run_shell(bin + "/cosim_pingpong --ping-dds " + p.ping + " --echo-dds " +
+                                        p.echo + " --count " + std::to_string(rq.pings),
+                                    false);
+    const std::string& out = r.output;
+    const int st = r.exit_code;
     try {
       const auto j = nlohmann::json::parse(out.substr(out.find('{')));
       rtt[p.label] = j["rtt_us_median"].get<double>();
@@ -74,15 +58,14 @@ int run_bench(const BenchRequest& rq) {
               "step / round trip");
   for (const char* v : {"cyclone", "fast", "mixed"}) {
     const fs::path dir = scratch / (std::string("loop_") + v);
-    int st = 0;
     const std::string cmd = bin + "/cosim run " + scenario + " --quiet --dds " + v + " --out " +
                             dir.string() + " --set duration=" + std::to_string(rq.steps * 5) +
                             "ms > " + (dir.string() + ".out") + " 2>&1";
     fs::create_directories(dir);
-    run_capture(cmd, &st);
+    const int st = run_shell(cmd, false).exit_code;
     std::ifstream in(dir / "manifest.json");
-    if (!in || WEXITSTATUS(st) != 0) {
-      std::printf("  %-8s FAILED (exit %d), see %s.out\n", v, WEXITSTATUS(st), dir.c_str());
+    if (!in || st != 0) {
+      std::printf("  %-8s FAILED (exit %d), see %s.out\n", v, st, dir.c_str());
       return 1;
     }
     const auto m = nlohmann::json::parse(in);

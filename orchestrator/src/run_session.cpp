@@ -11,7 +11,6 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
-#include <sstream>
 
 #include "cosim/core/duration.hpp"
 #include "cosim/core/signal_flag.hpp"
@@ -19,13 +18,12 @@
 #include "cosim/orchestrator/cmg_run_metrics.hpp"
 #include "cosim/orchestrator/coordinator.hpp"
 #include "cosim/orchestrator/process_launcher.hpp"
+#include "cosim/orchestrator/shell_command.hpp"
 
 namespace fs = std::filesystem;
 
 namespace cosim {
 namespace {
-
-std::string bin_dir() { return fs::canonical("/proc/self/exe").parent_path().string(); }
 
 std::string timestamp() {
   const std::time_t now = std::time(nullptr);
@@ -103,8 +101,10 @@ int execute_run(const RunRequest& rq) {
   signal_flag().install();
   Scenario sc;
   StepGraph graph;
+  std::string scenario_text;  // the file as written: participants re-apply the overrides
   try {
-    sc = load_scenario_file(rq.scenario_path, rq.overrides);
+    scenario_text = read_scenario_file(rq.scenario_path);
+    sc = parse_scenario(scenario_text, rq.scenario_path, rq.overrides);
     graph = StepGraph::build(sc);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
@@ -128,12 +128,7 @@ int execute_run(const RunRequest& rq) {
   RunConfig cfg;
   cfg.run_id = rq.run_id.empty() ? make_run_id(sc.name) : rq.run_id;
   cfg.scenario_name = sc.name;
-  {
-    std::ifstream in(rq.scenario_path);
-    std::stringstream text;
-    text << in.rdbuf();
-    cfg.scenario_yaml = text.str();
-  }
+  cfg.scenario_yaml = scenario_text;
   cfg.scenario_origin = rq.scenario_path;
   for (const auto& ov : rq.overrides) cfg.overrides += ov.key + "=" + ov.value + "\n";
   cfg.step_ns = sc.step_ns;
@@ -172,7 +167,7 @@ int execute_run(const RunRequest& rq) {
 
   ProcessLauncher launcher;
   if (rq.launch) {
-    const std::string bin = bin_dir();
+    const std::string bin = executable_dir();
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
       const auto& p = sc.participants[i];
       const ServiceSpec* svc = find_service(p.service);

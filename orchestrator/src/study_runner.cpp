@@ -1,26 +1,16 @@
 #include "cosim/orchestrator/study_runner.hpp"
 
-#include <sys/wait.h>
-
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
+#include "cosim/orchestrator/shell_command.hpp"
+
 namespace fs = std::filesystem;
 
 namespace cosim {
 namespace {
-
-int run_shell(const std::string& cmd, std::string* output) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) throw std::runtime_error("cannot run: " + cmd);
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) *output += buf.data();
-  const int st = pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-}
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
@@ -28,7 +18,7 @@ std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 StudyRunner::StudyRunner(std::string out_dir, std::string dds)
     : out_dir_(std::move(out_dir)), dds_(std::move(dds)) {
-  bin_dir_ = fs::canonical("/proc/self/exe").parent_path().string();
+  bin_dir_ = executable_dir();
   // Scenarios next to the binaries (<build>/deploy), else the source tree's.
   scenario_dir_ = (fs::path(bin_dir_) / ".." / "deploy" / "scenarios").lexically_normal().string();
   fs::create_directories(out_dir_);
@@ -41,12 +31,11 @@ std::string StudyRunner::run(const std::string& run_name, const std::string& sce
                     quoted(scenario_dir_ + "/" + scenario + ".yaml") + " --quiet --dds " + dds_ +
                     " --out " + quoted(dir);
   for (const auto& s : sets) cmd += " --set " + quoted(s);
-  std::string out;
   std::fprintf(stderr, "[study] %s\n", run_name.c_str());
-  const int code = run_shell(cmd, &out);
-  if (code != 0)
-    throw std::runtime_error("run " + run_name + " failed (exit " + std::to_string(code) +
-                             "):\n" + out);
+  const ShellResult r = run_shell(cmd);
+  if (r.exit_code != 0)
+    throw std::runtime_error("run " + run_name + " failed (exit " + std::to_string(r.exit_code) +
+                             "):\n" + r.output);
   return dir;
 }
 
@@ -66,9 +55,9 @@ void StudyRunner::write_file(const std::string& file, const std::string& text) c
 
 void StudyRunner::gnuplot(const std::string& script_file, const std::string& script) const {
   write_file(script_file, script);
-  std::string out;
-  if (run_shell("gnuplot " + quoted(path(script_file)), &out) != 0)
-    throw std::runtime_error("gnuplot failed on " + path(script_file) + ":\n" + out);
+  const ShellResult r = run_shell("gnuplot " + quoted(path(script_file)));
+  if (r.exit_code != 0)
+    throw std::runtime_error("gnuplot failed on " + path(script_file) + ":\n" + r.output);
 }
 
 }  // namespace cosim

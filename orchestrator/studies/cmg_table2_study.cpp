@@ -3,9 +3,9 @@
 // double-integrator minimum (each axis on its own time-optimal trajectory with alpha_bar).
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <sstream>
 
+#include "cmg_time_optimal_law.hpp"
 #include "cosim/orchestrator/cmg_studies.hpp"
 #include "cosim/orchestrator/study_runner.hpp"
 #include "double_integrator_min_time.hpp"
@@ -24,7 +24,7 @@ int cmg_table2_study(const StudyOptions& o) {
                         {2e-4, -6e-4, -7.5e-4, 5e-4},
                         {5e-4, 5e-4, -5e-4, -5e-4}};
   const double radius = 1e-5;
-  const double alpha_bar = (std::numbers::pi / 36.0) * 1000.0 / 40000.0;  // alpha H / I_x
+  const double alpha_bar = CmgTimeOptimalLaw{}.alpha_bar_x();  // alpha H / I_x (eq. 37)
   StudyRunner runner(o.out_dir + "/table2", o.dds);
   std::ostringstream md, csv;
   md << "| initial state (x1, x2, x3, x4) | theoretical minimum (s) | closed loop (s) | ratio |\n"
@@ -41,10 +41,9 @@ int cmg_table2_study(const StudyOptions& o) {
     std::snprintf(sets[1], 64, "plant.initial_state.theta_x_dot=%.17g", c.x2);
     std::snprintf(sets[2], 64, "plant.initial_state.theta_y=%.17g", c.x3);
     std::snprintf(sets[3], 64, "plant.initial_state.theta_y_dot=%.17g", c.x4);
-    const std::string dir =
-        runner.run("state_" + std::to_string(++i), "cmg_initial_state",
-                   {"step=1ms", "duration=3s", sets[0], sets[1], sets[2], sets[3],
-                    "recorder.record=[plant.state]"});
+    const std::string dir = runner.run("state_" + std::to_string(++i), "cmg_initial_state",
+                                       {"step=1ms", "duration=3s", sets[0], sets[1], sets[2],
+                                        sets[3], "recorder.record=[plant.state]"});
     const CsvTable t = StudyRunner::signal(dir, "plant.state");
     const int ct = t.column("t"), cx = t.column("theta_x"), cy = t.column("theta_y");
     double entered = -1;
@@ -66,9 +65,10 @@ int cmg_table2_study(const StudyOptions& o) {
     csv << c.x1 << "," << c.x2 << "," << c.x3 << "," << c.x4 << "," << t_min << "," << entered
         << "," << ratio << "\n";
   }
-  std::printf("  worst ratio %.3f; the report's Table II: 1.023/0.702 = 1.46, 0.772/0.602 = 1.28, "
-              "0.420/0.402 = 1.04, 0.535/0.502 = 1.07\n",
-              worst);
+  std::printf(
+      "  worst ratio %.3f; the report's Table II: 1.023/0.702 = 1.46, 0.772/0.602 = 1.28, "
+      "0.420/0.402 = 1.04, 0.535/0.502 = 1.07\n",
+      worst);
   runner.write_file("table2.md", md.str());
   runner.write_file("table2.csv", csv.str());
   std::printf("written: %s, %s\n", runner.path("table2.md").c_str(),

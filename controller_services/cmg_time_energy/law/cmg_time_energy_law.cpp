@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cmg_gimbal_command.hpp"
+
 namespace cosim {
 
 namespace {
@@ -42,22 +44,14 @@ CmgCommand CmgTimeEnergyLaw::compute(const CmgState& x) const {
   const CmgTimeOptimalLawParameters& b = p_.base;
   const double c9 = std::cos(x.theta3);
   const double s9 = std::sin(x.theta3);
-  // eq. (27): the coupling accelerations, frozen while choosing the controls (section IV-C).
-  const double eps1 = x.theta3_dot * (x.theta1 * c9 - x.theta2 * s9) * b.h / b.ix;
-  const double eps2 = x.theta3_dot * (x.theta2 * c9 + x.theta1 * s9) * b.h / b.iy;
+  const CmgCoupling e = coupling_accelerations(x, c9, s9, b.h, b.ix, b.iy);  // eq. (27)
   const double f = dead_zone_factor();
   const double sigma1 =
-      dead_zone_sign(x.theta_x, x.theta_x_dot, eps1, alpha_bar_x(), f, b.denominator);
+      dead_zone_sign(x.theta_x, x.theta_x_dot, e.eps1, alpha_bar_x(), f, b.denominator);
   const double sigma2 =
-      dead_zone_sign(x.theta_y, x.theta_y_dot, eps2, alpha_bar_y(), f, b.denominator);
-
-  CmgCommand u;
-  // eqs. (40), (41) with sigma in {-1, 0, 1}: W1 = alpha_bar sigma1, W2 = alpha_bar sigma2.
-  u.u1 = b.alpha * s9 * sigma1 - b.alpha * c9 * sigma2;
-  u.u2 = b.alpha * s9 * sigma2 + b.alpha * c9 * sigma1;
-  // eq. (26): cancel the z-axis torque of the inner and middle gimbals.
-  u.u3 = -(b.h / b.i_gimbals) * (x.theta1 * u.u1 + x.theta2 * u.u2);
-  return u;
+      dead_zone_sign(x.theta_y, x.theta_y_dot, e.eps2, alpha_bar_y(), f, b.denominator);
+  // eqs. (40), (41) with sigma in {-1, 0, 1}, and eq. (26).
+  return gimbal_command(x, c9, s9, sigma1, sigma2, b.alpha, b.h, b.i_gimbals);
 }
 
 }  // namespace cosim

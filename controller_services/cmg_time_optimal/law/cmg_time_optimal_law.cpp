@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cmg_gimbal_command.hpp"
+
 namespace cosim {
 
 namespace {
@@ -41,30 +43,16 @@ CmgCommand CmgTimeOptimalLaw::compute(const CmgMeasurement& x) const {
 }
 
 CmgCommand CmgTimeOptimalLaw::compute(const CmgState& x) const {
-  const double c9 = std::cos(x.theta3);  // cos x9
-  const double s9 = std::sin(x.theta3);  // sin x9
-
-  // eq. (27): the coupling accelerations due to the outer gimbal rate x10
-  //   eps1 = x10 [x7 cos x9 - x8 sin x9] H / I_x,  eps2 = x10 [x8 cos x9 + x7 sin x9] H / I_y.
-  const double eps1 = x.theta3_dot * (x.theta1 * c9 - x.theta2 * s9) * p_.h / p_.ix;
-  const double eps2 = x.theta3_dot * (x.theta2 * c9 + x.theta1 * s9) * p_.h / p_.iy;
-
-  // eqs. (38), (39): W* = alpha_bar sgn[...]; only the signs sigma are needed below.
+  const double c9 = std::cos(x.theta3);                                         // cos x9
+  const double s9 = std::sin(x.theta3);                                         // sin x9
+  const CmgCoupling e = coupling_accelerations(x, c9, s9, p_.h, p_.ix, p_.iy);  // eq. (27)
+  // eqs. (38), (39): W* = alpha_bar sgn[...]; only the signs sigma are needed.
   const double sigma1 =
-      switching_sign(x.theta_x, x.theta_x_dot, eps1, alpha_bar_x(), p_.denominator);
+      switching_sign(x.theta_x, x.theta_x_dot, e.eps1, alpha_bar_x(), p_.denominator);
   const double sigma2 =
-      switching_sign(x.theta_y, x.theta_y_dot, eps2, alpha_bar_y(), p_.denominator);
-
-  CmgCommand u;
-  // eq. (40): u1* = alpha sin x9 sgn[eq. 38] - alpha cos x9 sgn[eq. 39]
-  u.u1 = p_.alpha * s9 * sigma1 - p_.alpha * c9 * sigma2;
-  // eq. (41): u2* = alpha sin x9 sgn[eq. 39] + alpha cos x9 sgn[eq. 38]
-  // (these invert eq. 27: W1 = (u1 sin x9 + u2 cos x9) H/I_x = alpha_bar_x sigma1 and
-  //  W2 = (-u1 cos x9 + u2 sin x9) H/I_y = alpha_bar_y sigma2.)
-  u.u2 = p_.alpha * s9 * sigma2 + p_.alpha * c9 * sigma1;
-  // eq. (26): u3 = -(H / I) (x7 u1 + x8 u2), which makes x6' = 0 in eq. (23).
-  u.u3 = -(p_.h / p_.i_gimbals) * (x.theta1 * u.u1 + x.theta2 * u.u2);
-  return u;
+      switching_sign(x.theta_y, x.theta_y_dot, e.eps2, alpha_bar_y(), p_.denominator);
+  return gimbal_command(x, c9, s9, sigma1, sigma2, p_.alpha, p_.h,
+                        p_.i_gimbals);  // (40)-(41), (26)
 }
 
 }  // namespace cosim

@@ -3,11 +3,11 @@
 // u = u_f - G (x - x_f) (eq. 6.3), clamped to 0 <= u_i <= u_max. The first saturation of each
 // motor is reported as an event of the run.
 #include <array>
-#include <cmath>
 #include <memory>
 #include <numbers>
 #include <string>
 
+#include "cosim/core/require_finite.hpp"
 #include "cosim/core/service_main.hpp"
 #include "full_tendon_model.hpp"
 #include "tendon_lqr_design.hpp"
@@ -21,8 +21,9 @@ cosim::TendonJointSetpoint target_from(const cosim::Settings& s) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   if (t.has("alpha") || t.has("beta")) {
     if (t.has("theta") || t.has("phi"))
-      t.fail("", "give the target as {alpha, beta, psi} (deg) or {theta, phi, psi} (rad), "
-                 "not both");
+      t.fail("",
+             "give the target as {alpha, beta, psi} (deg) or {theta, phi, psi} (rad), "
+             "not both");
     return cosim::to_joint(cosim::TendonPolarSetpoint{t.get_double("alpha", 0.0) * kDeg,
                                                       t.get_double("beta", 0.0) * kDeg,
                                                       t.get_double("psi", 0.0) * kDeg});
@@ -53,8 +54,7 @@ void configure(cosim::ParticipantRuntime& rt) {
   }
   const cosim::TendonState x_f{target.theta, target.phi, target.psi, 0.0, 0.0, 0.0};
   auto reg = std::make_shared<Regulator>();
-  reg->feedback =
-      std::make_unique<cosim::TendonLqrFeedback>(x_f, d.steady.u_f, d.G, u_max);
+  reg->feedback = std::make_unique<cosim::TendonLqrFeedback>(x_f, d.steady.u_f, d.G, u_max);
   std::fprintf(stderr,
                "controller: target theta = %.4f, phi = %.4f, psi = %.4f rad; u_f = [%.4f, %.4f, "
                "%.4f, %.4f] A; Riccati residual %.1e\n",
@@ -64,22 +64,20 @@ void configure(cosim::ParticipantRuntime& rt) {
   auto& command = rt.output<cosim::TendonArmCommand>("command");
   rt.on_outputs([reg, &rt, &state, &command](const cosim::StepContext& ctx) {
     const cosim::TendonArmState& m = state.at(ctx.step);
+    cosim::require_finite(m, "state", ctx.step);
     const cosim::TendonState x{m.theta, m.phi, m.psi, m.theta_dot, m.phi_dot, m.psi_dot};
-    for (double v : {x.theta, x.phi, x.psi, x.theta_dot, x.phi_dot, x.psi_dot})
-      if (!std::isfinite(v))
-        throw std::domain_error("non-finite state at step " + std::to_string(ctx.step));
     const cosim::TendonFeedbackOutput out = (*reg->feedback)(x);
     for (int i = 0; i < 4; ++i)
       if (out.saturated[static_cast<std::size_t>(i)] != cosim::TendonSaturation::kNone &&
           !reg->saturated_once[static_cast<std::size_t>(i)]) {
         reg->saturated_once[static_cast<std::size_t>(i)] = true;
-        rt.report_event(ctx.step, "saturation",
-                        "motor " + std::to_string(i + 1) + " current clamped to " +
-                            (out.saturated[static_cast<std::size_t>(i)] ==
-                                     cosim::TendonSaturation::kLow
-                                 ? std::string("0 A")
-                                 : std::to_string(reg->feedback->u_max()) + " A") +
-                            " (first time)");
+        rt.report_event(
+            ctx.step, "saturation",
+            "motor " + std::to_string(i + 1) + " current clamped to " +
+                (out.saturated[static_cast<std::size_t>(i)] == cosim::TendonSaturation::kLow
+                     ? std::string("0 A")
+                     : std::to_string(reg->feedback->u_max()) + " A") +
+                " (first time)");
       }
     command.publish(ctx, {out.u.I1, out.u.I2, out.u.I3, out.u.I4});
   });

@@ -82,22 +82,7 @@ CmgGimbalTorques CmgGimbalInertiaModel::torques(const CmgState& x, const CmgComm
 
 CmgState CmgGimbalInertiaModel::derivatives(const CmgState& x, const CmgCommand& u,
                                             const CmgDisturbance& d) const {
-  const CmgGimbalTorques t = torques(x, u);
-  const double c9 = std::cos(x.theta3);
-  const double s9 = std::sin(x.theta3);
-
-  CmgState dx;
-  dx.theta_x = x.theta_x_dot;
-  dx.theta_x_dot = (t.t1 * c9 - t.t2 * s9 + d.m_x) / p_.ix;  // eq. (20)
-  dx.theta_y = x.theta_y_dot;
-  dx.theta_y_dot = (t.t2 * c9 + t.t1 * s9 + d.m_y) / p_.iy;  // eq. (20)
-  dx.theta_z = x.theta_z_dot;
-  dx.theta_z_dot = (t.t3 + d.m_z) / p_.iz;  // eq. (20)
-  dx.theta1 = u.u1;                         // eq. (22)
-  dx.theta2 = u.u2;
-  dx.theta3 = x.theta3_dot;
-  dx.theta3_dot = u.u3;
-  return dx;
+  return platform_derivatives(x, u, d, torques(x, u), p_);
 }
 
 }  // namespace cosim

@@ -20,16 +20,10 @@
 
 #include "cmg_parameters.hpp"
 #include "cmg_plant_model.hpp"
+#include "cmg_platform_dynamics.hpp"
 #include "cosim/types/cmg_types.hpp"
 
 namespace cosim {
-
-// The torques about the inner, middle and outer gimbal axes, T1, T2, T3 of eqs. (10)-(12), ft-lb.
-struct CmgGimbalTorques {
-  double t1 = 0.0;
-  double t2 = 0.0;
-  double t3 = 0.0;
-};
 
 class CmgGimbalInertiaModel final : public CmgPlantModel {
  public:

@@ -2,16 +2,16 @@
 // Output `state` of step k is x(t_k); on update(k) the command and disturbance of step k are
 // held over [t_k, t_k + h] and CVODE integrates eq. (23) (with eq. 20's disturbance torques).
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <string>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "cmg_actuator_limits.hpp"
 #include "cmg_model_factory.hpp"
 #include "cmg_plant_stepper.hpp"
 #include "cosim/core/record_fields.hpp"
+#include "cosim/core/require_finite.hpp"
 #include "cosim/core/service_main.hpp"
 
 namespace {
@@ -43,24 +43,13 @@ cosim::CvodeSettings cvode_from(const cosim::Settings& s) {
   return c;
 }
 
-// A NaN or infinite command must stop the run with a message, not poison the state.
-template <class T>
-void require_finite(const T& v, const std::string& what, cosim::StepIndex k) {
-  const auto names = cosim::RecordFields<T>::names();
-  const auto values = cosim::RecordFields<T>::values(v);
-  for (std::size_t i = 0; i < values.size(); ++i)
-    if (!std::isfinite(values[i]))
-      throw std::domain_error(what + " of step " + std::to_string(k) + " has " + names[i] + " = " +
-                              std::to_string(values[i]));
-}
-
 struct PlantState {
   cosim::CmgPlantStepper stepper;
   CmgState x;
   bool limits_on = true;
   cosim::CmgActuatorLimits limits;
-  cosim::CmgSaturation saturation;       // of the step being integrated
-  cosim::CmgSaturation ever_saturated;   // for the log: first activation of each limit
+  cosim::CmgSaturation saturation;      // of the step being integrated
+  cosim::CmgSaturation ever_saturated;  // for the log: first activation of each limit
 };
 
 cosim::CmgSaturationFlags to_flags(const cosim::CmgSaturation& s) {
@@ -74,8 +63,8 @@ void log_first_activations(PlantState& p, const cosim::StepContext& ctx,
   auto report = [&](bool now, bool& seen, const char* what) {
     if (now && !seen) {
       seen = true;
-      const std::string detail = std::string("actuator limit ") + what + " first active (t = " +
-                                 std::to_string(ctx.t()) + " s)";
+      const std::string detail = std::string("actuator limit ") + what +
+                                 " first active (t = " + std::to_string(ctx.t()) + " s)";
       std::fprintf(stderr, "plant: %s at step %lld\n", detail.c_str(),
                    static_cast<long long>(ctx.step));
       rt.report_event(ctx.step, "saturation", detail);
@@ -96,9 +85,13 @@ void configure(cosim::ParticipantRuntime& rt) {
   } catch (const std::invalid_argument& e) {
     s.fail("model", e.what());
   }
-  auto plant = std::make_shared<PlantState>(
-      PlantState{cosim::CmgPlantStepper(std::move(m), cvode_from(s)), initial_state_from(s),
-                 s.get_bool("limits", true), cosim::CmgActuatorLimits{}, {}, {}});
+  auto plant =
+      std::make_shared<PlantState>(PlantState{cosim::CmgPlantStepper(std::move(m), cvode_from(s)),
+                                              initial_state_from(s),
+                                              s.get_bool("limits", true),
+                                              cosim::CmgActuatorLimits{},
+                                              {},
+                                              {}});
   auto& command = rt.input<CmgCommand>("command");
   auto& disturbance = rt.input<CmgDisturbance>("disturbance");
   auto& state = rt.output<CmgState>("state");
@@ -109,12 +102,11 @@ void configure(cosim::ParticipantRuntime& rt) {
     state.publish(ctx, plant->x);
     saturation.publish(ctx, to_flags(plant->saturation));
   });
-  rt.on_update([plant, &rt, &command, &disturbance,
-                command_source](const cosim::StepContext& ctx) {
+  rt.on_update([plant, &rt, &command, &disturbance, command_source](const cosim::StepContext& ctx) {
     const CmgCommand& u = command.at(ctx.step);
-    require_finite(u, "command " + command_source, ctx.step);
+    cosim::require_finite(u, "command " + command_source, ctx.step);
     const CmgDisturbance d = disturbance.wired() ? disturbance.at(ctx.step) : CmgDisturbance{};
-    require_finite(d, "disturbance", ctx.step);
+    cosim::require_finite(d, "disturbance", ctx.step);
     CmgCommand applied = u;
     plant->saturation = {};
     if (plant->limits_on) {
@@ -124,15 +116,17 @@ void configure(cosim::ParticipantRuntime& rt) {
       log_first_activations(*plant, ctx, rt);
     }
     plant->x = plant->stepper.step(plant->x, applied, d, ctx.t(), ctx.h());
-    require_finite(plant->x, "plant state at the end", ctx.step);
+    cosim::require_finite(plant->x, "plant state at the end", ctx.step);
   });
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cosim::service_main(argc, argv, "cmg_plant",
-                             "cmg_plant: NASA CR-66904 CMG + platform (simplified eq. 23, nonlinear eqs. "
-                             "110-112, gimbal_inertia eqs. 16-18), CVODE, actuator limits of "
-                             "section IV-D", configure);
+  return cosim::service_main(
+      argc, argv, "cmg_plant",
+      "cmg_plant: NASA CR-66904 CMG + platform (simplified eq. 23, nonlinear eqs. "
+      "110-112, gimbal_inertia eqs. 16-18), CVODE, actuator limits of "
+      "section IV-D",
+      configure);
 }

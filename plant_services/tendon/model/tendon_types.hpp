@@ -70,8 +70,9 @@ struct TendonParameters {
   // Gravity. The memo gives no value; 9.8 m/s^2 is the one its Table 2-1 is consistent with
   // (the reduced-model test reproduces the table to its last printed digit with it).
   double g = 9.8;  // m/s^2
-  // Motor armature resistance, used only by voltage_input_parameters() (appendix F). Not given
-  // in the memo: 1.0 ohm is a placeholder, not a datasheet value; set it for the real motor.
+  // Motor armature resistance, used only by voltage_input_parameters() (appendix F). The memo
+  // does not give it, so it is a parameter with a stated default (issue 4): 1.0 ohm. Set
+  // `plant.parameters.R` to your motor's value when driving the arm with voltages.
   double R = 1.0;  // ohm
   // A tendon counts as pushing (a domain violation) when its tension is below -tension_tolerance.
   // The margin only absorbs round-off around F = 0 (e.g. at rest with zero current).

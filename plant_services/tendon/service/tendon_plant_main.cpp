@@ -7,12 +7,12 @@
 // (|theta| or |phi| >= pi/2, a tendon that would have to push) stops the run with the values
 // (`on_domain_violation: stop`, default) or is logged with its step and values (`continue`).
 #include <CLI/CLI.hpp>
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <sstream>
 
+#include "cosim/core/require_finite.hpp"
 #include "cosim/core/service_main.hpp"
 #include "tendon_plant_stepper.hpp"
 #include "tendon_settings.hpp"
@@ -33,9 +33,16 @@ TendonArmOutputs to_wire(const cosim::TendonOutputs& o) {
   const bool pair12 = o.wrapping == W::kBothWrapped || o.wrapping == W::kPair34Unwrapped;
   const bool pair34 = o.wrapping == W::kBothWrapped || o.wrapping == W::kPair12Unwrapped;
   const bool modelled = o.wrapping != W::kNotModelled;
-  return {o.F[0],     o.F[1],     o.F[2],     o.F[3],
-          o.gamma[0], o.gamma[1], o.gamma[2], o.gamma[3],
-          modelled && pair12 ? 1.0 : 0.0, modelled && pair34 ? 1.0 : 0.0};
+  return {o.F[0],
+          o.F[1],
+          o.F[2],
+          o.F[3],
+          o.gamma[0],
+          o.gamma[1],
+          o.gamma[2],
+          o.gamma[3],
+          modelled && pair12 ? 1.0 : 0.0,
+          modelled && pair34 ? 1.0 : 0.0};
 }
 
 cosim::TendonCommand from_wire(const TendonArmCommand& u) { return {u.I1, u.I2, u.I3, u.I4}; }
@@ -66,10 +73,7 @@ void configure(cosim::ParticipantRuntime& rt) {
   });
   rt.on_update([plant, &rt, &command, source](const cosim::StepContext& ctx) {
     const TendonArmCommand& u = command.at(ctx.step);
-    for (double v : {u.I1, u.I2, u.I3, u.I4})
-      if (!std::isfinite(v))
-        throw std::domain_error("command " + source + " of step " + std::to_string(ctx.step) +
-                                " is not finite");
+    cosim::require_finite(u, "command " + source, ctx.step);
     const auto r = plant->stepper->step(plant->x, from_wire(u), ctx.t(), ctx.h());
     plant->x = r.state;
     // A switch between the wrapped and unwrapped cases of appendix A is an event worth a line.
@@ -85,9 +89,9 @@ void configure(cosim::ParticipantRuntime& rt) {
     // Reported, not silent: the first violation with its values, then a count at the end.
     if (r.violation) {
       if (plant->violation_steps == 0)
-        rt.report_event(ctx.step, "domain_violation",
-                        "continued past (on_domain_violation: continue): " +
-                            r.violation->description);
+        rt.report_event(
+            ctx.step, "domain_violation",
+            "continued past (on_domain_violation: continue): " + r.violation->description);
       if (plant->violation_steps++ == 0)
         std::fprintf(stderr,
                      "plant: domain violation in step %lld ([%.3f, %.3f] s), continuing as the "
@@ -105,8 +109,9 @@ void configure(cosim::ParticipantRuntime& rt) {
 
 // tendon_plant --simulate: the model alone, for users checking a response quickly.
 int simulate(int argc, char** argv) {
-  CLI::App app{"tendon_plant --simulate: response of the tendon arm model to constant inputs, "
-               "printed as a table (SI units: s, rad, rad/s, N)"};
+  CLI::App app{
+      "tendon_plant --simulate: response of the tendon arm model to constant inputs, "
+      "printed as a table (SI units: s, rad, rad/s, N)"};
   std::string model = "full", input = "current", policy = "continue";
   std::vector<double> currents = {0, 4, 0, 4};
   std::vector<double> x0 = {0, 0, 0, 0, 0, 0};
@@ -142,8 +147,8 @@ int simulate(int argc, char** argv) {
       const auto& x = smp.state;
       const auto& F = smp.outputs.F;
       std::printf("%8.3f %10.5f %10.5f %10.5f %10.5f %10.5f %10.5f %9.3f %9.3f %9.3f %9.3f%s\n",
-                  smp.t, x.theta, x.phi, x.psi, x.theta_dot, x.phi_dot, x.psi_dot, F[0], F[1],
-                  F[2], F[3], smp.violation ? "  (domain violation)" : "");
+                  smp.t, x.theta, x.phi, x.psi, x.theta_dot, x.phi_dot, x.psi_dot, F[0], F[1], F[2],
+                  F[3], smp.violation ? "  (domain violation)" : "");
     }
     for (const auto& smp : samples)
       if (smp.violation) {

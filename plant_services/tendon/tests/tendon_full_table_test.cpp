@@ -11,22 +11,16 @@
 
 #include "full_tendon_model.hpp"
 #include "tendon_memo_tables.hpp"
+#include "tendon_reference_settings.hpp"
 #include "tendon_simulation.hpp"
 
 namespace cosim {
 namespace {
 
-CvodeSettings tight() {
-  CvodeSettings s = default_tendon_cvode_settings();
-  s.rtol = 1e-11;
-  s.atol = 1e-13;
-  return s;
-}
-
 std::vector<TendonSample> run() {
   const FullTendonModel model;
   return simulate_constant(model, TendonState{}, TendonCommand{0.0, 4.0, 0.0, 4.0}, 0.180, 0.010,
-                           tight(), TendonDomainPolicy::kContinue);
+                           tendon_reference_cvode_settings(), TendonDomainPolicy::kContinue);
 }
 
 TEST(TendonFullTable21a, MatchesThePrintedAnglesAndThetaRateTo80ms) {

@@ -11,22 +11,17 @@
 
 #include "reduced_tendon_model.hpp"
 #include "tendon_memo_tables.hpp"
+#include "tendon_reference_settings.hpp"
 #include "tendon_simulation.hpp"
 
 namespace cosim {
 namespace {
 
-CvodeSettings tight() {
-  CvodeSettings s = default_tendon_cvode_settings();
-  s.rtol = 1e-11;
-  s.atol = 1e-13;
-  return s;
-}
-
 TEST(TendonReducedTable21b, MatchesEveryPrintedValueToTheLastDigit) {
   const ReducedTendonModel model;
-  const auto table = simulate_constant(model, TendonState{}, TendonCommand{0.0, 4.0, 0.0, 4.0},
-                                       0.180, 0.010, tight(), TendonDomainPolicy::kContinue);
+  const auto table =
+      simulate_constant(model, TendonState{}, TendonCommand{0.0, 4.0, 0.0, 4.0}, 0.180, 0.010,
+                        tendon_reference_cvode_settings(), TendonDomainPolicy::kContinue);
   ASSERT_EQ(table.size(), tendon_memo::kTable21b.size());
   std::printf(
       "  t(ms)   theta  memo  diff |   phi  memo  diff | theta_dot  memo  diff |"

@@ -176,7 +176,6 @@ class ParticipantRuntime {
 
   std::vector<std::unique_ptr<InputPortBase>> inputs_;
   std::vector<std::shared_ptr<void>> outputs_;
-  std::vector<std::unique_ptr<std::string>> names_;
 
   std::function<void(const StepContext&)> outputs_fn_;
   std::function<void(const StepContext&)> update_fn_;
@@ -246,8 +245,7 @@ Input<T>& ParticipantRuntime::signal_input(const std::string& signal) {
 template <class T>
 Output<T>& ParticipantRuntime::output(const std::string& name) {
   auto out = std::make_shared<Output<T>>();
-  names_.push_back(std::make_unique<std::string>(options_.name));
-  out->name_ = names_.back().get();
+  out->name_ = &options_.name;  // the runtime outlives its ports
   out->writer_ =
       make_writer<Stamped<T>>(*transport_, topics::data(options_.name, name), topics::data_qos());
   outputs_.push_back(out);

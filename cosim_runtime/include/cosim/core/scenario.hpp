@@ -60,5 +60,7 @@ Override parse_override(const std::string& key_equals_value);  // throws Scenari
 Scenario parse_scenario(const std::string& text, const std::string& origin,
                         const std::vector<Override>& overrides = {});
 Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides = {});
+// The file's text; throws ScenarioError naming the file when it cannot be read.
+std::string read_scenario_file(const std::string& path);
 
 }  // namespace cosim
