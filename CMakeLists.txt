@@ -35,6 +35,11 @@ find_package(Threads REQUIRED)
 # Warnings are errors for the project's own code (generated IDL code gets its own flags).
 add_library(cosim_warnings INTERFACE)
 target_compile_options(cosim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Werror)
+# g++ 12 at -O3 (Release) reports -Wrestrict inside libstdc++ for `"literal" + std::string&&`
+# (GCC bug 105329, fixed in 13): a false positive in the library's code, not ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(cosim_warnings INTERFACE -Wno-restrict)
+endif()
 
 enable_testing()
 include(GoogleTest)
