@@ -7,3 +7,4 @@ cosim_add_subdirs(
   tendon_constant_current)
 cosim_add_subdirs(tendon_lqr)
 cosim_add_subdirs(tendon_planner)
+cosim_add_subdirs(tendon_two_phase)

@@ -1,0 +1,4 @@
+# cosim_tendon_sensor_model: header-only backward-difference velocity estimate.
+add_library(cosim_tendon_sensor_model INTERFACE)
+target_include_directories(cosim_tendon_sensor_model INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cosim_tendon_sensor_model INTERFACE cosim_tendon_model)

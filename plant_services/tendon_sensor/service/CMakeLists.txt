@@ -1,0 +1,3 @@
+add_executable(tendon_sensor tendon_sensor_main.cpp)
+target_link_libraries(tendon_sensor PRIVATE cosim_tendon_sensor_model cosim_delay_line
+  cosim_participant cosim_warnings)
