@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "plan_json.hpp"
 #include "tendon_setpoint.hpp"
@@ -14,6 +15,7 @@ namespace {
 struct PlanArgs {
   double theta = 0, phi = 0, alpha_deg = 0, beta_deg = 0;
   double u_max = 4.4, dt = 0.005;
+  std::string method = "fast";
 };
 
 }  // namespace
@@ -21,7 +23,8 @@ struct PlanArgs {
 void register_plan_command(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<PlanArgs>();
   auto* cmd = app.add_subcommand(
-      "plan", "time-optimal plan to a target (reduced model, bounded currents), as one JSON object");
+      "plan",
+      "time-optimal plan to a target (reduced model, bounded currents), as one JSON object");
   auto* theta = cmd->add_option("--theta", args->theta, "target theta (rad)");
   auto* phi = cmd->add_option("--phi", args->phi, "target phi (rad)");
   auto* alpha = cmd->add_option("--alpha", args->alpha_deg, "target alpha (deg, Figure 2-4)");
@@ -34,6 +37,11 @@ void register_plan_command(CLI::App& app, int* exit_code) {
   alpha->excludes(theta);
   cmd->add_option("--umax", args->u_max, "current bound u_max (A)")->capture_default_str();
   cmd->add_option("--dt", args->dt, "control cell (s)")->capture_default_str();
+  cmd->add_option("--method", args->method,
+                  "fast (Gauss-Newton T_min search, ours) or memo (section 4.3 rounds solved by "
+                  "the bounded conjugate gradient)")
+      ->check(CLI::IsMember({"fast", "memo"}))
+      ->capture_default_str();
   cmd->callback([args, theta, alpha, exit_code] {
     double th = args->theta, ph = args->phi;
     if (alpha->count() > 0) {
@@ -43,7 +51,8 @@ void register_plan_command(CLI::App& app, int* exit_code) {
       th = j.theta;
       ph = j.phi;
     } else if (theta->count() == 0) {
-      std::fprintf(stderr, "tendon_design plan: give --theta/--phi (rad) or --alpha/--beta (deg)\n");
+      std::fprintf(stderr,
+                   "tendon_design plan: give --theta/--phi (rad) or --alpha/--beta (deg)\n");
       *exit_code = 2;
       return;
     }
@@ -51,10 +60,15 @@ void register_plan_command(CLI::App& app, int* exit_code) {
       PlannerOptions o;
       o.u_max = args->u_max;
       o.dt = args->dt;
+      o.method =
+          args->method == "memo" ? PlannerMethod::kMemoConjugateGradient : PlannerMethod::kFast;
       const auto t0 = std::chrono::steady_clock::now();
-      nlohmann::json j = plan_target_json(th, ph, o);
-      j["planning_time_s"] =
+      const PlanResult r = plan_time_optimal(th, ph, o);
+      const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      nlohmann::json j = plan_to_json(r);
+      j["planning_time_s"] = secs;
+      j["planning_ms"] = 1e3 * secs;
       std::printf("%s\n", j.dump(2).c_str());
       *exit_code = 0;
     } catch (const std::exception& e) {

@@ -3,8 +3,8 @@
 # 4.1-4.10), parabolic line search and free final time (section 4.3), JSON result. SI units.
 add_library(cosim_tendon_planner
   planner_dynamics.cpp planner_trajectory.cpp parabolic_line_search.cpp
-  bounded_conjugate_gradient.cpp axis_bang_bang.cpp solution_analysis.cpp
+  bounded_conjugate_gradient.cpp bounded_gauss_newton.cpp axis_bang_bang.cpp solution_analysis.cpp
   time_optimal_planner.cpp plan_json.cpp)
 target_include_directories(cosim_tendon_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cosim_tendon_planner PUBLIC cosim_tendon_model nlohmann_json::nlohmann_json
-                                           PRIVATE cosim_warnings)
+                                           PRIVATE cosim_warnings Eigen3::Eigen)

@@ -57,7 +57,7 @@ Stop run(const PlannerDynamics& dyn, int axis, double sign, int acc, int dec, do
 }  // namespace
 
 AxisBangBang axis_bang_bang(const PlannerDynamics& dyn, int axis, double target, double u_max,
-                            double dt, double h) {
+                            double dt, double h, double switch_tolerance) {
   AxisBangBang r;
   r.pair = axis == 0 ? TendonPair::k12 : TendonPair::k34;
   const int first = axis == 0 ? 0 : 2;
@@ -77,7 +77,7 @@ AxisBangBang axis_bang_bang(const PlannerDynamics& dyn, int axis, double target,
     hi += 0.02;
     if (hi > 10.0) throw std::runtime_error("axis_bang_bang: target not reachable");
   }
-  for (int k = 0; k < 60 && hi - lo > 1e-10; ++k) {
+  for (int k = 0; k < 60 && hi - lo > switch_tolerance; ++k) {
     const double mid = 0.5 * (lo + hi);
     (run(dyn, axis, sign, r.accelerating, r.decelerating, u_max, mid, h).angle < goal ? lo : hi) =
         mid;

@@ -27,7 +27,8 @@ struct AxisBangBang {
 
 // axis 0 = theta, 1 = phi; target in rad (either sign, |target| < pi/2). `h` is the RK4 step
 // of the (continuous-switch) simulation; the stop time is interpolated between steps.
+// `switch_tolerance` (s) ends the bisection on the switch time.
 AxisBangBang axis_bang_bang(const PlannerDynamics& dyn, int axis, double target, double u_max,
-                            double dt, double h = 1e-4);
+                            double dt, double h = 1e-4, double switch_tolerance = 1e-10);
 
 }  // namespace cosim

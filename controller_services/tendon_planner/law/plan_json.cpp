@@ -4,6 +4,7 @@ namespace cosim {
 
 nlohmann::json plan_to_json(const PlanResult& r) {
   nlohmann::json j;
+  j["method"] = to_string(r.method);
   j["theta_f"] = r.theta_f;
   j["phi_f"] = r.phi_f;
   j["u_max"] = r.u_max;

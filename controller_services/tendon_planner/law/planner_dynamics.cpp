@@ -1,9 +1,23 @@
 #include "planner_dynamics.hpp"
 
+#include <limits>
+
 namespace cosim {
 
+namespace {
+
+// The planner ignores slack tendons (header); an infinite tolerance keeps the model from
+// building a violation report (with its formatted message) on every evaluation, which was
+// about half of the planner's run time. The dynamics do not depend on the tolerance.
+TendonParameters without_tension_check(TendonParameters p) {
+  p.tension_tolerance = std::numeric_limits<double>::infinity();
+  return p;
+}
+
+}  // namespace
+
 PlannerDynamics::PlannerDynamics(TendonParameters p, double jacobian_step)
-    : model_(p), h_(jacobian_step) {}
+    : params_(p), model_(without_tension_check(p)), h_(jacobian_step) {}
 
 PlanVec PlannerDynamics::f(const PlanVec& x, const PlanVec& u) const {
   TendonState s;

@@ -34,9 +34,10 @@ class PlannerDynamics {
   PlanMat dfdu(const PlanVec& x) const;
 
   double jacobian_step() const noexcept { return h_; }
-  const TendonParameters& parameters() const noexcept { return model_.parameters(); }
+  const TendonParameters& parameters() const noexcept { return params_; }
 
  private:
+  TendonParameters params_;
   ReducedTendonModel model_;
   double h_;
 };

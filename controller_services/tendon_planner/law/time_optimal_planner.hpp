@@ -9,19 +9,42 @@
 // component and 2 q on the angle of the bang-bang axis (section 4.3, "Choice of Q"); the
 // bang-bang axis is the one whose one-axis estimate is the larger (it limits t_f).
 //
+// Two methods (PlannerOptions::method):
+//   - kMemoConjugateGradient: the memo's procedure above, unchanged (rounds N_est - 3, - 2, ...
+//     upward, each solved by the bounded CG from u ~ 0 or the previous round, eq. 4.12).
+//   - kFast (default; ours, for online planning, issue 5's <= 50 ms): the same penalty problem
+//     and the same "reached" test, solved by the box-constrained Gauss-Newton of
+//     bounded_gauss_newton.hpp, which settles an infeasible N in a few iterations instead of
+//     hundreds. The N search starts at N_est - 1 (the memo's "one to three steps" above T_min)
+//     from the one-axis bang-bang controls stretched to N, walks down while N is reached (warm
+//     starts: the previous control compressed to N - 1) and up while it is not; the accepted N
+//     is then re-solved from the converged N - 1 penalty solution stretched to N, as the memo's
+//     last round is (so the limiting pair comes out bang-bang the same way). T_min is the
+//     smallest N reached with N - 1 not reached. The one-axis estimates use a coarser RK4 step
+//     (fast_estimate_step) and a 1e-6 s bisection. A stronger optimizer can reach an N the CG
+//     gave up on: T_min may then be one cell below the memo procedure's (see the tests).
+//
 // Units: SI (rad, rad/s, A, s).
 
 #include <vector>
 
 #include "axis_bang_bang.hpp"
 #include "bounded_conjugate_gradient.hpp"
+#include "bounded_gauss_newton.hpp"
 #include "planner_types.hpp"
 #include "solution_analysis.hpp"
 #include "tendon_types.hpp"
 
 namespace cosim {
 
+enum class PlannerMethod { kFast, kMemoConjugateGradient };
+
+inline const char* to_string(PlannerMethod m) noexcept {
+  return m == PlannerMethod::kFast ? "fast" : "memo";
+}
+
 struct PlannerOptions {
+  PlannerMethod method = PlannerMethod::kFast;
   TendonParameters parameters{};
   double u_max = 4.4;             // A, eq. (3.16)
   double dt = 0.005;              // s, the control cell (section 4.3)
@@ -39,7 +62,14 @@ struct PlannerOptions {
   // the new N (the memo restarts from u ~ 0, eq. 4.12, every round; this only saves iterations).
   bool warm_start = true;
   double initial_current = 0.0;   // A, eq. (4.12): u ~ 0
-  ConjugateGradientOptions cg{};  // cg.u_max is overwritten by u_max
+  ConjugateGradientOptions cg{};  // cg.u_max is overwritten by u_max; the terminal
+                                  // tolerances apply to both methods
+  // kFast only.
+  GaussNewtonOptions gauss_newton{};
+  int fast_start_below_estimate = 1;    // first N = N_est - this
+  bool fast_resolve_from_below = true;  // re-solve the accepted N from the N - 1 solution
+  double memo_estimate_step = 1e-4;     // s, RK4 step of the one-axis estimates (memo method)
+  double fast_estimate_step = 2.5e-3;   // s, the same for kFast (the planner's RK4 substep)
 };
 
 struct PlanRound {
@@ -54,27 +84,30 @@ struct PlanRound {
 };
 
 struct PlanResult {
-  double theta_f = 0.0, phi_f = 0.0;          // rad
-  double u_max = 0.0;                         // A
-  double dt = 0.0;                            // s
-  int steps = 0;                              // N: T_min = N dt
-  double t_min = 0.0;                         // s
-  bool reached = false;                       // terminal error within the tolerance at N
-  bool memo_round_limit_held = false;         // found within the memo's three rounds
-  ControlSequence controls;                   // N x 4 currents (A)
-  std::vector<PlanVec> states;                // N + 1 states at the cell boundaries
-  PlanVec terminal_error{};                   // x(t_f) - x_f (rad, rad, rad/s, rad/s)
-  double J = 0.0;                             // eq. (4.11) at the solution
-  PlanVec q_diag{};                           // the Q used
-  AxisBangBang estimate_theta, estimate_phi;  // the one-axis estimates of section 4.3
-  int estimated_steps = 0;                    // max of the two
+  double theta_f = 0.0, phi_f = 0.0;   // rad
+  double u_max = 0.0;                  // A
+  double dt = 0.0;                     // s
+  int steps = 0;                       // N: T_min = N dt
+  double t_min = 0.0;                  // s
+  bool reached = false;                // terminal error within the tolerance at N
+  bool memo_round_limit_held = false;  // found within the memo's three rounds (kFast: N_est - 3
+                                       // <= steps <= N_est - 1, the same range)
+  ControlSequence controls;            // N x 4 currents (A)
+  std::vector<PlanVec> states;         // N + 1 states at the cell boundaries
+  PlanVec terminal_error{};            // x(t_f) - x_f (rad, rad, rad/s, rad/s)
+  double J = 0.0;                      // eq. (4.11) at the solution
+  PlanVec q_diag{};                    // the Q used
+  AxisBangBang estimate_theta, estimate_phi;              // the one-axis estimates of section 4.3
+  int estimated_steps = 0;                                // max of the two
   TendonPair estimated_bang_bang_pair = TendonPair::k12;  // the axis whose estimate is larger
   PairAnalysis bang_bang;          // the pair found bang-bang in the solution (and its switch)
   PairAnalysis other_pair;         // the other pair
   HamiltonianProfile hamiltonian;  // eq. (3.10) check on the solution
   int iterations = 0;              // CG iterations, all rounds
   std::vector<double> J_history;   // the accepted round's J per iteration
-  std::vector<PlanRound> rounds;   // every round, in order
+  std::vector<PlanRound> rounds;   // every round, by increasing N (one per N)
+  PlannerMethod method = PlannerMethod::kFast;
+  double planning_seconds = 0.0;  // wall time of plan_time_optimal (a measurement, not a result)
 };
 
 // Plans the move from upright rest to (theta_f, phi_f) at rest. Throws std::invalid_argument

@@ -58,9 +58,16 @@ void print_plan(const PlanResult& r, double seconds) {
   }
 }
 
+PlannerOptions memo_method() {
+  PlannerOptions o;
+  o.method = PlannerMethod::kMemoConjugateGradient;
+  return o;
+}
+
+// The memo's procedure (section 4.3 rounds, bounded CG).
 TEST(TendonPlannerFigure41, MatchesTheMemosDescriptionOfTheOptimalControl) {
   const auto t0 = std::chrono::steady_clock::now();
-  const PlanResult r = plan_time_optimal(kTheta, kPhi);
+  const PlanResult r = plan_time_optimal(kTheta, kPhi, memo_method());
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   print_plan(r, secs);
   std::printf(
@@ -100,18 +107,71 @@ TEST(TendonPlannerFigure41, MatchesTheMemosDescriptionOfTheOptimalControl) {
   ASSERT_EQ(below.steps, r.steps - 1);
   EXPECT_GT(below.hamiltonian.lambda, 0.0);
   EXPECT_LE(below.hamiltonian.max_abs, 0.05);
-  EXPECT_LT(secs, 30.0);
+}
+
+// The fast method (the default, bounded Gauss-Newton, time_optimal_planner.hpp) against the
+// memo's procedure on the same target: the same T_min, the same bang-bang pair with one switch
+// within a cell of the memo method's, and the same Hamiltonian check one step below T_min.
+// Not asserted the same: the exact shape at N = T_min. T_min is a whole number of cells above
+// the continuous minimum time, so at N = T_min the terminal state is reachable with slack and
+// the control is not unique; each method returns the one its steps lead to (the CG's has the
+// 3-4 pair within 2 % of its bounds in all cells but the switch cell, the Gauss-Newton's,
+// whose minimum-norm steps spread the slack over the decelerating cells, in all but 1-2 more).
+// So the fast result is held to >= 90 % saturated cells. Planning time is printed, not asserted.
+TEST(TendonPlannerFigure41, FastMethodAgreesWithTheMemoProcedure) {
+  const PlanResult memo = plan_time_optimal(kTheta, kPhi, memo_method());
+  const PlanResult r = plan_time_optimal(kTheta, kPhi);
+  print_plan(r, r.planning_seconds);
+  std::printf(
+      "  T_min: fast %d steps in %.1f ms (%d Gauss-Newton iterations); memo %d steps in "
+      "%.1f ms (%d CG iterations)\n",
+      r.steps, 1e3 * r.planning_seconds, r.iterations, memo.steps, 1e3 * memo.planning_seconds,
+      memo.iterations);
+  EXPECT_EQ(r.method, PlannerMethod::kFast);
+  ASSERT_TRUE(r.reached);
+  EXPECT_EQ(r.steps, memo.steps);
+  EXPECT_TRUE(r.memo_round_limit_held);
+  EXPECT_EQ(r.bang_bang.pair, TendonPair::k34);
+  EXPECT_EQ(r.bang_bang.switches, 1);
+  EXPECT_NEAR(r.bang_bang.switch_cell, memo.bang_bang.switch_cell, 1);
+  EXPECT_GE(r.bang_bang.saturated, 0.9);
+  EXPECT_LT(r.other_pair.saturated, r.bang_bang.saturated);
+  for (const PlanVec& u : r.controls) {
+    for (double i : u) {
+      EXPECT_GE(i, 0.0);
+      EXPECT_LE(i, 4.4);
+    }
+  }
+  ASSERT_GE(r.rounds.size(), 2u);
+  const PlanRound& below = r.rounds[r.rounds.size() - 2];
+  for (std::size_t i = 1; i < r.rounds.size(); ++i) {
+    EXPECT_EQ(r.rounds[i].steps, r.rounds[i - 1].steps + 1);  // one round per N, in order
+  }
+  const PlanRound* below_accepted = nullptr;
+  for (const PlanRound& pr : r.rounds) {
+    if (pr.steps == r.steps - 1) below_accepted = &pr;
+  }
+  ASSERT_NE(below_accepted, nullptr);
+  EXPECT_FALSE(below_accepted->reached);
+  EXPECT_GT(below_accepted->hamiltonian.lambda, 0.0);
+  EXPECT_LE(below_accepted->hamiltonian.max_abs, 0.05);
+  // The Gauss-Newton's N - 1 penalty optimum is at least as good as the CG's (both minimise
+  // the same J on the same grid; the CG stops on its stall test).
+  EXPECT_LE(below_accepted->J, memo.rounds[memo.rounds.size() - 2].J * 1.0001);
+  (void)below;
 }
 
 TEST(TendonPlannerFigure41, IsDeterministic) {
-  const PlanResult a = plan_time_optimal(kTheta, kPhi);
-  const PlanResult b = plan_time_optimal(kTheta, kPhi);
-  EXPECT_EQ(a.steps, b.steps);
-  EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_EQ(a.J_history, b.J_history);
-  ASSERT_EQ(a.controls.size(), b.controls.size());
-  for (std::size_t k = 0; k < a.controls.size(); ++k) EXPECT_EQ(a.controls[k], b.controls[k]);
-  EXPECT_EQ(a.terminal_error, b.terminal_error);
+  for (const PlannerOptions& o : {PlannerOptions{}, memo_method()}) {
+    const PlanResult a = plan_time_optimal(kTheta, kPhi, o);
+    const PlanResult b = plan_time_optimal(kTheta, kPhi, o);
+    EXPECT_EQ(a.steps, b.steps);
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_EQ(a.J_history, b.J_history);
+    ASSERT_EQ(a.controls.size(), b.controls.size());
+    for (std::size_t k = 0; k < a.controls.size(); ++k) EXPECT_EQ(a.controls[k], b.controls[k]);
+    EXPECT_EQ(a.terminal_error, b.terminal_error);
+  }
 }
 
 }  // namespace
@@ -122,19 +182,31 @@ namespace {
 
 // A theta-limited target: the roles swap, 1-2 becomes the bang-bang pair (section 6.2: "which
 // pair it is that is bang-bang depends on the relative magnitude of theta_f and phi_f").
-// Not reproduced here: the memo's "at most three rounds". N_est - 1 = 47 ends at J = 1.6e-6,
-// just outside the terminal tolerance when the CG stalls, so a fourth round (N_est = 48) is
-// needed and memo_round_limit_held is false; the test does not assert it.
+// Memo procedure: not reproduced here is the memo's "at most three rounds". N_est - 1 = 47
+// ends at J = 1.6e-6, just outside the terminal tolerance when the CG stalls, so a fourth
+// round (N_est = 48) is needed and memo_round_limit_held is false; the test does not assert it.
+// Fast method: T_min is one cell lower, 47, and that is expected: the Gauss-Newton reaches the
+// N = 47 terminal state within the tolerance where the CG gave up (its stall test, J falling
+// < 0.1 % in 15 iterations), so 47 is feasible and the CG's 48 is the artefact. The test
+// asserts fast <= memo and fast >= memo - 1.
 TEST(TendonPlannerThetaLimited, PairOneTwoIsBangBang) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const PlanResult r = plan_time_optimal(0.5, 0.1);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  print_plan(r, secs);
-  ASSERT_TRUE(r.reached);
-  EXPECT_EQ(r.estimated_bang_bang_pair, TendonPair::k12);
-  EXPECT_EQ(r.bang_bang.pair, TendonPair::k12);
-  EXPECT_EQ(r.bang_bang.switches, 1);
-  EXPECT_LT(secs, 30.0);
+  for (const PlannerOptions& o : {memo_method(), PlannerOptions{}}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const PlanResult r = plan_time_optimal(0.5, 0.1, o);
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("method %s:\n", to_string(r.method));
+    print_plan(r, secs);
+    ASSERT_TRUE(r.reached);
+    EXPECT_EQ(r.estimated_bang_bang_pair, TendonPair::k12);
+    EXPECT_EQ(r.bang_bang.pair, TendonPair::k12);
+    EXPECT_EQ(r.bang_bang.switches, 1);
+  }
+  const PlanResult memo = plan_time_optimal(0.5, 0.1, memo_method());
+  const PlanResult fast = plan_time_optimal(0.5, 0.1);
+  std::printf("  theta-limited T_min: memo %d, fast %d steps\n", memo.steps, fast.steps);
+  EXPECT_LE(fast.steps, memo.steps);
+  EXPECT_GE(fast.steps, memo.steps - 1);
 }
 
 }  // namespace
