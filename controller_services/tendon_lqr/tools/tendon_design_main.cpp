@@ -5,6 +5,7 @@
 
 #include "gains_command.hpp"
 #include "plan_command.hpp"
+#include "table_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Design tools for the tendon-driven arm of MIT AI Memo 617 (SI units)"};
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   cosim::register_gains_command(app, &exit_code);
   cosim::register_plan_command(app, &exit_code);
+  cosim::register_table_command(app, &exit_code);
   CLI11_PARSE(app, argc, argv);
   return exit_code;
 }

@@ -8,3 +8,11 @@ add_library(cosim_tendon_planner
 target_include_directories(cosim_tendon_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cosim_tendon_planner PUBLIC cosim_tendon_model nlohmann_json::nlohmann_json
                                            PRIVATE cosim_warnings Eigen3::Eigen)
+
+# cosim_tendon_tables: chapter 6 of AI Memo 617: the straight-line approximation of the
+# open-loop controls (figure 6-3) and the trajectory table with the section 6.2 symmetries over
+# the workspace partition of cosim_tendon_lqr (which also holds the gain table of section 6.3).
+add_library(cosim_tendon_tables straight_line_profile.cpp trajectory_table.cpp)
+target_include_directories(cosim_tendon_tables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cosim_tendon_tables PUBLIC cosim_tendon_planner cosim_tendon_lqr
+                                          nlohmann_json::nlohmann_json PRIVATE cosim_warnings)
