@@ -6,6 +6,7 @@ add_library(cosim_orchestrator
   src/bench.cpp
   src/study_runner.cpp
   src/shell_command.cpp
+  src/swap_command.cpp
   studies/cmg_table1_study.cpp
   studies/cmg_table2_study.cpp
   studies/cmg_delay_study.cpp

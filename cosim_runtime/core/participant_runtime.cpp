@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cosim/core/signal_flag.hpp"
+#include "cosim/core/state_blob.hpp"
 
 namespace cosim {
 namespace {
@@ -91,11 +92,24 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
   service_ = find_service(self_->service);
   if (!service_) throw std::runtime_error("unknown service '" + self_->service + "'");
   role_ = step_roles(scenario_, StepGraph::build(scenario_)).at(options_.name);
+  dynamic_roster_ = scenario_.has_standbys();
+  multi_instance_ = scenario_.members_of(self_->role).size() > 1;
+  if (dynamic_roster_) {
+    active_ = !self_->standby;
+    shadow_ = self_->shadow;
+    roster_reader_ = make_reader<Roster>(*transport_, topics::kRoster, topics::roster_qos(),
+                                         [this](const Roster& r) { on_roster(r); });
+  }
+  // Liveliness toward the orchestrator, with the scenario's lease: a killed process is noticed
+  // within about a lease even when nobody launched it locally.
+  alive_writer_ = make_writer<Announcement>(*transport_, topics::alive(options_.name),
+                                            topics::alive_qos(scenario_.faults.lease_ns));
 }
 
 ParticipantRuntime::~ParticipantRuntime() {
   // Readers first: no callback may run into a half-destroyed runtime.
   inputs_.clear();
+  roster_reader_ = {};
   grant_reader_ = {};
   shutdown_reader_ = {};
   config_reader_ = {};
@@ -129,8 +143,116 @@ void ParticipantRuntime::report_event(StepIndex step, const std::string& kind,
   event_writer_.write(e);
 }
 
+void ParticipantRuntime::on_state(std::function<std::vector<std::uint8_t>()> export_fn,
+                                  std::function<void(const std::vector<std::uint8_t>&)> import_fn,
+                                  std::uint32_t version) {
+  export_fn_ = std::move(export_fn);
+  import_fn_ = std::move(import_fn);
+  state_version_ = version;
+}
+
+void ParticipantRuntime::declare_memoryless() { memoryless_ = true; }
+
+std::string ParticipantRuntime::export_state_locked() const {
+  if (!dynamic_roster_ || !multi_instance_ || (!export_fn_ && !memoryless_)) return "";
+  StateBlob blob;
+  blob.service = service_->name;
+  blob.version = state_version_;
+  if (export_fn_) blob.payload = export_fn_();
+  return encode_state_blob(blob);
+}
+
+bool ParticipantRuntime::accepts_source(const std::string& wired, bool follow_role,
+                                        const std::string& source) const {
+  if (source == wired) return true;
+  if (!follow_role) return false;
+  const ParticipantSpec* w = scenario_.find(wired);
+  const ParticipantSpec* s = scenario_.find(source);
+  return w && s && s->role == w->role;
+}
+
+void ParticipantRuntime::report_stray(const std::string& input, const std::string& source,
+                                      StepIndex step) {
+  if (!strays_reported_.insert(input + "\n" + source).second) return;
+  std::fprintf(stderr, "%s: ignoring samples of '%s' on %s: not in the run's roster\n",
+               options_.name.c_str(), source.c_str(), input.c_str());
+  report_event(step, "stray",
+               "ignored samples of '" + source + "' on input " + input +
+                   " of " + options_.name + ": not an instance of the wired role");
+}
+
+const Roster* ParticipantRuntime::roster_for(StepIndex k) const {
+  auto v = step_version_.find(k);
+  if (v == step_version_.end()) return nullptr;
+  auto r = rosters_.find(v->second);
+  return r == rosters_.end() ? nullptr : &r->second;
+}
+
+std::string ParticipantRuntime::source_for(const std::string& wired, bool follow_role,
+                                           StepIndex k) const {
+  if (!dynamic_roster_) return wired;
+  const Roster* r = roster_for(k);
+  if (!r) return wired;  // progress_locked never asks before the roster is here
+  const ParticipantSpec* w = scenario_.find(wired);
+  for (const auto& e : r->entries) {
+    if (follow_role) {
+      if (w && e.role == w->role && e.active) return e.present ? e.name : "";
+    } else if (e.name == wired) {
+      if (!e.present) return "";
+      return e.active || e.shadow ? e.name : "";
+    }
+  }
+  return follow_role ? "" : wired;
+}
+
+void ParticipantRuntime::update_activity_locked(StepIndex k) {
+  const Roster* r = roster_for(k);
+  if (!r) return;
+  for (const auto& e : r->entries) {
+    if (e.name != options_.name) continue;
+    active_ = e.active;
+    shadow_ = e.shadow;
+    swapped_out_ = !e.present;
+  }
+}
+
+void ParticipantRuntime::on_roster(const Roster& r) {
+  std::lock_guard<std::mutex> lock(mu_);
+  rosters_[r.version] = r;
+  // Promoted at a step already computed (as a standby): make that step's outputs count.
+  if (started_ && next_step_ > 0) {
+    const StepIndex last = next_step_ - 1;
+    const bool was_active = active_;
+    update_activity_locked(last);
+    if (active_ && !was_active)
+      for (auto& o : outputs_) o->republish(last);
+  }
+  progress_locked();
+  cv_.notify_all();
+}
+
 void ParticipantRuntime::on_grant(const StepGrant& g) {
   std::lock_guard<std::mutex> lock(mu_);
+  if (dynamic_roster_) {
+    auto& v = step_version_[g.step];
+    if (g.roster_version > v) v = g.roster_version;
+    if (!g.handover.empty() && (!started_ || g.step >= next_step_))
+      pending_import_[g.step] = g.handover;
+    if (started_ && g.step < next_step_) {
+      const bool was_active = active_;
+      update_activity_locked(g.step);
+      if (active_ && !was_active)
+        for (auto& o : outputs_) o->republish(g.step);
+    }
+  }
+  if (!started_) {
+    // The first explicit grant says where this participant starts: step 0 at the start of a
+    // run, the current step for a replacement that joins a paused run.
+    started_ = true;
+    next_step_ = g.step;
+    if (g.step > 0)
+      for (const auto& in : inputs_) in->drop_through(g.step - 1);
+  }
   if (g.step > granted_) granted_ = g.step;
   progress_locked();
 }
@@ -151,11 +273,30 @@ void ParticipantRuntime::fail_locked(StepIndex k, const std::string& why) {
 }
 
 void ParticipantRuntime::progress_locked() {
-  if (!stepping_ || failed_ || shutdown_) return;
+  if (!stepping_ || !started_ || failed_ || shutdown_ || swapped_out_) return;
   while (next_step_ < config_.steps && granted_ >= next_step_) {
     const StepIndex k = next_step_;
     StepIndex at = k;  // the step a failure belongs to
     try {
+      if (dynamic_roster_) {
+        if (!roster_for(k)) return;  // its grant's roster version has not arrived yet
+        update_activity_locked(k);
+        if (swapped_out_) {
+          cv_.notify_all();
+          return;
+        }
+        auto imp = pending_import_.find(k);
+        if (imp != pending_import_.end() && !outputs_done_ && early_published_ != k) {
+          const StateBlob blob = decode_state_blob(imp->second);
+          if (blob.service == service_->name && blob.version == state_version_ && import_fn_) {
+            import_fn_(blob.payload);
+            report_event(k, "handover",
+                         "imported " + std::to_string(state_blob_bytes(imp->second)) +
+                             " bytes of state");
+          }
+        }
+        pending_import_.erase(pending_import_.begin(), pending_import_.upper_bound(k));
+      }
       if (!outputs_done_) {
         for (const auto& in : inputs_)
           if (in->feedthrough() && !in->has(k)) return;
@@ -172,9 +313,13 @@ void ParticipantRuntime::progress_locked() {
         StepDone d;
         d.step = k;
         d.name = options_.name;
+        d.state = export_state_locked();
         done_writer_.write(d);
       }
-      if (!any_feedthrough_ && k + 1 < config_.steps && outputs_fn_) {
+      // An instance of a role with standbys learns whether it is active at k+1 only from
+      // grant k+1, so it cannot publish early.
+      const bool may_publish_early = !(dynamic_roster_ && multi_instance_);
+      if (!any_feedthrough_ && may_publish_early && k + 1 < config_.steps && outputs_fn_) {
         at = k + 1;
         outputs_fn_(context(k + 1));
         early_published_ = k + 1;
@@ -195,6 +340,14 @@ int ParticipantRuntime::run() {
                            " sets an update() but the catalog says it has none: its done would "
                            "be implied before its update ran");
   announce(ParticipantState::joined, "");
+  {
+    Announcement a;
+    a.run_id = options_.run_id;
+    a.name = options_.name;
+    a.pid = static_cast<std::int32_t>(getpid());
+    a.host = host_name();
+    alive_writer_.write(a);
+  }
   {
     // Ready = every reader we depend on has matched its writer(s). Data topics are
     // transient-local, so a sample written before a late match still arrives.
@@ -222,11 +375,13 @@ int ParticipantRuntime::run() {
   announce(ParticipantState::ready, "");
 
   std::unique_lock<std::mutex> lock(mu_);
-  while (!shutdown_ && !failed_ && !orchestrator_lost_ && !signal_flag().raised())
+  while (!shutdown_ && !failed_ && !orchestrator_lost_ && !swapped_out_ &&
+         !signal_flag().raised())
     cv_.wait_for(lock, std::chrono::milliseconds(100));
   const bool failed = failed_;
   const bool lost = orchestrator_lost_ && !shutdown_;
-  const bool interrupted = !shutdown_ && !failed && !lost;
+  const bool swapped_out = swapped_out_ && !shutdown_ && !failed;
+  const bool interrupted = !shutdown_ && !failed && !lost && !swapped_out;
   const StepIndex at = next_step_;
   const std::string failure = failure_;
   stepping_ = false;
@@ -253,6 +408,12 @@ int ParticipantRuntime::run() {
     std::fprintf(stderr, "%s: lost the orchestrator (liveliness) at step %lld; exiting\n",
                  options_.name.c_str(), static_cast<long long>(at));
     return kExitOrchestratorLost;
+  }
+  if (swapped_out) {
+    std::fprintf(stderr, "%s: swapped out at step %lld (after_swap: exit); exiting\n",
+                 options_.name.c_str(), static_cast<long long>(at));
+    announce(ParticipantState::finished, "swapped out");
+    return kExitOk;
   }
   if (interrupted) {
     announce(ParticipantState::failed, "interrupted by a signal");

@@ -10,7 +10,8 @@ namespace cosim {
 namespace {
 
 const std::set<std::string> kTopLevelKeys = {"name", "description",  "step",    "duration",
-                                             "seed", "participants", "metrics", "swaps"};
+                                             "seed", "participants", "metrics", "swaps",
+                                             "faults"};
 
 std::vector<std::string> split_dots(const std::string& key) {
   std::vector<std::string> parts;
@@ -98,6 +99,85 @@ InputWire parse_wire(const std::string& input, const YAML::Node& n, const std::s
   return InputWire{input, s.substr(0, dot), s.substr(dot + 1), where};
 }
 
+// Every role has exactly one active instance; standbys need an active one to stand by for.
+void check_roles(const Scenario& sc) {
+  for (const auto& p : sc.participants) {
+    const auto members = sc.members_of(p.role);
+    if (members.front() != &p) continue;  // each role once
+    std::vector<const ParticipantSpec*> active;
+    for (const auto* m : members)
+      if (!m->standby) active.push_back(m);
+    if (active.empty())
+      throw ScenarioError(members.front()->where, "role '" + p.role +
+                                                      "' has only standby instances: mark one "
+                                                      "of them active (remove `standby: true`)");
+    if (active.size() > 1)
+      throw ScenarioError(active[1]->where,
+                          "role '" + p.role + "' has two active instances, '" + active[0]->name +
+                              "' and '" + active[1]->name +
+                              "': give the others `standby: true` (one active per role)");
+  }
+}
+
+void parse_faults(Scenario& sc, const YAML::Node& n, const std::string& origin) {
+  if (!n.IsDefined() || n.IsNull()) return;
+  const Settings f(n, origin, "faults");
+  for (const auto& key : f.keys())
+    if (key != "lease" && key != "step_deadline" && key != "policy" && key != "pause_timeout")
+      f.fail(key, "is not a faults setting (known: lease, step_deadline, policy, pause_timeout)");
+  sc.faults.lease_ns = f.get_duration("lease", sc.faults.lease_ns);
+  sc.faults.step_deadline_ns = f.get_duration("step_deadline", sc.faults.step_deadline_ns);
+  sc.faults.pause_timeout_ns = f.get_duration("pause_timeout", sc.faults.pause_timeout_ns);
+  if (sc.faults.lease_ns <= 0) f.fail("lease", "must be positive");
+  if (sc.faults.step_deadline_ns <= 0) f.fail("step_deadline", "must be positive");
+  sc.faults.policy = f.get_string("policy", "");
+  if (!sc.faults.policy.empty() && sc.faults.policy != "failover" && sc.faults.policy != "abort" &&
+      sc.faults.policy != "pause")
+    f.fail("policy", "must be failover, abort or pause, got '" + sc.faults.policy + "'");
+}
+
+void parse_swaps(Scenario& sc, const YAML::Node& n, const std::string& origin) {
+  if (!n.IsDefined() || n.IsNull()) return;
+  if (!n.IsSequence())
+    throw ScenarioError(location_of(n, origin),
+                        "swaps: expected a list such as [{at: 1s, role: controller, to: NAME}]");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const Settings s(n[i], origin, "swaps[" + std::to_string(i) + "]");
+    if (!n[i].IsMap())
+      throw ScenarioError(location_of(n[i], origin),
+                          "swaps[" + std::to_string(i) + "]: expected {at: 1s, role: R, to: NAME}");
+    for (const auto& key : s.keys())
+      if (key != "at" && key != "at_step" && key != "role" && key != "to" && key != "strict")
+        s.fail(key, "is not a swap setting (known: at, at_step, role, to, strict)");
+    ScheduledSwap w;
+    w.where = location_of(n[i], origin);
+    if (s.has("at") == s.has("at_step"))
+      throw ScenarioError(w.where, "swaps[" + std::to_string(i) +
+                                       "]: give exactly one of `at` (a time) or `at_step`");
+    if (s.has("at")) {
+      const SimTimeNs at = s.get_duration("at", 0);
+      if (at < 0) s.fail("at", "must not be negative");
+      w.at_step = (at + sc.step_ns - 1) / sc.step_ns;  // first step starting at or after `at`
+    } else {
+      w.at_step = s.get_int("at_step", 0);
+    }
+    if (w.at_step <= 0 || w.at_step >= sc.steps)
+      s.fail(s.has("at") ? "at" : "at_step",
+             "must fall inside the run, after step 0 (steps 1.." + std::to_string(sc.steps - 1) +
+                 ")");
+    w.role = s.get_string("role", "");
+    w.to = s.get_string("to", "");
+    w.strict = s.get_bool("strict", false);
+    const auto members = sc.members_of(w.role);
+    if (members.size() < 2)
+      s.fail("role", "role '" + w.role + "' has no standby instance to swap to");
+    const ParticipantSpec* to = sc.find(w.to);
+    if (!to || to->role != w.role)
+      s.fail("to", "'" + w.to + "' is not an instance of role '" + w.role + "'");
+    sc.swaps.push_back(w);
+  }
+}
+
 }  // namespace
 
 const InputWire* ParticipantSpec::find_input(const std::string& input) const {
@@ -110,6 +190,33 @@ const ParticipantSpec* Scenario::find(const std::string& n) const {
   for (const auto& p : participants)
     if (p.name == n) return &p;
   return nullptr;
+}
+
+std::vector<const ParticipantSpec*> Scenario::members_of(const std::string& role) const {
+  std::vector<const ParticipantSpec*> out;
+  for (const auto& p : participants)
+    if (p.role == role) out.push_back(&p);
+  return out;
+}
+
+bool Scenario::has_standbys() const {
+  for (const auto& p : participants)
+    if (p.standby) return true;
+  return false;
+}
+
+std::string Scenario::topic_owner(const std::string& participant) const {
+  const ParticipantSpec* p = find(participant);
+  if (!p) return participant;
+  return members_of(p->role).size() > 1 ? p->role : p->name;
+}
+
+std::string Scenario::fault_policy(const std::string& participant) const {
+  const ParticipantSpec* p = find(participant);
+  if (p && p->settings.has("on_fault")) return p->settings.get_string("on_fault", "");
+  if (!faults.policy.empty()) return faults.policy;
+  if (p && members_of(p->role).size() > 1) return "failover";
+  return "abort";
 }
 
 std::string Scenario::to_yaml() const {
@@ -147,7 +254,7 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
       throw ScenarioError(location_of(kv.first, origin),
                           "unknown scenario key '" + key +
                               "' (known: name, description, step, duration, seed, participants, "
-                              "metrics, swaps)");
+                              "metrics, swaps, faults)");
   }
   for (const auto& ov : overrides) apply_override(root, ov);
   sc.root = root;
@@ -197,6 +304,17 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
     p.service = p.settings.get_string("service", "");
     p.role = p.settings.get_string("role", p.name);
     p.dds = p.settings.get_string("dds", "");
+    p.standby = p.settings.get_bool("standby", false);
+    p.shadow = p.settings.get_bool("shadow", true);
+    const std::string after = p.settings.get_string("after_swap", "standby");
+    if (after != "standby" && after != "exit")
+      p.settings.fail("after_swap", "must be 'standby' or 'exit', got '" + after + "'");
+    p.exit_after_swap = after == "exit";
+    if (p.settings.has("on_fault")) {
+      const std::string pol = p.settings.get_string("on_fault", "");
+      if (pol != "failover" && pol != "abort" && pol != "pause")
+        p.settings.fail("on_fault", "must be failover, abort or pause, got '" + pol + "'");
+    }
     if (!p.dds.empty() && p.dds != "fast" && p.dds != "cyclone")
       p.settings.fail("dds", "must be 'fast' or 'cyclone', got '" + p.dds + "'");
     const YAML::Node inputs = body["inputs"];
@@ -210,6 +328,9 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
     if (sc.find(p.name)) throw ScenarioError(p.where, owner + ": defined twice");
     sc.participants.push_back(std::move(p));
   }
+  check_roles(sc);
+  parse_faults(sc, root["faults"], origin);
+  parse_swaps(sc, root["swaps"], origin);
   return sc;
 }
 

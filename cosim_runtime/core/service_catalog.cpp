@@ -151,6 +151,10 @@ const char* type_name(TypeId t) {
       return "Roster";
     case TypeId::shutdown:
       return "Shutdown";
+    case TypeId::swap_request:
+      return "SwapRequest";
+    case TypeId::swap_reply:
+      return "SwapReply";
     case TypeId::ping:
       return "Ping";
     case TypeId::cmg_state:

@@ -8,7 +8,9 @@
 namespace cosim {
 namespace {
 
-const std::set<std::string> kCommonKeys = {"service", "role", "inputs", "dds"};
+const std::set<std::string> kCommonKeys = {"service", "role",       "inputs",  "dds",
+                                           "standby", "shadow",     "on_fault",
+                                           "after_swap"};
 
 const ServiceSpec& service_of(const ParticipantSpec& p) {
   const ServiceSpec* s = find_service(p.service);
@@ -198,6 +200,17 @@ std::map<std::string, StepRole> step_roles(const Scenario& sc, const StepGraph& 
   // A participant whose done nobody can imply (no consumer) reports it itself.
   for (auto& [name, r] : roles)
     if (!done_known[name]) r.reports_done = true;
+  // With standbys, which instance of a role is active changes at step boundaries: every
+  // participant learns it from the roster version in its grant, so nobody's grant is implied,
+  // and the instances of such a role report their own dones (which carry their state for a
+  // handover, and tell a lost instance from a slow one).
+  if (sc.has_standbys()) {
+    for (auto& [name, r] : roles) {
+      r.needs_grant = true;
+      r.grant_implying_inputs.clear();
+      if (sc.members_of(sc.find(name)->role).size() > 1) r.reports_done = true;
+    }
+  }
   return roles;
 }
 

@@ -3,43 +3,40 @@
 #include <algorithm>
 
 #include "cosim/core/signal_flag.hpp"
+#include "cosim/core/state_blob.hpp"
 
 namespace cosim {
 
 Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t domain,
-                         std::vector<ExpectedParticipant> expected)
-    : config_(config), expected_(std::move(expected)) {
-  for (std::size_t i = 0; i < expected_.size(); ++i) index_[expected_[i].name] = i;
-  done_flags_.assign(expected_.size(), 0);
+                         std::vector<ExpectedParticipant> expected, CoordinatorOptions options)
+    : config_(config), expected_(std::move(expected)), options_(std::move(options)) {
+  const std::size_t n = expected_.size();
+  for (std::size_t i = 0; i < n; ++i) index_[expected_[i].name] = i;
+  done_flags_.assign(n, 0);
+  state_.assign(n, "");
+  handover_.assign(n, Handover{});
+  ever_alive_.assign(n, 0);
+  for (const auto& s : options_.swaps)
+    swaps_.push_back(PendingSwap{s.at_step, s.role, s.to, s.strict, "scheduled", ""});
+  roster_.version = 1;
+  for (const auto& e : expected_)
+    roster_.entries.push_back(RosterEntry{e.name, e.role, !e.standby, e.standby && e.shadow, true});
+
   TransportOptions topts;
   topts.partition = topics::partition(config.run_id);
   topts.domain = domain;
   transport_ = make_transport(vendor, topts);
   config_writer_ = make_writer<RunConfig>(*transport_, topics::kRunConfig, topics::config_qos());
   roster_writer_ = make_writer<Roster>(*transport_, topics::kRoster, topics::roster_qos());
-  for (const auto& e : expected_) {
+  for (const auto& e : expected_)
     grant_writers_.push_back(
         make_writer<StepGrant>(*transport_, topics::grant(e.name), topics::grant_qos()));
-    if (e.reports_done) ++reporters_;
-  }
   shutdown_writer_ = make_writer<Shutdown>(*transport_, topics::kShutdown, topics::shutdown_qos());
-  announce_reader_ = make_reader<Announcement>(
-      *transport_, topics::kAnnouncement, topics::announcement_qos(),
-      [this](const Announcement& a) {
-        std::lock_guard<std::mutex> lock(mu_);
-        if (!index_.count(a.name)) {
-          // A process on our partition that is not in the roster: reported, never used.
-          if (std::find(strays_.begin(), strays_.end(), a.name) == strays_.end())
-            strays_.push_back(a.name);
-          return;
-        }
-        announcements_[a.name] = a;
-        if (a.state == ParticipantState::failed && failure_.empty()) {
-          failure_ = "participant '" + a.name + "' failed: " + a.detail;
-          failed_participant_ = a.name;
-        }
-        cv_.notify_all();
-      });
+  swap_reply_writer_ =
+      make_writer<SwapReply>(*transport_, topics::kSwapReply, topics::swap_qos());
+  announce_reader_ =
+      make_reader<Announcement>(*transport_, topics::kAnnouncement, topics::announcement_qos(),
+                                [this](const Announcement& a) { on_announcement(a); });
   done_reader_ = make_reader<StepDone>(*transport_, topics::kDone, topics::done_qos(),
                                        [this](const StepDone& d) { on_done(d); });
   event_reader_ = make_reader<ParticipantEvent>(
@@ -47,17 +44,86 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
         std::lock_guard<std::mutex> lock(mu_);
         if (index_.count(e.name)) events_.push_back(e);  // roster members only
       });
+  swap_reader_ = make_reader<SwapRequest>(*transport_, topics::kSwapRequest, topics::swap_qos(),
+                                          [this](const SwapRequest& r) { on_swap_request(r); });
+  const TopicQos alive_qos = topics::alive_qos(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(options_.lease).count());
+  for (std::size_t i = 0; i < n; ++i)
+    alive_readers_.push_back(make_reader<Announcement>(
+        *transport_, topics::alive(expected_[i].name), alive_qos, [](const Announcement&) {},
+        [this, i](int alive) {
+          std::unique_lock<std::mutex> lock(mu_);
+          if (alive > 0) {
+            ever_alive_[i] = 1;
+            return;
+          }
+          if (!ever_alive_[i]) return;
+          ever_alive_[i] = 0;
+          const std::string abort = lost_locked(i, "its DDS liveliness lapsed (lease " +
+                                                       std::to_string(options_.lease.count()) +
+                                                       " ms)");
+          if (!abort.empty() && failure_.empty() && !finished_) {
+            failure_ = abort;
+            failed_participant_ = expected_[i].name;
+          }
+          cv_.notify_all();
+        }));
   config_writer_.write(config_);
-  Roster roster;
-  roster.version = 1;
-  for (const auto& e : expected_) roster.entries.push_back(RosterEntry{e.name, e.role, true});
-  roster_writer_.write(roster);
+  roster_writer_.write(roster_);
 }
 
 Coordinator::~Coordinator() {
+  alive_readers_.clear();
+  swap_reader_ = {};
   event_reader_ = {};
   done_reader_ = {};
   announce_reader_ = {};
+}
+
+void Coordinator::event_locked(nlohmann::json e) { run_events_.push_back(std::move(e)); }
+
+std::string Coordinator::describe_locked(std::size_t i) const {
+  std::string s = "'" + expected_[i].name + "'";
+  auto it = announcements_.find(expected_[i].name);
+  if (it != announcements_.end())
+    s += " (pid " + std::to_string(it->second.pid) + ", host " + it->second.host + ")";
+  return s;
+}
+
+void Coordinator::on_announcement(const Announcement& a) {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = index_.find(a.name);
+  if (it == index_.end()) {
+    // A process on our partition that is not in the roster: reported, never used.
+    if (std::find(strays_.begin(), strays_.end(), a.name) == strays_.end())
+      strays_.push_back(a.name);
+    return;
+  }
+  const std::size_t i = it->second;
+  // A replacement joining a paused run under the lost participant's name.
+  if (!roster_.entries[i].present && paused_for_ == a.name && a.state == ParticipantState::ready) {
+    announcements_[a.name] = a;
+    roster_.entries[i].present = true;
+    paused_for_.clear();
+    publish_roster_locked(current_);
+    handover_[i] = Handover{current_, a.name, state_[i]};
+    event_locked({{"step", current_},
+                  {"kind", "resumed"},
+                  {"participant", a.name},
+                  {"detail", "replacement " + describe_locked(i) + " joined; step " +
+                                 std::to_string(current_) + " granted again"}});
+    done_flags_[i] = 0;
+    grant_locked(current_, true);
+    cv_.notify_all();
+    return;
+  }
+  if (!roster_.entries[i].present) return;  // a lost participant's late announcements
+  announcements_[a.name] = a;
+  if (a.state == ParticipantState::failed && failure_.empty()) {
+    failure_ = "participant '" + a.name + "' failed: " + a.detail;
+    failed_participant_ = a.name;
+  }
+  cv_.notify_all();
 }
 
 std::optional<std::string> Coordinator::wait_ready(
@@ -91,19 +157,234 @@ std::optional<std::string> Coordinator::wait_ready(
   }
 }
 
+void Coordinator::publish_roster_locked(StepIndex effective_step) {
+  ++roster_.version;
+  roster_.effective_step = std::max<StepIndex>(effective_step, 0);
+  roster_writer_.write(roster_);
+}
+
 void Coordinator::grant_locked(StepIndex k, bool to_all) {
   StepGrant g;
   g.step = k;
   g.t_ns = step_start(k, config_.step_ns);
-  g.roster_version = 1;
+  g.roster_version = roster_.version;
+  for (std::size_t i = 0; i < expected_.size(); ++i) {
+    if (!roster_.entries[i].present) continue;
+    if (!to_all && !expected_[i].needs_grant) continue;
+    if (handover_[i].step == k) {
+      StepGrant h = g;
+      h.handover_from = handover_[i].from;
+      h.handover = handover_[i].blob;
+      grant_writers_[i].write(h);
+    } else {
+      grant_writers_[i].write(g);
+    }
+  }
+}
+
+std::optional<std::size_t> Coordinator::active_of_locked(const std::string& role) const {
   for (std::size_t i = 0; i < expected_.size(); ++i)
-    if (to_all || expected_[i].needs_grant) grant_writers_[i].write(g);
+    if (roster_.entries[i].role == role && roster_.entries[i].active) return i;
+  return std::nullopt;
+}
+
+std::string Coordinator::check_swap_locked(const PendingSwap& s) const {
+  auto to = index_.find(s.to);
+  if (to == index_.end()) return "'" + s.to + "' is not a participant of this run";
+  const RosterEntry& t = roster_.entries[to->second];
+  if (t.role != s.role) return "'" + s.to + "' is not an instance of role '" + s.role + "'";
+  if (!t.present) return "'" + s.to + "' is not present (lost)";
+  if (t.active) return "'" + s.to + "' is already the active instance of role '" + s.role + "'";
+  const auto from = active_of_locked(s.role);
+  if (!from) return "role '" + s.role + "' has no active instance";
+  if (s.strict) {
+    const auto& a = expected_[*from];
+    const auto& b = expected_[to->second];
+    if (a.service != b.service)
+      return "strict: '" + a.name + "' (service " + a.service + ") cannot hand its state to '" +
+             b.name + "' (service " + b.service + ")";
+    if (state_[*from].empty())
+      return "strict: '" + a.name + "' (service " + a.service + ") exports no state";
+  }
+  return "";
+}
+
+void Coordinator::reply_locked(const PendingSwap& s, bool accepted, StepIndex step,
+                               const std::string& why) {
+  if (s.mode != "requested") return;
+  SwapReply r;
+  r.request_id = s.request_id;
+  r.accepted = accepted;
+  r.step = step;
+  r.detail = why.substr(0, 1000);
+  swap_reply_writer_.write(r);
+}
+
+void Coordinator::on_swap_request(const SwapRequest& r) {
+  std::lock_guard<std::mutex> lock(mu_);
+  PendingSwap s{r.at_step, r.role, r.to, r.strict, "requested", r.request_id};
+  const StepIndex boundary = std::max<StepIndex>(current_ + 1, 1);
+  if (r.at_time_ns >= 0) s.at_step = (r.at_time_ns + config_.step_ns - 1) / config_.step_ns;
+  if (s.at_step < 0) s.at_step = boundary;
+  std::string why;
+  if (finished_ || !failure_.empty())
+    why = "the run is over";
+  else if (s.at_step < boundary)
+    why = "step " + std::to_string(s.at_step) + " has already started (the run is at step " +
+          std::to_string(current_) + ")";
+  else if (s.at_step >= config_.steps)
+    why = "step " + std::to_string(s.at_step) + " is past the end of the run (" +
+          std::to_string(config_.steps) + " steps)";
+  else
+    why = check_swap_locked(s);
+  if (!why.empty()) {
+    event_locked({{"step", current_},
+                  {"kind", "swap_refused"},
+                  {"participant", r.to},
+                  {"role", r.role},
+                  {"detail", why}});
+    reply_locked(s, false, -1, why);
+    return;
+  }
+  swaps_.push_back(s);
+}
+
+void Coordinator::apply_swaps_locked(StepIndex k) {
+  for (auto it = swaps_.begin(); it != swaps_.end();) {
+    if (it->at_step > k) {
+      ++it;
+      continue;
+    }
+    const PendingSwap s = *it;
+    it = swaps_.erase(it);
+    const std::string why = check_swap_locked(s);
+    if (!why.empty()) {
+      event_locked({{"step", k},
+                    {"kind", "swap_refused"},
+                    {"participant", s.to},
+                    {"role", s.role},
+                    {"mode", s.mode},
+                    {"detail", why}});
+      reply_locked(s, false, -1, why);
+      continue;
+    }
+    const std::size_t from = *active_of_locked(s.role);
+    const std::size_t to = index_.at(s.to);
+    roster_.entries[from].active = false;
+    roster_.entries[from].shadow = expected_[from].shadow;
+    roster_.entries[to].active = true;
+    roster_.entries[to].shadow = false;
+    const bool exits = expected_[from].exit_after_swap;
+    if (exits) roster_.entries[from].present = false;
+    const bool same_service = expected_[from].service == expected_[to].service;
+    const std::string blob = same_service ? state_[from] : "";
+    handover_[to] = Handover{k, expected_[from].name, blob};
+    publish_roster_locked(k);
+    event_locked(
+        {{"step", k},
+         {"t", to_seconds(step_start(k, config_.step_ns))},
+         {"kind", "swap"},
+         {"participant", s.to},
+         {"role", s.role},
+         {"from", expected_[from].name},
+         {"to", s.to},
+         {"mode", s.mode},
+         {"handover_bytes", state_blob_bytes(blob)},
+         {"detail", std::string(same_service ? (blob.empty() ? "same service, no state exported"
+                                                             : "state handed over")
+                                             : "different service: starts from the current "
+                                               "measurement") +
+                        (exits ? "; the outgoing instance exits" : "; the outgoing instance "
+                                                                   "stays as a standby")}});
+    reply_locked(s, true, k, "applied at step " + std::to_string(k));
+  }
+}
+
+std::string Coordinator::participant_lost(const std::string& name, const std::string& reason) {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = index_.find(name);
+  if (it == index_.end()) return "";
+  std::string abort = lost_locked(it->second, reason);
+  cv_.notify_all();
+  return abort;
+}
+
+std::string Coordinator::lost_locked(std::size_t i, const std::string& reason) {
+  RosterEntry& e = roster_.entries[i];
+  if (!e.present || finished_) return "";  // already handled, swapped out, or the run is over
+  const ExpectedParticipant& x = expected_[i];
+  const StepIndex k = std::max<StepIndex>(current_, 0);
+  const std::string who = describe_locked(i);
+  e.present = false;
+  const std::string policy = x.fault_policy;
+  if (!e.active) {
+    e.shadow = false;
+    publish_roster_locked(k);
+    event_locked({{"step", k},
+                  {"kind", "standby_lost"},
+                  {"participant", x.name},
+                  {"detail", "standby " + who + " lost at step " + std::to_string(k) + ": " +
+                                 reason + "; the run goes on without it"}});
+    maybe_advance_locked();
+    return "";
+  }
+  if (policy == "failover") {
+    std::optional<std::size_t> standby;
+    for (std::size_t j = 0; j < expected_.size(); ++j)
+      if (j != i && roster_.entries[j].role == x.role && roster_.entries[j].present) {
+        standby = j;
+        break;
+      }
+    if (standby && driving_) {
+      const std::size_t j = *standby;
+      e.active = false;
+      roster_.entries[j].active = true;
+      roster_.entries[j].shadow = false;
+      const bool same_service = expected_[j].service == x.service;
+      const std::string blob = same_service ? state_[i] : "";
+      handover_[j] = Handover{k, x.name, blob};
+      publish_roster_locked(k);
+      event_locked({{"step", k},
+                    {"t", to_seconds(step_start(k, config_.step_ns))},
+                    {"kind", "failover"},
+                    {"participant", x.name},
+                    {"role", x.role},
+                    {"from", x.name},
+                    {"to", expected_[j].name},
+                    {"mode", "failover"},
+                    {"handover_bytes", state_blob_bytes(blob)},
+                    {"detail", who + " lost at step " + std::to_string(k) + ": " + reason +
+                                   "; '" + expected_[j].name + "' promoted, step " +
+                                   std::to_string(k) + " granted again"}});
+      done_flags_[i] = 0;
+      grant_locked(k, true);
+      maybe_advance_locked();
+      return "";
+    }
+  }
+  if (policy == "pause" && driving_) {
+    paused_for_ = x.name;
+    pause_since_ = std::chrono::steady_clock::now();
+    publish_roster_locked(k);
+    event_locked({{"step", k},
+                  {"kind", "paused"},
+                  {"participant", x.name},
+                  {"detail", who + " lost at step " + std::to_string(k) + ": " + reason +
+                                 "; waiting up to " +
+                                 std::to_string(options_.pause_timeout.count() / 1000) +
+                                 " s for a replacement under the same name"}});
+    return "";
+  }
+  e.present = true;  // still in the roster as it was: the run ends here
+  return "participant " + who + " lost at step " + std::to_string(k) + ": " + reason;
 }
 
 void Coordinator::on_done(const StepDone& d) {
   std::lock_guard<std::mutex> lock(mu_);
   auto it = index_.find(d.name);
   if (it == index_.end()) return;  // not in the roster: ignored
+  const std::size_t i = it->second;
+  if (!roster_.entries[i].present) return;  // a lost or swapped-out instance
   if (d.status == StepStatus::failed) {
     if (failure_.empty()) {
       failure_ =
@@ -113,21 +394,29 @@ void Coordinator::on_done(const StepDone& d) {
     cv_.notify_all();
     return;
   }
-  if (!driving_ || d.step != current_ || done_flags_[it->second]) return;  // duplicate or stale
-  if (!expected_[it->second].reports_done) return;
-  done_flags_[it->second] = 1;
-  if (++done_count_ < reporters_) return;
+  if (!d.state.empty()) state_[i] = d.state;
+  if (!driving_ || d.step != current_ || done_flags_[i]) return;  // duplicate or stale
+  if (!expected_[i].reports_done) return;
+  done_flags_[i] = 1;
+  maybe_advance_locked();
+}
+
+void Coordinator::maybe_advance_locked() {
+  if (!driving_ || finished_ || !paused_for_.empty()) return;
+  for (std::size_t i = 0; i < expected_.size(); ++i)
+    if (roster_.entries[i].present && expected_[i].reports_done && !done_flags_[i]) return;
   completed_ = current_ + 1;
   t_last_done_ = std::chrono::steady_clock::now();
+  cv_.notify_all();
   if (completed_ >= config_.steps) {
     finished_ = true;
-    cv_.notify_all();
     return;
   }
   ++current_;
   std::fill(done_flags_.begin(), done_flags_.end(), 0);
-  done_count_ = 0;
-  grant_locked(current_, false);
+  const std::uint32_t before = roster_.version;
+  apply_swaps_locked(current_);
+  grant_locked(current_, roster_.version != before);
 }
 
 DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>& on_progress,
@@ -136,20 +425,51 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
   driving_ = true;
   current_ = 0;
   t_first_grant_ = t_last_done_ = std::chrono::steady_clock::now();
+  apply_swaps_locked(0);
   grant_locked(0, true);
   StepIndex last_seen = -1;
   auto last_progress_print = std::chrono::steady_clock::now();
   auto last_change = last_progress_print;
+  auto last_regrant = last_progress_print;
   while (!finished_ && failure_.empty()) {
     cv_.wait_for(lock, std::chrono::milliseconds(100));
     const auto now = std::chrono::steady_clock::now();
-    if (completed_ != last_seen) {
-      last_seen = completed_;
-      last_change = now;
-    } else if (now - last_change > std::chrono::milliseconds(500) && !finished_) {
+    if (completed_ != last_seen || !paused_for_.empty()) {
+      if (completed_ != last_seen) last_seen = completed_;
+      last_change = last_regrant = now;
+    } else if (now - last_regrant > std::chrono::milliseconds(500) && !finished_) {
       // No step completed for a while: re-send the grant (idempotent for participants).
       grant_locked(current_, true);
+      last_regrant = now;
+    }
+    if (!paused_for_.empty() && now - pause_since_ > options_.pause_timeout && failure_.empty()) {
+      failure_ = "no replacement for '" + paused_for_ + "' joined within " +
+                 std::to_string(options_.pause_timeout.count() / 1000) + " s (policy pause)";
+      failed_participant_ = paused_for_;
+    }
+    if (paused_for_.empty() && !finished_ && failure_.empty() &&
+        now - last_change > options_.step_deadline) {
+      // The step deadline: name who has not reported, and whose outputs they wait on.
+      std::string missing;
+      std::optional<std::size_t> first;
+      for (std::size_t i = 0; i < expected_.size(); ++i) {
+        if (!roster_.entries[i].present || !expected_[i].reports_done || done_flags_[i]) continue;
+        if (!first) first = i;
+        std::string from;
+        for (const auto& s : expected_[i].sources) from += (from.empty() ? "" : ", ") + s;
+        missing += (missing.empty() ? "" : "; ") + describe_locked(i) + " has not reported it" +
+                   (from.empty() ? "" : " (it waits on the outputs of " + from + ")");
+      }
+      const std::string reason = "step " + std::to_string(current_) + " not done within " +
+                                 std::to_string(options_.step_deadline.count()) + " ms: " + missing;
       last_change = now;
+      if (first) {
+        const std::string abort = lost_locked(*first, "missed the step deadline; " + reason);
+        if (!abort.empty()) {
+          failure_ = abort;
+          failed_participant_ = expected_[*first].name;
+        }
+      }
     }
     if (on_progress && now - last_progress_print >= std::chrono::milliseconds(250)) {
       last_progress_print = now;
@@ -166,6 +486,8 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
     if (!abort.empty() && failure_.empty() && !finished_) failure_ = abort;
   }
   driving_ = false;
+  for (const auto& s : swaps_) reply_locked(s, false, -1, "the run ended before step " +
+                                                              std::to_string(s.at_step));
   if (on_progress && finished_) {
     DriveProgress p{completed_, config_.steps,
                     std::chrono::duration<double>(t_last_done_ - t_first_grant_).count()};
@@ -193,8 +515,9 @@ void Coordinator::shutdown(RunStatus status, StepIndex last_step, const std::str
 bool Coordinator::wait_finished(std::chrono::milliseconds timeout) {
   std::unique_lock<std::mutex> lock(mu_);
   return cv_.wait_for(lock, timeout, [&] {
-    for (const auto& e : expected_) {
-      auto it = announcements_.find(e.name);
+    for (std::size_t i = 0; i < expected_.size(); ++i) {
+      if (!roster_.entries[i].present) continue;
+      auto it = announcements_.find(expected_[i].name);
       if (it == announcements_.end()) return false;
       if (it->second.state != ParticipantState::finished &&
           it->second.state != ParticipantState::failed)
@@ -212,6 +535,16 @@ std::map<std::string, Announcement> Coordinator::announcements() const {
 std::vector<ParticipantEvent> Coordinator::events() const {
   std::lock_guard<std::mutex> lock(mu_);
   return events_;
+}
+
+std::vector<nlohmann::json> Coordinator::run_events() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return run_events_;
+}
+
+Roster Coordinator::roster() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return roster_;
 }
 
 std::vector<std::string> Coordinator::strays() const {

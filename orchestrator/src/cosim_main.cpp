@@ -1,7 +1,8 @@
 // cosim: the orchestrator command. `cosim run` launches a scenario's participants and drives
 // lock-step time; `cosim orchestrate` drives participants started by hand; `cosim validate`
 // checks a scenario without running it; `cosim services` lists the services; `cosim bench`
-// measures DDS round trips and lock-step rates.
+// measures DDS round trips and lock-step rates; `cosim swap` asks a running orchestrator to
+// swap a role's active instance.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
@@ -11,6 +12,7 @@
 #include "cosim/orchestrator/bench.hpp"
 #include "cosim/orchestrator/cmg_studies.hpp"
 #include "cosim/orchestrator/run_session.hpp"
+#include "cosim/orchestrator/swap_command.hpp"
 
 namespace {
 
@@ -63,6 +65,30 @@ int main(int argc, char** argv) {
   bench->add_option("--pings", bench_rq.pings, "pings per vendor pair")->capture_default_str();
   bench->add_option("--scenario", bench_rq.scenario, "loop scenario (default bench_loop.yaml)");
   bench->add_option("--out", bench_rq.out_dir, "scratch directory");
+
+  cosim::SwapCommand swap_cmd;
+  auto* swap = app.add_subcommand(
+      "swap", "ask a running orchestrator to make another instance of a role active");
+  swap->add_option("run", swap_cmd.run, "the run directory (its run.json) or the run id")
+      ->required();
+  swap->add_option("--role", swap_cmd.role, "the role to swap")->capture_default_str();
+  swap->add_option("--to", swap_cmd.to, "the instance (participant name) to make active")
+      ->required();
+  auto* at_step =
+      swap->add_option("--at-step", swap_cmd.at_step, "first step under the new instance");
+  swap->add_option("--at-time", swap_cmd.at_time,
+                   "or a simulated time (first step starting at or after it), e.g. 1s")
+      ->excludes(at_step);
+  swap->add_flag("--strict", swap_cmd.strict,
+                 "refuse the swap when the state cannot be handed over (different service, or "
+                 "a service that exports none)");
+  swap->add_option("--domain", swap_cmd.domain, "DDS domain (when RUN is a run id)")
+      ->capture_default_str();
+  swap->add_option("--dds", swap_cmd.dds, "DDS vendor to ask with (when RUN is a run id)")
+      ->check(CLI::IsMember({"fast", "cyclone"}))
+      ->capture_default_str();
+  swap->add_option("--timeout", swap_cmd.timeout_s, "seconds to wait for the answer")
+      ->capture_default_str();
 
   cosim::StudyOptions study_opts;
   std::string study_name;
@@ -119,6 +145,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*bench) return cosim::run_bench(bench_rq);
+    if (*swap) return cosim::run_swap_command(swap_cmd);
     if (*study) {
       if (study_name == "table1") return cosim::cmg_table1_study(study_opts);
       if (study_name == "table2") return cosim::cmg_table2_study(study_opts);

@@ -141,8 +141,27 @@ int execute_run(const RunRequest& rq) {
   const auto roles = step_roles(sc, graph);
   for (const auto& p : sc.participants) {
     const StepRole& r = roles.at(p.name);
-    expected.push_back({p.name, p.role, p.service, r.needs_grant, r.reports_done});
+    ExpectedParticipant e;
+    e.name = p.name;
+    e.role = p.role;
+    e.service = p.service;
+    e.needs_grant = r.needs_grant;
+    e.reports_done = r.reports_done;
+    e.standby = p.standby;
+    e.shadow = p.shadow;
+    e.exit_after_swap = p.exit_after_swap;
+    e.fault_policy = sc.fault_policy(p.name);
+    for (const auto& edge : graph.edges())
+      if (edge.consumer == p.name &&
+          std::find(e.sources.begin(), e.sources.end(), edge.source) == e.sources.end())
+        e.sources.push_back(edge.source);
+    expected.push_back(e);
   }
+  CoordinatorOptions copts;
+  copts.lease = std::chrono::milliseconds(sc.faults.lease_ns / 1'000'000);
+  copts.step_deadline = std::chrono::milliseconds(sc.faults.step_deadline_ns / 1'000'000);
+  copts.pause_timeout = std::chrono::milliseconds(sc.faults.pause_timeout_ns / 1'000'000);
+  for (const auto& w : sc.swaps) copts.swaps.push_back({w.at_step, w.role, w.to, w.strict});
   const Vendor own_vendor = rq.dds == "fast" || rq.dds == "mixed" ? Vendor::fast : Vendor::cyclone;
 
   nlohmann::json manifest;
@@ -159,10 +178,21 @@ int execute_run(const RunRequest& rq) {
   const auto t_start = std::chrono::steady_clock::now();
   std::unique_ptr<Coordinator> coord;
   try {
-    coord = std::make_unique<Coordinator>(own_vendor, cfg, rq.domain, expected);
+    coord = std::make_unique<Coordinator>(own_vendor, cfg, rq.domain, expected, copts);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: cannot start DDS (%s): %s\n", to_string(own_vendor), e.what());
     return kRunAborted;
+  }
+
+  // Where `cosim swap RUN_DIR` finds the running orchestrator (run id, DDS domain and vendor).
+  {
+    nlohmann::json live = {{"run_id", cfg.run_id},
+                           {"domain", rq.domain},
+                           {"dds", to_string(own_vendor)},
+                           {"pid", getpid()},
+                           {"scenario", sc.name},
+                           {"step_ns", sc.step_ns}};
+    std::ofstream(dir / "run.json") << live.dump(2) << "\n";
   }
 
   ProcessLauncher launcher;
@@ -204,10 +234,14 @@ int execute_run(const RunRequest& rq) {
     if (signal_flag().raised())
       return "interrupted by signal " + std::to_string(signal_flag().signal_number());
     for (const auto& c : launcher.poll()) {
-      std::string tail = last_line_of(c.log_path);
-      return "participant '" + c.name + "' (pid " + std::to_string(c.pid) + ") exited with code " +
-             std::to_string(c.exit_code) + " at step " + std::to_string(last_done) +
-             (tail.empty() ? "" : ": " + tail);
+      const std::string tail = last_line_of(c.log_path);
+      const std::string how =
+          c.exit_code > 128 ? "was killed by signal " + std::to_string(c.exit_code - 128)
+                            : "exited with code " + std::to_string(c.exit_code);
+      // The fault policy decides: a failover or a pause goes on, an abort ends the run.
+      const std::string abort =
+          coord->participant_lost(c.name, "its process " + how + (tail.empty() ? "" : ": " + tail));
+      if (!abort.empty()) return abort;
     }
     return "";
   };
@@ -229,6 +263,7 @@ int execute_run(const RunRequest& rq) {
       manifest["events"].push_back({{"step", steps}, {"kind", "fault"}, {"detail", failure}});
     }
     auto ann = coord->announcements();
+    const Roster roster = coord->roster();
     manifest["participants"] = nlohmann::json::array();
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
       const auto& p = sc.participants[i];
@@ -242,6 +277,12 @@ int execute_run(const RunRequest& rq) {
       }
       for (const auto& c : launcher.children())
         if (c.name == p.name && c.exited) j["exit_code"] = c.exit_code;
+      if (p.standby) j["standby"] = true;
+      for (const auto& r : roster.entries)
+        if (r.name == p.name) {
+          j["active_at_end"] = r.active;
+          if (!r.present) j["lost"] = true;
+        }
       manifest["participants"].push_back(j);
     }
     // Participants' events, ordered by step (arrival order differs between runs; the order
@@ -254,6 +295,7 @@ int execute_run(const RunRequest& rq) {
     for (const auto& e : events)
       manifest["events"].push_back(
           {{"step", e.step}, {"kind", e.kind}, {"participant", e.name}, {"detail", e.detail}});
+    for (const auto& e : coord->run_events()) manifest["events"].push_back(e);
     for (const auto& s : coord->strays())
       manifest["events"].push_back(
           {{"kind", "stray"}, {"detail", "ignored samples of '" + s + "', not in the roster"}});

@@ -1,6 +1,11 @@
 // cosim_recorder: a lock-step participant that writes every recorded signal to
 // <out_dir>/SOURCE.PORT.csv, one row per step, flushed every `flush_every` steps (default 1), so
 // that a run that ends early keeps every completed step on disk.
+//
+// A signal of a role with standbys (controller and controller_b sharing role `controller`) is
+// recorded per instance, with a last column `shadow` (1 = published as a standby, not
+// consumed); a step where that instance published nothing (a silent standby, or lost) has no
+// row.
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -15,6 +20,7 @@ namespace {
 
 struct RecordedSignal {
   std::unique_ptr<cosim::CsvSignalFile> file;
+  std::function<bool(cosim::StepIndex)> due;
   std::function<std::vector<double>(cosim::StepIndex)> values;
 };
 
@@ -36,15 +42,25 @@ void configure(cosim::ParticipantRuntime& rt) {
     cosim::with_data_type(out->type, [&](auto tag) {
       using T = decltype(tag);
       auto& in = rt.signal_input<T>(signal);
+      const std::string source = signal.substr(0, dot);
+      const bool per_instance =
+          rt.scenario().members_of(rt.scenario().find(source)->role).size() > 1;
+      auto names = cosim::RecordFields<T>::names();
+      if (per_instance) names.push_back("shadow");
       RecordedSignal s;
-      s.file = std::make_unique<cosim::CsvSignalFile>((dir / (signal + ".csv")).string(),
-                                                      cosim::RecordFields<T>::names());
-      s.values = [&in](cosim::StepIndex k) { return cosim::RecordFields<T>::values(in.at(k)); };
+      s.file = std::make_unique<cosim::CsvSignalFile>((dir / (signal + ".csv")).string(), names);
+      s.due = [&in](cosim::StepIndex k) { return in.due(k); };
+      s.values = [&in, per_instance](cosim::StepIndex k) {
+        auto v = cosim::RecordFields<T>::values(in.at(k));
+        if (per_instance) v.push_back(in.header_at(k).shadow ? 1.0 : 0.0);
+        return v;
+      };
       rec->signals.push_back(std::move(s));
     });
   }
   rt.on_update([rec](const cosim::StepContext& ctx) {
-    for (auto& s : rec->signals) s.file->write_row(ctx.step, ctx.t_ns, s.values(ctx.step));
+    for (auto& s : rec->signals)
+      if (s.due(ctx.step)) s.file->write_row(ctx.step, ctx.t_ns, s.values(ctx.step));
     if ((ctx.step + 1) % rec->flush_every == 0)
       for (auto& s : rec->signals) s.file->flush();
   });

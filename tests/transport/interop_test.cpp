@@ -64,6 +64,9 @@ class TransportInterop : public ::testing::TestWithParam<Direction> {
 TEST_P(TransportInterop, SamplesArriveUnchanged) {
   expect_delivered("cosim/grant", test::sample<StepGrant>());
   expect_delivered("cosim/roster", test::sample<Roster>());
+  expect_delivered("cosim/done", test::sample<StepDone>());
+  expect_delivered("cosim/swap_request", test::sample<SwapRequest>());
+  expect_delivered("cosim/swap_reply", test::sample<SwapReply>());
   expect_delivered("cosim/announce", test::sample<Announcement>());
   expect_delivered("cosim/run_config", test::sample<RunConfig>());
   expect_delivered("cosim/plant/state", test::sample<Stamped<CmgState>>());
@@ -75,7 +78,7 @@ TEST_P(TransportInterop, TransientLocalLateJoinerGetsTheLastDepthSamples) {
   qos.transient_local = true;
   qos.depth = 3;
   auto writer = make_writer<StepGrant>(*writer_side_, "cosim/late", qos);
-  for (StepIndex k = 1; k <= 5; ++k) writer.write(StepGrant{k, k * 10, 1});
+  for (StepIndex k = 1; k <= 5; ++k) writer.write(StepGrant{k, k * 10, 1, "", ""});
 
   // A participant created after the writes: a true late joiner.
   auto late_side = make_transport(GetParam().to, {partition_, 0, ""});
@@ -96,8 +99,8 @@ TEST_P(TransportInterop, AnotherPartitionIsNotHeard) {
   auto reader = make_reader<StepGrant>(*reader_side_, "cosim/grant", TopicQos{}, inbox.callback());
   auto stranger = make_writer<StepGrant>(*other_side, "cosim/grant", TopicQos{});
   auto writer = make_writer<StepGrant>(*writer_side_, "cosim/grant", TopicQos{});
-  const StepGrant ours{1, 10, 1};
-  const StepGrant theirs{666, 6660, 9};
+  const StepGrant ours{1, 10, 1, "", ""};
+  const StepGrant theirs{666, 6660, 9, "", ""};
   // Interleave the stranger's samples with ours until ours arrive: by then the stranger's
   // would have had every chance to get through too.
   const auto deadline = std::chrono::steady_clock::now() + test::kDdsTimeout;
@@ -163,7 +166,7 @@ TEST(TransportMisc, CallbackExceptionsAreContained) {
       *f, "cosim/grant", TopicQos{}, [](const StepGrant&) { throw std::runtime_error("boom"); });
   auto reader = make_reader<StepGrant>(*t, "cosim/grant", TopicQos{}, inbox.callback());
   auto writer = make_writer<StepGrant>(*f, "cosim/grant", TopicQos{});
-  EXPECT_TRUE(test::write_until_received(writer, StepGrant{1, 2, 3}, inbox));
+  EXPECT_TRUE(test::write_until_received(writer, StepGrant{1, 2, 3, "", ""}, inbox));
 }
 
 TEST(TransportMisc, TopicNameReuseWithAnotherTypeIsRefused) {
@@ -201,12 +204,12 @@ TEST(TransportMisc, NoCallbackAfterReaderIsDestroyed) {
     auto witness =
         make_reader<StepGrant>(*reader_side, "cosim/grant", TopicQos{}, survivor.callback());
     auto writer = make_writer<StepGrant>(*writer_side, "cosim/grant", TopicQos{});
-    ASSERT_TRUE(test::write_until_received(writer, StepGrant{0, 0, 0}, survivor));
-    for (StepIndex k = 1; k <= 20; ++k) writer.write(StepGrant{k, k, 0});
+    ASSERT_TRUE(test::write_until_received(writer, StepGrant{0, 0, 0, "", ""}, survivor));
+    for (StepIndex k = 1; k <= 20; ++k) writer.write(StepGrant{k, k, 0, "", ""});
     doomed = Reader<StepGrant>();
     destroyed = true;
     const std::size_t seen = survivor.items().size();
-    for (StepIndex k = 21; k <= 40; ++k) writer.write(StepGrant{k, k, 0});
+    for (StepIndex k = 21; k <= 40; ++k) writer.write(StepGrant{k, k, 0, "", ""});
     EXPECT_TRUE(survivor.wait_for(seen + 1));
     EXPECT_FALSE(called_after_destruction);
     EXPECT_GT(calls.load(), 0);

@@ -36,7 +36,7 @@ template <class T>
 class TransportWireRoundTrip : public ::testing::Test {};
 
 using AllTypes = ::testing::Types<RunConfig, Announcement, StepGrant, StepDone, ParticipantEvent,
-                                  Roster, Shutdown,
+                                  Roster, Shutdown, SwapRequest, SwapReply,
                                   Ping, Stamped<CmgState>, Stamped<CmgMeasurement>,
                                   Stamped<CmgCommand>, Stamped<CmgDisturbance>,
                                   Stamped<CmgSaturationFlags>, Stamped<TendonArmState>,

@@ -42,7 +42,7 @@ inline Announcement sample<Announcement>() {
 
 template <>
 inline StepGrant sample<StepGrant>() {
-  return StepGrant{7, 70'000'000, 3};
+  return StepGrant{7, 70'000'000, 3, "controller", "01000000deadbeef"};
 }
 
 template <>
@@ -62,6 +62,7 @@ inline StepDone sample<StepDone>() {
   d.name = "controller";
   d.status = StepStatus::failed;
   d.detail = "diverged";
+  d.state = std::string(10000, 'a');  // unbounded: a large handover blob
   return d;
 }
 
@@ -71,8 +72,20 @@ inline Roster sample<Roster>() {
   r.version = 2;
   r.effective_step = 100;
   r.entries = {
-      {"plant", "plant", true}, {"ctrl-a", "controller", false}, {"ctrl-b", "controller", true}};
+      {"plant", "plant", true, false, true},
+      {"ctrl-a", "controller", false, true, true},
+      {"ctrl-b", "controller", true, false, false}};
   return r;
+}
+
+template <>
+inline SwapRequest sample<SwapRequest>() {
+  return SwapRequest{"req-1", "controller", "controller_b", 200, -1, true};
+}
+
+template <>
+inline SwapReply sample<SwapReply>() {
+  return SwapReply{"req-1", true, 200, std::string(1024, 'r')};
 }
 
 template <>

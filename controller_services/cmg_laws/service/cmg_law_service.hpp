@@ -10,6 +10,8 @@ template <class Law>
 void configure_cmg_law(ParticipantRuntime& rt, Law law) {
   auto& meas = rt.input<CmgMeasurement>("measurement");
   auto& cmd = rt.output<CmgCommand>("command");
+  // The laws are functions of the measurement of the step alone: a handover carries no state.
+  rt.declare_memoryless();
   rt.on_outputs([law, &meas, &cmd](const StepContext& ctx) {
     const CmgMeasurement& m = meas.at(ctx.step);
     require_finite(m, "measurement", ctx.step);

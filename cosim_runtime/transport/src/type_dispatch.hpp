@@ -26,6 +26,10 @@ decltype(auto) visit_type(TypeId id, F&& f) {
       return f(std::type_identity<Roster>{});
     case TypeId::shutdown:
       return f(std::type_identity<Shutdown>{});
+    case TypeId::swap_request:
+      return f(std::type_identity<SwapRequest>{});
+    case TypeId::swap_reply:
+      return f(std::type_identity<SwapReply>{});
     case TypeId::ping:
       return f(std::type_identity<Ping>{});
     case TypeId::cmg_state:

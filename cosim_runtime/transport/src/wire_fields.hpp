@@ -34,13 +34,16 @@
 #define COSIM_WIRE_STEP_GRANT_FIELDS(X) \
   X(step, num, 0)                       \
   X(t_ns, num, 0)                       \
-  X(roster_version, num, 0)
+  X(roster_version, num, 0)              \
+  X(handover_from, str, 64)             \
+  X(handover, str, 0)
 
 #define COSIM_WIRE_STEP_DONE_FIELDS(X) \
   X(step, num, 0)                      \
   X(name, str, 64)                     \
   X(status, enm, 0)                    \
-  X(detail, str, 1024)
+  X(detail, str, 1024)                 \
+  X(state, str, 0)
 
 #define COSIM_WIRE_PARTICIPANT_EVENT_FIELDS(X) \
   X(step, num, 0)                              \
@@ -51,7 +54,23 @@
 #define COSIM_WIRE_ROSTER_ENTRY_FIELDS(X) \
   X(name, str, 64)                        \
   X(role, str, 64)                        \
-  X(active, num, 0)
+  X(active, num, 0)                       \
+  X(shadow, num, 0)                       \
+  X(present, num, 0)
+
+#define COSIM_WIRE_SWAP_REQUEST_FIELDS(X) \
+  X(request_id, str, 64)                  \
+  X(role, str, 64)                        \
+  X(to, str, 64)                          \
+  X(at_step, num, 0)                      \
+  X(at_time_ns, num, 0)                   \
+  X(strict, num, 0)
+
+#define COSIM_WIRE_SWAP_REPLY_FIELDS(X) \
+  X(request_id, str, 64)                \
+  X(accepted, num, 0)                   \
+  X(step, num, 0)                       \
+  X(detail, str, 1024)
 
 // Roster.entries (sequence<RosterEntry, kRosterEntriesBound>) is converted separately.
 #define COSIM_WIRE_ROSTER_FIELDS(X) \

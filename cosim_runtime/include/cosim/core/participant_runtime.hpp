@@ -22,6 +22,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,18 @@ enum ExitCode : int {
 
 class ParticipantRuntime;
 
+// Which instance's samples an input takes at step k. Without standbys that is always the wired
+// participant; with them, the roster of step k says (see ParticipantRuntime::source_for).
+class SourceResolver {
+ public:
+  virtual ~SourceResolver() = default;
+  // The instance whose sample of step k this input takes, or "" when none is due (a recorded
+  // standby that does not publish at k, or a lost participant).
+  virtual std::string source_for(const std::string& wired, bool follow_role, StepIndex k) const = 0;
+  virtual void report_stray(const std::string& input, const std::string& source,
+                            StepIndex step) = 0;
+};
+
 class InputPortBase {
  public:
   virtual ~InputPortBase() = default;
@@ -75,8 +88,17 @@ template <class T>
 class Input final : public InputPortBase {
  public:
   // The sample of step k; only valid in the phase where the input is guaranteed (see above).
-  const T& at(StepIndex k) const { return samples_.at(k).value; }
-  bool has(StepIndex k) const override { return !wired_ || samples_.count(k) != 0; }
+  const T& at(StepIndex k) const { return stamped_at(k).value; }
+  const SampleHeader& header_at(StepIndex k) const { return stamped_at(k).header; }
+  // False when no sample is due at k (see SourceResolver); then at(k) must not be called.
+  bool due(StepIndex k) const { return !wired_ || !resolver_->source_for(source_, follow_role_, k).empty(); }
+  bool has(StepIndex k) const override {
+    if (!wired_) return true;
+    const std::string src = resolver_->source_for(source_, follow_role_, k);
+    if (src.empty()) return true;
+    auto it = samples_.find(k);
+    return it != samples_.end() && it->second.count(src) != 0;
+  }
   void drop_through(StepIndex k) override {
     samples_.erase(samples_.begin(), samples_.upper_bound(k));
   }
@@ -84,22 +106,46 @@ class Input final : public InputPortBase {
 
  private:
   friend class ParticipantRuntime;
-  std::string source_;
-  std::map<StepIndex, Stamped<T>> samples_;
+  const Stamped<T>& stamped_at(StepIndex k) const {
+    return samples_.at(k).at(resolver_->source_for(source_, follow_role_, k));
+  }
+  std::string source_;        // the wired participant
+  bool follow_role_ = false;  // take the sample of whichever instance of its role is active
+  SourceResolver* resolver_ = nullptr;
+  std::map<StepIndex, std::map<std::string, Stamped<T>>> samples_;  // step -> source -> sample
   Reader<Stamped<T>> reader_;
 };
 
+class OutputPortBase {
+ public:
+  virtual ~OutputPortBase() = default;
+  // Writes the last sample again, unmarked: a standby promoted at a step it had already
+  // computed (in shadow, or silently) makes that step's output count.
+  virtual void republish(StepIndex k) = 0;
+};
+
 template <class T>
-class Output {
+class Output final : public OutputPortBase {
  public:
   void publish(const StepContext& ctx, const T& value) {
-    writer_.write(Stamped<T>{SampleHeader{ctx.step, *name_, false}, value});
+    last_ = Stamped<T>{SampleHeader{ctx.step, *name_, !*active_}, value};
+    have_last_ = true;
+    if (*active_ || *shadow_) writer_.write(last_);
+  }
+  void republish(StepIndex k) override {
+    if (!have_last_ || last_.header.step != k) return;
+    last_.header.shadow = false;
+    writer_.write(last_);
   }
 
  private:
   friend class ParticipantRuntime;
   const std::string* name_ = nullptr;
+  const bool* active_ = nullptr;  // this instance is its role's active one at this step
+  const bool* shadow_ = nullptr;  // a standby publishes (marked) rather than stays silent
   Writer<Stamped<T>> writer_;
+  Stamped<T> last_{};
+  bool have_last_ = false;
 };
 
 struct ParticipantOptions {
@@ -111,7 +157,7 @@ struct ParticipantOptions {
   std::chrono::milliseconds ready_timeout{30000};
 };
 
-class ParticipantRuntime {
+class ParticipantRuntime final : private SourceResolver {
  public:
   // Connects and waits for the orchestrator's RunConfig; throws std::runtime_error on timeout,
   // ScenarioError if this participant is not in the scenario.
@@ -141,6 +187,13 @@ class ParticipantRuntime {
   void on_outputs(std::function<void(const StepContext&)> f) { outputs_fn_ = std::move(f); }
   void on_update(std::function<void(const StepContext&)> f) { update_fn_ = std::move(f); }
   void on_finish(std::function<void()> f) { finish_fn_ = std::move(f); }
+  // State handover (swap, failover): `export_fn` gives the participant's internal state after a
+  // step, `import_fn` takes one exported by another instance of the same service and `version`.
+  // Both run on the step thread. A service with no memory says so with declare_memoryless().
+  void on_state(std::function<std::vector<std::uint8_t>()> export_fn,
+                std::function<void(const std::vector<std::uint8_t>&)> import_fn,
+                std::uint32_t version);
+  void declare_memoryless();
 
   // Puts an event in the run's record (manifest.json "events"), e.g. a limit that became
   // active. Callable from the step handlers. `detail` is cut to 1000 characters.
@@ -152,12 +205,20 @@ class ParticipantRuntime {
  private:
   template <class T>
   Input<T>& make_input(const std::string& port_name, const std::string& source,
-                       const std::string& source_port, bool feedthrough);
+                       const std::string& source_port, bool feedthrough, bool follow_role);
   void announce(ParticipantState state, const std::string& detail);
   void on_grant(const StepGrant& g);
   void progress_locked();
   StepContext context(StepIndex k) const;
   void fail_locked(StepIndex k, const std::string& why);
+  // SourceResolver
+  std::string source_for(const std::string& wired, bool follow_role, StepIndex k) const override;
+  void report_stray(const std::string& input, const std::string& source, StepIndex step) override;
+  bool accepts_source(const std::string& wired, bool follow_role, const std::string& source) const;
+  void on_roster(const Roster& r);
+  const Roster* roster_for(StepIndex k) const;  // the roster that step k runs under
+  void update_activity_locked(StepIndex k);     // active_/publishing_ for step k
+  std::string export_state_locked() const;
 
   ParticipantOptions options_;
   std::unique_ptr<Transport> transport_;
@@ -173,13 +234,19 @@ class ParticipantRuntime {
   Reader<RunConfig> config_reader_;
   Reader<StepGrant> grant_reader_;
   Reader<Shutdown> shutdown_reader_;
+  Reader<Roster> roster_reader_;
+  Writer<Announcement> alive_writer_;  // liveliness toward the orchestrator (scenario's lease)
 
   std::vector<std::unique_ptr<InputPortBase>> inputs_;
-  std::vector<std::shared_ptr<void>> outputs_;
+  std::vector<std::shared_ptr<OutputPortBase>> outputs_;
 
   std::function<void(const StepContext&)> outputs_fn_;
   std::function<void(const StepContext&)> update_fn_;
   std::function<void()> finish_fn_;
+  std::function<std::vector<std::uint8_t>()> export_fn_;
+  std::function<void(const std::vector<std::uint8_t>&)> import_fn_;
+  std::uint32_t state_version_ = 0;
+  bool memoryless_ = false;
 
   mutable std::mutex mu_;
   std::condition_variable cv_;
@@ -196,32 +263,57 @@ class ParticipantRuntime {
   Shutdown shutdown_msg_;
   int alive_orchestrators_ = 0;
   bool orchestrator_lost_ = false;
+
+  // Roster (only with standbys: dynamic_roster_). Every grant names the roster version its step
+  // runs under; a step waits until that roster is here.
+  bool dynamic_roster_ = false;
+  bool multi_instance_ = false;  // this participant's role has several instances
+  bool started_ = false;         // stepping starts at the step of the first explicit grant
+  std::map<std::uint32_t, Roster> rosters_;
+  std::map<StepIndex, std::uint32_t> step_version_;  // grant k -> roster version
+  std::map<StepIndex, std::string> pending_import_;  // grant k -> handover blob (hex)
+  bool active_ = true;
+  bool shadow_ = true;
+  bool swapped_out_ = false;  // the roster removed this instance (after_swap: exit)
+  std::set<std::string> strays_reported_;
 };
 
 // ---- templates ----
 
 template <class T>
 Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std::string& source,
-                                         const std::string& source_port, bool feedthrough) {
+                                         const std::string& source_port, bool feedthrough,
+                                         bool follow_role) {
   auto port = std::make_unique<Input<T>>();
   Input<T>* raw = port.get();
   raw->name_ = port_name;
   raw->feedthrough_ = feedthrough;
   raw->wired_ = !source.empty();
   raw->source_ = source;
+  raw->follow_role_ = follow_role;
+  raw->resolver_ = this;
   for (const auto& n : role_.grant_implying_inputs)
     if (n == port_name) raw->implies_grant_ = true;
   if (feedthrough) any_feedthrough_ = true;
   if (raw->wired_) {
     raw->reader_ = make_reader<Stamped<T>>(
-        *transport_, topics::data(source, source_port), topics::data_qos(),
-        [this, raw](const Stamped<T>& s) {
+        *transport_, topics::data(scenario_.topic_owner(source), source_port),
+        topics::data_qos(), [this, raw](const Stamped<T>& s) {
           std::lock_guard<std::mutex> lock(mu_);
-          // Only the wired source's own, non-shadow samples of steps still to come are consumed.
-          if (s.header.source != raw->source_ || s.header.shadow || s.header.step < next_step_)
+          if (!accepts_source(raw->source_, raw->follow_role_, s.header.source)) {
+            // Instances of one role share its topics: another instance's sample is expected
+            // on a recorder's per-instance input; anything else is a stray.
+            if (!accepts_source(raw->source_, true, s.header.source))
+              report_stray(raw->name_, s.header.source, s.header.step);
             return;
-          raw->samples_.emplace(s.header.step, s);
-          if (raw->implies_grant_ && s.header.step > granted_) granted_ = s.header.step;
+          }
+          // Without standbys a consumer takes only unmarked samples; with them the roster of
+          // the step decides whose sample counts (source_for), so all are kept until then.
+          if (!dynamic_roster_ && raw->follow_role_ && s.header.shadow) return;
+          if (started_ && s.header.step < next_step_) return;
+          raw->samples_[s.header.step].emplace(s.header.source, s);
+          if (raw->implies_grant_ && !s.header.shadow && s.header.step > granted_)
+            granted_ = s.header.step;
           progress_locked();
         });
   }
@@ -233,21 +325,23 @@ template <class T>
 Input<T>& ParticipantRuntime::input(const std::string& name) {
   const InputWire* w = self_->find_input(name);
   const bool ft = w && service_->feedthrough(self_->settings, name);
-  return make_input<T>(name, w ? w->source : "", w ? w->port : "", ft);
+  return make_input<T>(name, w ? w->source : "", w ? w->port : "", ft, true);
 }
 
 template <class T>
 Input<T>& ParticipantRuntime::signal_input(const std::string& signal) {
   const auto dot = signal.find('.');
-  return make_input<T>(signal, signal.substr(0, dot), signal.substr(dot + 1), false);
+  return make_input<T>(signal, signal.substr(0, dot), signal.substr(dot + 1), false, false);
 }
 
 template <class T>
 Output<T>& ParticipantRuntime::output(const std::string& name) {
   auto out = std::make_shared<Output<T>>();
   out->name_ = &options_.name;  // the runtime outlives its ports
-  out->writer_ =
-      make_writer<Stamped<T>>(*transport_, topics::data(options_.name, name), topics::data_qos());
+  out->active_ = &active_;
+  out->shadow_ = &shadow_;
+  out->writer_ = make_writer<Stamped<T>>(
+      *transport_, topics::data(scenario_.topic_owner(options_.name), name), topics::data_qos());
   outputs_.push_back(out);
   return *out;
 }

@@ -15,6 +15,10 @@ inline const std::string kDone = "cosim/done";
 inline const std::string kRoster = "cosim/roster";
 inline const std::string kShutdown = "cosim/shutdown";
 inline const std::string kEvent = "cosim/event";
+inline const std::string kSwapRequest = "cosim/swap_request";
+inline const std::string kSwapReply = "cosim/swap_reply";
+// Each participant's liveliness, on a topic of its own so the orchestrator knows who was lost.
+inline std::string alive(const std::string& participant) { return "cosim/alive/" + participant; }
 
 // The topic of a participant's output port: "cosim/d/plant/state".
 inline std::string data(const std::string& source, const std::string& port) {
@@ -30,13 +34,20 @@ inline constexpr std::chrono::milliseconds kLease{1000};
 // Late joiners get the configuration, announcements, roster and shutdown (transient-local).
 inline TopicQos config_qos() { return {true, 1, kLease}; }
 inline TopicQos announcement_qos() { return {true, 64, kLease}; }
-inline TopicQos roster_qos() { return {true, 1, kLease}; }
+// Deep enough that a participant never misses a version it is granted under (a swap and a
+// failover can follow each other within a step).
+inline TopicQos roster_qos() { return {true, 64, kLease}; }
 inline TopicQos shutdown_qos() { return {true, 1, kLease}; }
 // Grants are volatile: a grant is re-sent until every done arrives, never replayed to a joiner.
 inline TopicQos grant_qos() { return {false, 8, kLease}; }
 inline TopicQos done_qos() { return {false, 256, kLease}; }
 // Events are rare; reliable and deep so a burst is not lost.
 inline TopicQos event_qos() { return {false, 256, kLease}; }
+inline TopicQos swap_qos() { return {false, 16, kLease}; }
+// The scenario's lease (faults.lease): orchestrator and participant compute the same QoS.
+inline TopicQos alive_qos(SimTimeNs lease_ns) {
+  return {true, 1, std::chrono::milliseconds{lease_ns / 1'000'000}};
+}
 // Data is transient-local so that a sample written just before a reader matched still reaches it
 // (the first samples after matching can otherwise be lost across vendors).
 inline TopicQos data_qos() { return {true, 32, std::chrono::milliseconds{0}}; }

@@ -26,12 +26,39 @@ struct InputWire {
 struct ParticipantSpec {
   std::string name;
   std::string role;  // defaults to the name
+  // A role may have one active instance and any number of standbys (`standby: true`). A standby
+  // gets the same inputs; with `shadow: true` (the default) it publishes its outputs marked as
+  // shadow: recorded, never consumed. `after_swap: exit` makes an outgoing instance exit
+  // instead of staying as a standby.
+  bool standby = false;
+  bool shadow = true;
+  bool exit_after_swap = false;
   std::string service;
   std::string dds;  // optional per-participant vendor override ("fast" | "cyclone")
   std::vector<InputWire> inputs;
   Settings settings;  // the participant's whole mapping
   SourceLocation where;
   const InputWire* find_input(const std::string& input) const;
+};
+
+// `swaps: [{at: 1s, role: controller, to: controller_b}]` (or `at_step: 200`; `strict: true`).
+struct ScheduledSwap {
+  StepIndex at_step = 0;  // resolved from `at` (the first step starting at or after it)
+  std::string role;
+  std::string to;
+  bool strict = false;
+  SourceLocation where;
+};
+
+// What to do when a participant is lost: `failover` to a standby of its role (the default when
+// it has one), `abort` the run (the default otherwise), or `pause` until a replacement joins
+// under the same name. `faults: {lease: 1s, step_deadline: 10s, policy: failover}`; a
+// participant's own `on_fault:` overrides the policy for it.
+struct FaultSettings {
+  SimTimeNs lease_ns = 1'000'000'000;           // DDS liveliness lease of every participant
+  SimTimeNs step_deadline_ns = 10'000'000'000;  // a step not done by then is a fault
+  SimTimeNs pause_timeout_ns = 60'000'000'000;  // `pause`: how long to wait for a replacement
+  std::string policy;                           // "" = by role (see above)
 };
 
 struct Scenario {
@@ -44,9 +71,19 @@ struct Scenario {
   std::uint64_t seed = 0;
   std::vector<ParticipantSpec> participants;
   Settings metrics;  // the optional `metrics:` mapping
+  std::vector<ScheduledSwap> swaps;
+  FaultSettings faults;
   YAML::Node root;   // the resolved document (overrides applied)
 
   const ParticipantSpec* find(const std::string& name) const;
+  // The instances of a role, in scenario order (the active one and its standbys).
+  std::vector<const ParticipantSpec*> members_of(const std::string& role) const;
+  bool has_standbys() const;  // some role has more than one instance
+  // Whose name a participant's output topics carry: its role when the role has several
+  // instances (they share the topics and are told apart by the sample header), else its name.
+  std::string topic_owner(const std::string& participant) const;
+  // The fault policy for a participant: its `on_fault`, the scenario's, or by role.
+  std::string fault_policy(const std::string& participant) const;
   std::string to_yaml() const;  // the resolved scenario, re-parseable
 };
 

@@ -34,6 +34,8 @@ enum class TypeId : std::uint8_t {
   participant_event,
   roster,
   shutdown,
+  swap_request,
+  swap_reply,
   ping,
   cmg_state,
   cmg_measurement,
@@ -60,6 +62,8 @@ COSIM_TYPE_ID(StepDone, step_done)
 COSIM_TYPE_ID(ParticipantEvent, participant_event)
 COSIM_TYPE_ID(Roster, roster)
 COSIM_TYPE_ID(Shutdown, shutdown)
+COSIM_TYPE_ID(SwapRequest, swap_request)
+COSIM_TYPE_ID(SwapReply, swap_reply)
 COSIM_TYPE_ID(Ping, ping)
 COSIM_TYPE_ID(Stamped<CmgState>, cmg_state)
 COSIM_TYPE_ID(Stamped<CmgMeasurement>, cmg_measurement)

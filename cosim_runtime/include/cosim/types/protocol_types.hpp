@@ -56,6 +56,10 @@ struct StepGrant {
   StepIndex step = 0;
   SimTimeNs t_ns = 0;
   std::uint32_t roster_version = 0;
+  // A swap or failover hands the outgoing instance's state to the incoming one in the
+  // incoming's first grant: who it came from, and the blob (hex text, see state_blob.hpp).
+  std::string handover_from;
+  std::string handover;
   bool operator==(const StepGrant&) const = default;
 };
 
@@ -66,6 +70,10 @@ struct StepDone {
   std::string name;
   StepStatus status = StepStatus::ok;
   std::string detail;  // why, when failed
+  // Members of a role that has standbys: the participant's internal state after the step
+  // (hex text of a versioned blob; empty when the service exports none). The orchestrator
+  // keeps the last one, so a swap or a failover can hand it over.
+  std::string state;
   bool operator==(const StepDone&) const = default;
 };
 
@@ -82,7 +90,9 @@ struct ParticipantEvent {
 struct RosterEntry {
   std::string name;
   std::string role;
-  bool active = true;
+  bool active = true;    // the one instance of its role whose samples consumers take
+  bool shadow = false;   // a standby that publishes, marked as shadow (recorded, not consumed)
+  bool present = true;   // false once lost (a `pause` waits for a replacement)
   bool operator==(const RosterEntry&) const = default;
 };
 
@@ -92,6 +102,25 @@ struct Roster {
   StepIndex effective_step = 0;
   std::vector<RosterEntry> entries;
   bool operator==(const Roster&) const = default;
+};
+
+// `cosim swap` asks the running orchestrator to make `to` the active instance of `role`.
+struct SwapRequest {
+  std::string request_id;
+  std::string role;
+  std::string to;
+  StepIndex at_step = -1;      // -1: the first step boundary after the request
+  SimTimeNs at_time_ns = -1;   // -1: not given (else the first step starting at or after it)
+  bool strict = false;         // refuse a swap whose state cannot be handed over
+  bool operator==(const SwapRequest&) const = default;
+};
+
+struct SwapReply {
+  std::string request_id;
+  bool accepted = false;
+  StepIndex step = -1;  // first step under the new active instance
+  std::string detail;
+  bool operator==(const SwapReply&) const = default;
 };
 
 enum class RunStatus : std::uint8_t { completed = 0, aborted = 1 };

@@ -1,18 +1,33 @@
 #pragma once
 // The orchestrator's side of lock-step time, over DDS. It publishes the RunConfig and roster,
-// waits for every expected participant to be ready, grants step k+1 only when every active
-// participant has reported step k done, and publishes the shutdown.
+// waits for every expected participant to be ready, grants step k+1 only when every present
+// participant that reports dones has reported step k done, and publishes the shutdown.
 //
 // The next grant is written from the DDS listener that receives the last done of a step (no
 // thread hop on the critical path); the caller's thread only watches: progress, re-sending a
-// grant that got no answer (the first grant after discovery can be lost), participant
-// failures, and the caller's own abort conditions (a child process exited, Ctrl-C).
+// grant that got no answer (the first grant after discovery can be lost), the step deadline,
+// participant failures, and the caller's own abort conditions (a child process exited, Ctrl-C).
+//
+// Roster. A role may have one active instance and standbys. The roster is versioned; every
+// grant names the version its step runs under, and a participant runs a step only once it has
+// that roster, so "who is active at step k" is decided by the orchestrator alone and seen alike
+// by everyone, whatever the timing. A swap (scheduled in the scenario or asked for by
+// `cosim swap`) takes effect at a step boundary: the roster is bumped before the step's grant.
+// A lost participant (process exit, DDS liveliness, step deadline) is handled by its policy:
+// `failover` promotes a standby and re-grants the unfinished step, `pause` waits for a
+// replacement under the same name, `abort` ends the run.
+//
+// Why not DDS exclusive ownership: it picks the writer by strength per sample as samples
+// arrive, so a change of owner lands at a point in wall time, not at a step boundary, and the
+// standby's shadow samples could not be recorded from the same topic. A roster version in the
+// grant makes the switch a property of simulated time, identical on every vendor and placement.
 #include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +43,25 @@ struct ExpectedParticipant {
   std::string service;
   bool needs_grant = true;   // see StepRole: grants after step 0 only to these
   bool reports_done = true;  // dones counted only from these
+  bool standby = false;
+  bool shadow = true;
+  bool exit_after_swap = false;
+  std::string fault_policy = "abort";  // failover | abort | pause
+  std::vector<std::string> sources;    // whose outputs it reads (for the step-deadline message)
+};
+
+struct ScheduledSwapRequest {
+  StepIndex at_step = 0;
+  std::string role;
+  std::string to;
+  bool strict = false;
+};
+
+struct CoordinatorOptions {
+  std::chrono::milliseconds lease{1000};           // participants' liveliness lease
+  std::chrono::milliseconds step_deadline{10000};  // a step not done by then is a fault
+  std::chrono::milliseconds pause_timeout{60000};  // `pause`: wait this long for a replacement
+  std::vector<ScheduledSwapRequest> swaps;         // from the scenario
 };
 
 struct DriveProgress {
@@ -47,7 +81,7 @@ struct DriveOutcome {
 class Coordinator {
  public:
   Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t domain,
-              std::vector<ExpectedParticipant> expected);
+              std::vector<ExpectedParticipant> expected, CoordinatorOptions options = {});
   ~Coordinator();
 
   // Returns an error message (naming the participants) or nullopt once all are ready.
@@ -58,45 +92,91 @@ class Coordinator {
   DriveOutcome drive(const std::function<void(const DriveProgress&)>& on_progress,
                      const std::function<std::string()>& abort_check);
 
+  // A participant is gone (its process exited, its liveliness lapsed, it missed the deadline).
+  // Applies its fault policy; returns the reason to abort the run, or "" when the run goes on
+  // (failover, pause, a standby lost, an instance that was swapped out and left).
+  std::string participant_lost(const std::string& name, const std::string& reason);
+
   void shutdown(RunStatus status, StepIndex last_step, const std::string& reason);
-  // Waits until every participant announced finished/failed (or the timeout).
+  // Waits until every present participant announced finished/failed (or the timeout).
   bool wait_finished(std::chrono::milliseconds timeout);
 
   std::map<std::string, Announcement> announcements() const;
   std::vector<std::string> strays() const;  // names that announced but are not in the scenario
   std::vector<ParticipantEvent> events() const;  // reported by participants, in arrival order
+  // The orchestrator's own events (swap, failover, standby_lost, paused, resumed, refused
+  // swaps), each a JSON object with step, kind, participant, detail and kind-specific fields.
+  std::vector<nlohmann::json> run_events() const;
+  Roster roster() const;
 
  private:
+  struct Handover {
+    StepIndex step = -1;
+    std::string from;
+    std::string blob;
+  };
+  struct PendingSwap {
+    StepIndex at_step = 0;
+    std::string role, to;
+    bool strict = false;
+    std::string mode;  // scheduled | requested
+    std::string request_id;
+  };
+
   void on_done(const StepDone& d);
-  // To every participant (step 0, re-sends) or only to those whose grant is not implied.
+  void on_announcement(const Announcement& a);
+  void on_swap_request(const SwapRequest& r);
+  // To every present participant (step 0, re-sends, roster changes) or only to those whose
+  // grant is not implied.
   void grant_locked(StepIndex k, bool to_all);
+  void publish_roster_locked(StepIndex effective_step);
+  void maybe_advance_locked();
+  std::string lost_locked(std::size_t i, const std::string& reason);
+  // Checks a swap against the roster now; "" when it can be applied.
+  std::string check_swap_locked(const PendingSwap& s) const;
+  void apply_swaps_locked(StepIndex k);
+  void reply_locked(const PendingSwap& s, bool accepted, StepIndex step, const std::string& why);
+  std::optional<std::size_t> active_of_locked(const std::string& role) const;
+  std::string describe_locked(std::size_t i) const;  // "'plant' (pid 12, host h)"
+  void event_locked(nlohmann::json e);
 
   RunConfig config_;
   std::vector<ExpectedParticipant> expected_;
+  CoordinatorOptions options_;
   std::map<std::string, std::size_t> index_;
   std::unique_ptr<Transport> transport_;
   Writer<RunConfig> config_writer_;
   Writer<Roster> roster_writer_;
   std::vector<Writer<StepGrant>> grant_writers_;  // one per expected participant
   Writer<Shutdown> shutdown_writer_;
+  Writer<SwapReply> swap_reply_writer_;
   Reader<Announcement> announce_reader_;
   Reader<StepDone> done_reader_;
   Reader<ParticipantEvent> event_reader_;
+  Reader<SwapRequest> swap_reader_;
+  std::vector<Reader<Announcement>> alive_readers_;  // one per expected participant
 
   mutable std::mutex mu_;
   std::condition_variable cv_;
   std::map<std::string, Announcement> announcements_;
   std::vector<std::string> strays_;
   std::vector<ParticipantEvent> events_;
+  std::vector<nlohmann::json> run_events_;
+  Roster roster_;                     // current version; entries in expected_ order
+  std::vector<std::string> state_;    // last state blob (hex) reported in a done, per participant
+  std::vector<Handover> handover_;    // what the next grant to a participant hands over
+  std::vector<char> ever_alive_;      // liveliness seen at least once
+  std::vector<PendingSwap> swaps_;
   bool driving_ = false;
   StepIndex current_ = -1;
   std::vector<char> done_flags_;
-  std::size_t done_count_ = 0;
-  std::size_t reporters_ = 0;  // participants that report done
   StepIndex completed_ = 0;
   bool finished_ = false;
   std::string failure_;
   std::string failed_participant_;
+  // `pause`: waiting for a replacement of paused_for_ since pause_since_.
+  std::string paused_for_;
+  std::chrono::steady_clock::time_point pause_since_;
   std::chrono::steady_clock::time_point t_first_grant_;
   std::chrono::steady_clock::time_point t_last_done_;
 };

@@ -1,0 +1,25 @@
+#pragma once
+// `cosim swap RUN --role ROLE --to NAME [--at-step K | --at-time T] [--strict]`: asks a running
+// orchestrator, over DDS, to make NAME the active instance of ROLE, and waits for its answer.
+#include <cstdint>
+#include <string>
+
+namespace cosim {
+
+struct SwapCommand {
+  std::string run;  // a run directory (with run.json) or a run id
+  std::string role = "controller";
+  std::string to;
+  long long at_step = -1;
+  std::string at_time;  // a duration such as 1s; empty = not given
+  bool strict = false;
+  std::uint32_t domain = 0;  // used when `run` is a run id
+  std::string dds = "cyclone";
+  int timeout_s = 30;
+};
+
+// Prints the outcome; returns 0 when the swap was applied, 1 when refused, 2 for bad input,
+// 3 when no orchestrator answered.
+int run_swap_command(const SwapCommand& cmd);
+
+}  // namespace cosim

@@ -1,0 +1,120 @@
+#include "cosim/orchestrator/swap_command.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <thread>
+
+#include "cosim/core/duration.hpp"
+#include "cosim/core/protocol_topics.hpp"
+
+namespace fs = std::filesystem;
+
+namespace cosim {
+
+int run_swap_command(const SwapCommand& cmd) {
+  std::string run_id = cmd.run;
+  std::uint32_t domain = cmd.domain;
+  Vendor vendor = parse_vendor(cmd.dds);
+  SimTimeNs step_ns = 0;
+  if (fs::is_directory(cmd.run)) {
+    const fs::path live = fs::path(cmd.run) / "run.json";
+    std::ifstream in(live);
+    if (!in) {
+      std::fprintf(stderr, "error: %s has no run.json: is it the directory of a cosim run?\n",
+                   cmd.run.c_str());
+      return 2;
+    }
+    try {
+      const auto j = nlohmann::json::parse(in);
+      run_id = j.at("run_id").get<std::string>();
+      domain = j.at("domain").get<std::uint32_t>();
+      vendor = parse_vendor(j.at("dds").get<std::string>());
+      step_ns = j.value("step_ns", SimTimeNs{0});
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s: %s\n", live.c_str(), e.what());
+      return 2;
+    }
+  }
+  if (cmd.to.empty()) {
+    std::fprintf(stderr, "error: --to NAME is required\n");
+    return 2;
+  }
+  SwapRequest rq;
+  {
+    std::random_device rd;
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "swap_%d_%08x", static_cast<int>(getpid()), rd());
+    rq.request_id = buf;
+  }
+  rq.role = cmd.role;
+  rq.to = cmd.to;
+  rq.at_step = cmd.at_step;
+  rq.strict = cmd.strict;
+  if (!cmd.at_time.empty()) {
+    try {
+      rq.at_time_ns = parse_duration(cmd.at_time);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "error: --at-time: %s\n", e.what());
+      return 2;
+    }
+  }
+
+  TransportOptions topts;
+  topts.partition = topics::partition(run_id);
+  topts.domain = domain;
+  auto transport = make_transport(vendor, topts);
+  std::mutex mu;
+  std::condition_variable cv;
+  std::optional<SwapReply> reply;
+  auto reader = make_reader<SwapReply>(*transport, topics::kSwapReply, topics::swap_qos(),
+                                       [&](const SwapReply& r) {
+                                         std::lock_guard<std::mutex> lock(mu);
+                                         if (r.request_id != rq.request_id) return;
+                                         reply = r;
+                                         cv.notify_all();
+                                       });
+  auto writer = make_writer<SwapRequest>(*transport, topics::kSwapRequest, topics::swap_qos());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(cmd.timeout_s);
+  // The request is volatile: write it once the orchestrator's reader (and its reply writer)
+  // are matched, so it is neither lost nor answered before we listen.
+  while (writer.matched_readers() < 1 || reader.matched_writers() < 1) {
+    if (std::chrono::steady_clock::now() >= deadline) {
+      std::fprintf(stderr,
+                   "error: no orchestrator of run '%s' on DDS domain %u (%s) answered within %d s "
+                   "(is the run still going?)\n",
+                   run_id.c_str(), domain, to_string(vendor), cmd.timeout_s);
+      return 3;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  writer.write(rq);
+  std::unique_lock<std::mutex> lock(mu);
+  if (!cv.wait_until(lock, deadline, [&] { return reply.has_value(); })) {
+    std::fprintf(stderr, "error: the orchestrator of run '%s' did not answer within %d s\n",
+                 run_id.c_str(), cmd.timeout_s);
+    return 3;
+  }
+  if (!reply->accepted) {
+    std::printf("swap refused: %s\n", reply->detail.c_str());
+    return 1;
+  }
+  if (step_ns > 0)
+    std::printf("swap applied: %s is the active %s from step %lld (t = %s s)\n", cmd.to.c_str(),
+                cmd.role.c_str(), static_cast<long long>(reply->step),
+                format_seconds(step_start(reply->step, step_ns)).c_str());
+  else
+    std::printf("swap applied: %s is the active %s from step %lld\n", cmd.to.c_str(),
+                cmd.role.c_str(), static_cast<long long>(reply->step));
+  return 0;
+}
+
+}  // namespace cosim
