@@ -15,4 +15,5 @@ target_link_libraries(cosim_tendon_planner PUBLIC cosim_tendon_model nlohmann_js
 add_library(cosim_tendon_tables straight_line_profile.cpp trajectory_table.cpp)
 target_include_directories(cosim_tendon_tables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cosim_tendon_tables PUBLIC cosim_tendon_planner cosim_tendon_lqr
-                                          nlohmann_json::nlohmann_json PRIVATE cosim_warnings)
+                                          nlohmann_json::nlohmann_json
+                                          PRIVATE cosim_warnings Eigen3::Eigen)

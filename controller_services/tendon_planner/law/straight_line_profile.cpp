@@ -1,10 +1,12 @@
 #include "straight_line_profile.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "planner_trajectory.hpp"
 #include "time_optimal_planner.hpp"
 
 namespace cosim {
@@ -154,6 +156,60 @@ ProfileFitError profile_fit_error(const TrajectoryProfile& p, const ControlSeque
     e.rms_all = std::sqrt(all / (4.0 * p.steps));
   }
   return e;
+}
+
+PlanVec profile_terminal_error(const TrajectoryProfile& p, const TendonParameters& parameters,
+                               int substeps) {
+  const PlannerDynamics dyn(parameters);
+  const std::vector<PlanVec> xs =
+      integrate_states(dyn, PlanVec{}, sample_profile(p), PlannerGrid{p.dt, substeps});
+  return {xs.back()[0] - p.theta_f, xs.back()[1] - p.phi_f, xs.back()[2], xs.back()[3]};
+}
+
+TrajectoryProfile refine_profile_levels(const TrajectoryProfile& p,
+                                        const TendonParameters& parameters, int substeps) {
+  if (p.steps <= 0) return p;
+  using V4 = Eigen::Vector4d;
+  auto set = [&](const V4& h) {
+    TrajectoryProfile q = p;
+    q.pair12.h1 = std::clamp(h[0], -p.u_max, p.u_max);
+    q.pair12.h2 = std::clamp(h[1], -p.u_max, p.u_max);
+    q.pair34.h1 = std::clamp(h[2], -p.u_max, p.u_max);
+    q.pair34.h2 = std::clamp(h[3], -p.u_max, p.u_max);
+    return q;
+  };
+  auto err = [&](const V4& h) {
+    const PlanVec e = profile_terminal_error(set(h), parameters, substeps);
+    return V4(e[0], e[1], e[2], e[3]);
+  };
+  V4 h(p.pair12.h1, p.pair12.h2, p.pair34.h1, p.pair34.h2);
+  V4 e = err(h);
+  if (!e.allFinite()) return p;
+  double mu = 1e-6;
+  for (int it = 0; it < 30 && e.norm() > 1e-9; ++it) {
+    Eigen::Matrix4d jac;
+    for (int j = 0; j < 4; ++j) {
+      V4 hp = h;
+      // Toward zero, to stay inside |h| <= u_max; signbit keeps the section 6.2 mirror images
+      // (h -> -h, also for h = +-0) on mirrored paths.
+      const double step = std::signbit(hp[j]) ? 1e-4 : -1e-4;
+      hp[j] += step;
+      jac.col(j) = (err(hp) - e) / step;
+    }
+    bool accepted = false;
+    for (int tries = 0; tries < 12 && !accepted; ++tries, mu *= 10.0) {
+      const Eigen::Matrix4d a = jac.transpose() * jac + mu * Eigen::Matrix4d::Identity();
+      V4 hn = h + a.ldlt().solve(-jac.transpose() * e);
+      for (int j = 0; j < 4; ++j) hn[j] = std::clamp(hn[j], -p.u_max, p.u_max);
+      const V4 en = err(hn);
+      if (en.allFinite() && en.squaredNorm() < e.squaredNorm()) {
+        h = hn, e = en, accepted = true;
+        mu = std::max(mu / 100.0, 1e-9);
+      }
+    }
+    if (!accepted) break;
+  }
+  return set(h);
 }
 
 TrajectoryProfile mirror_profile(const TrajectoryProfile& p, bool negate_theta, bool negate_phi) {

@@ -34,6 +34,7 @@
 #include <array>
 
 #include "planner_types.hpp"
+#include "tendon_types.hpp"
 
 namespace cosim {
 
@@ -82,6 +83,19 @@ StraightLinePairProfile fit_pair_profile(const ControlSequence& controls, Tendon
 // Both pairs of a plan; steps, dt, t_f, u_max and the target from the plan. Throws
 // std::invalid_argument for a plan with no controls.
 TrajectoryProfile fit_straight_line_profile(const PlanResult& plan);
+
+// The fitted form reproduces the currents, not the end state: a least-squares fit can drop a
+// short brake at the end and leave a rate error of some tenths of a rad/s. This keeps the
+// integer times and adjusts the 4 reals (h1, h2 of both pairs, |h| <= u_max) by damped
+// Gauss-Newton so that the reduced model (eq. 2.60, the planner's RK4 grid with `substeps`),
+// driven by sample_profile() from upright rest, ends as close as it can to (theta_f, phi_f) at
+// rest (J = 1/2 |x(t_f) - x_f|^2, rad and rad/s alike). Returns p unchanged when it has no
+// steps. TrajectoryTable::build() stores refined profiles.
+TrajectoryProfile refine_profile_levels(const TrajectoryProfile& p,
+                                        const TendonParameters& parameters = {}, int substeps = 2);
+// x(t_f) - x_f of the reduced model driven by sample_profile(p) from upright rest.
+PlanVec profile_terminal_error(const TrajectoryProfile& p, const TendonParameters& parameters = {},
+                               int substeps = 2);
 
 // How well a profile reproduces controls (cell by cell, A): per tendon RMS and max abs error,
 // and over all four.

@@ -73,7 +73,8 @@ TrajectoryTable TrajectoryTable::build(const WorkspacePartition& partition,
       e.reached = true;  // upright: nothing to move, steps = 0
     } else {
       const PlanResult plan = plan_time_optimal(g.center_joint.theta, g.center_joint.phi, options);
-      e.profile = fit_straight_line_profile(plan);
+      e.profile = refine_profile_levels(fit_straight_line_profile(plan), options.parameters,
+                                        options.substeps);
       e.reached = plan.reached;
       e.fit = profile_fit_error(e.profile, plan.controls);
     }

@@ -59,9 +59,11 @@ class TrajectoryTable {
   // (std::invalid_argument otherwise).
   TrajectoryTable(WorkspacePartition partition, std::vector<TrajectoryTableEntry> entries);
 
-  // Plans every first-quadrant region's center with plan_time_optimal(options) and fits the
-  // straight-line form. The upright center (alpha = 0) gets the zero profile (steps = 0: there
-  // is nothing to move; phase 2 starts at once).
+  // Plans every first-quadrant region's center with plan_time_optimal(options), fits the
+  // straight-line form and refines its levels toward the center's end state
+  // (refine_profile_levels()); `fit` compares the stored profile with the plan's controls. The
+  // upright center (alpha = 0) gets the zero profile (steps = 0: there is nothing to move; phase 2
+  // starts at once).
   static TrajectoryTable build(const WorkspacePartition& partition,
                                const PlannerOptions& options = {}, const Progress& progress = {});
 

@@ -5,3 +5,6 @@ cosim_add_test(NAME tendon_planner_unit_test LABEL unit
 cosim_add_test(NAME tendon_planner_reference_test LABEL reference TIMEOUT 120
   SOURCES planner_figure41_test.cpp
   LIBS cosim_tendon_planner)
+cosim_add_test(NAME tendon_tables_test LABEL reference
+  SOURCES trajectory_table_test.cpp
+  LIBS cosim_tendon_tables)
