@@ -11,6 +11,7 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools     # Cyclone DDS 0.10 (C API) + idlc
   libsundials-dev                     # CVODE
   libeigen3-dev
+  coinor-libipopt-dev                 # Ipopt: the tendon T_min cross-check (a test only)
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox                         # plots

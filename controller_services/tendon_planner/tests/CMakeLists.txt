@@ -8,3 +8,16 @@ cosim_add_test(NAME tendon_planner_reference_test LABEL reference TIMEOUT 120
 cosim_add_test(NAME tendon_tables_test LABEL reference
   SOURCES trajectory_table_test.cpp
   LIBS cosim_tendon_tables)
+# T_min against a direct transcription solved by Ipopt (coinor-libipopt-dev, scripts/setup.sh);
+# skipped with a message when Ipopt is not installed.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
+endif()
+if(IPOPT_FOUND)
+  cosim_add_test(NAME tendon_planner_ipopt_test LABEL reference TIMEOUT 600
+    SOURCES ipopt_cross_check_test.cpp
+    LIBS cosim_tendon_planner PkgConfig::IPOPT)
+else()
+  message(STATUS "Ipopt not found: tendon_planner_ipopt_test (T_min cross-check) not built")
+endif()
