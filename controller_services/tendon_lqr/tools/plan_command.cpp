@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <string>
 
@@ -62,13 +63,23 @@ void register_plan_command(CLI::App& app, int* exit_code) {
       o.dt = args->dt;
       o.method =
           args->method == "memo" ? PlannerMethod::kMemoConjugateGradient : PlannerMethod::kFast;
+      // Wall time, and this thread's CPU time (the machine may be shared: the CPU time is what
+      // the planner itself costs).
+      auto cpu_s = [] {
+        timespec ts{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+      };
+      const double c0 = cpu_s();
       const auto t0 = std::chrono::steady_clock::now();
       const PlanResult r = plan_time_optimal(th, ph, o);
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double cpu = cpu_s() - c0;
       nlohmann::json j = plan_to_json(r);
       j["planning_time_s"] = secs;
       j["planning_ms"] = 1e3 * secs;
+      j["planning_cpu_ms"] = 1e3 * cpu;
       std::printf("%s\n", j.dump(2).c_str());
       *exit_code = 0;
     } catch (const std::exception& e) {

@@ -100,7 +100,9 @@ void search_fast(const Problem& p, const PlannerOptions& options, PlanResult& r,
   ConjugateGradientResult c =
       solve(bang_bang_guess(r.estimate_theta, r.estimate_phi, n, options.dt, options.u_max));
   std::optional<ConjugateGradientResult> feasible, infeasible;
+  bool walked_down = false;
   if (c.reached) {
+    walked_down = true;
     feasible = c;
     tried.push_back(std::move(c));
     while (n > 1) {
@@ -129,7 +131,8 @@ void search_fast(const Problem& p, const PlannerOptions& options, PlanResult& r,
       infeasible = std::move(d);
     }
   }
-  if (options.fast_resolve_from_below && feasible && infeasible) {
+  if (options.fast_resolve_from_below && walked_down && feasible && infeasible) {
+    // (Walking up, the accepted N already started from the N - 1 solution.)
     // The memo's last round: N from the converged N - 1 penalty solution.
     ConjugateGradientResult polished = solve(stretch(infeasible->u, n));
     if (polished.reached) {
@@ -142,7 +145,16 @@ void search_fast(const Problem& p, const PlannerOptions& options, PlanResult& r,
   best = feasible ? *feasible : *infeasible;
   std::sort(tried.begin(), tried.end(),
             [](const auto& a, const auto& b) { return a.u.size() < b.u.size(); });
-  for (const auto& t : tried) r.rounds.push_back(make_round(p, t));
+  // The Hamiltonian check (eq. 3.10) costs a full costate sweep: only the accepted N and N - 1.
+  for (const auto& t : tried) {
+    const int nt = static_cast<int>(t.u.size());
+    const int nb = static_cast<int>(best.u.size());
+    if (nt == nb || nt == nb - 1) {
+      r.rounds.push_back(make_round(p, t));
+    } else {
+      r.rounds.push_back(PlanRound{nt, t.J, t.e, t.iterations, t.reached, t.u, t.J_history, {}});
+    }
+  }
   const int steps = static_cast<int>(best.u.size());
   r.memo_round_limit_held =
       best.reached && steps >= r.estimated_steps - 3 && steps <= r.estimated_steps - 1;

@@ -80,7 +80,8 @@ struct PlanRound {
   bool reached = false;
   ControlSequence controls;        // the round's final control
   std::vector<double> J_history;   // J per iteration
-  HamiltonianProfile hamiltonian;  // eq. (3.10) check on the round's final control
+  HamiltonianProfile hamiltonian;  // eq. (3.10) check on the round's final control (kFast:
+                                   // only for N = steps and steps - 1; empty otherwise)
 };
 
 struct PlanResult {
