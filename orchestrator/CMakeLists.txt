@@ -2,6 +2,7 @@ add_library(cosim_orchestrator
   src/process_launcher.cpp
   src/coordinator.cpp
   src/cmg_run_metrics.cpp
+  src/tendon_run_metrics.cpp
   src/run_session.cpp
   src/bench.cpp
   src/study_runner.cpp
@@ -12,10 +13,12 @@ add_library(cosim_orchestrator
   studies/cmg_delay_study.cpp
   studies/cmg_energy_study.cpp
   studies/cmg_polar_study.cpp
+  studies/tendon_move_study.cpp
 )
 target_include_directories(cosim_orchestrator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cosim_orchestrator PUBLIC cosim_core cosim_transport nlohmann_json::nlohmann_json
-  Threads::Threads PRIVATE cosim_cmg_time_optimal_law cosim_cmg_polar_law cosim_warnings)
+  Threads::Threads PRIVATE cosim_cmg_time_optimal_law cosim_cmg_polar_law cosim_tendon_target_settings
+  cosim_warnings)
 
 add_executable(cosim src/cosim_main.cpp)
 target_link_libraries(cosim PRIVATE cosim_orchestrator CLI11::CLI11 cosim_warnings)

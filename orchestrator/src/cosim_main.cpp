@@ -11,6 +11,7 @@
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/bench.hpp"
 #include "cosim/orchestrator/cmg_studies.hpp"
+#include "cosim/orchestrator/tendon_studies.hpp"
 #include "cosim/orchestrator/run_session.hpp"
 #include "cosim/orchestrator/swap_command.hpp"
 
@@ -96,9 +97,10 @@ int main(int argc, char** argv) {
       "study", "reproduce a report table or run a study from real co-simulations");
   study->add_option("name", study_name,
                     "table1 (CMG Table I), table2 (CMG Table II), delay (sensor delay study), "
-                    "energy (time + energy k_bar sweep, PNG), polar (polar law trajectories, PNG)")
+                    "energy (time + energy k_bar sweep, PNG), polar (polar law trajectories, PNG), "
+                    "tendon_move (two-phase tendon arm moves, figure 6-8, PNG)")
       ->required()
-      ->check(CLI::IsMember({"table1", "table2", "delay", "energy", "polar"}));
+      ->check(CLI::IsMember({"table1", "table2", "delay", "energy", "polar", "tendon_move"}));
   study->add_option("--out", study_opts.out_dir, "directory for the runs and results")
       ->capture_default_str();
   study->add_option("--dds", study_opts.dds, "DDS vendor of the runs")
@@ -152,6 +154,7 @@ int main(int argc, char** argv) {
       if (study_name == "delay") return cosim::cmg_delay_study(study_opts);
       if (study_name == "energy") return cosim::cmg_energy_study(study_opts);
       if (study_name == "polar") return cosim::cmg_polar_study(study_opts);
+      if (study_name == "tendon_move") return cosim::tendon_move_study(study_opts);
     }
   } catch (const cosim::ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -16,6 +16,7 @@
 #include "cosim/core/signal_flag.hpp"
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/cmg_run_metrics.hpp"
+#include "cosim/orchestrator/tendon_run_metrics.hpp"
 #include "cosim/orchestrator/coordinator.hpp"
 #include "cosim/orchestrator/process_launcher.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
@@ -90,6 +91,7 @@ void print_summary(const nlohmann::json& m, const fs::path& dir) {
         x["max_abs_theta_x"].get<double>(), x["max_abs_theta_y"].get<double>(),
         x["peak_abs_theta1"].get<double>(), x["peak_abs_theta2"].get<double>());
   }
+  if (m.contains("metrics")) print_tendon_summary(m["metrics"]);
   if (m.contains("failure"))
     std::printf("failure      %s\n", m["failure"].get<std::string>().c_str());
   std::printf("results      %s\n", fs::absolute(dir).string().c_str());
@@ -329,6 +331,8 @@ int execute_run(const RunRequest& rq) {
       }
       break;
     }
+    // A tendon arm move (AI Memo 617 chapter 6): the same, from the tendon plant's CSVs.
+    if (auto tendon = tendon_metrics_for_run(sc, dir, manifest["events"])) metrics = *tendon;
     manifest["metrics"] = metrics;
     write_manifest(dir, manifest);
     print_summary(manifest, dir);

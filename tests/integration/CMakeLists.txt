@@ -8,3 +8,5 @@ target_include_directories(tendon_run_integration_test PRIVATE
 cosim_add_test(NAME cmg_report_reference_test LABEL reference TIMEOUT 600
   SOURCES cmg_report_test.cpp run_helpers.cpp
   LIBS cosim_core cosim_cmg_outer_gimbal_law nlohmann_json::nlohmann_json)
+cosim_add_test(NAME tendon_move_integration_test LABEL integration TIMEOUT 600
+  SOURCES tendon_move_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)

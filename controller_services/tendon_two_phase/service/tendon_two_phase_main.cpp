@@ -6,14 +6,19 @@
 //   mode: online  plan (plan_time_optimal) and design (LQR) for the exact target at start-up;
 //                 the wall-clock planning time is measured and reported as an event.
 //   mode: table   the memo's: coarse regions from precomputed table files (sections 6.2-6.3).
+//   planner: fast (default) | memo   the planning method (PlannerOptions::method); online mode
+//                 plans when the run starts, table mode when it builds absent tables.
 //
 // Events: `planning` (step 0: how the plan was made, its t_f and the planning time), `phase`
 // (the step phase 2 takes over), `saturation` (first clamp of each motor in phase 2).
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 #include <string>
+#include <vector>
 
 #include "cosim/core/require_finite.hpp"
 #include "cosim/core/service_main.hpp"
@@ -39,6 +44,13 @@ std::shared_ptr<const cosim::TwoPhasePlanSource> make_source(const cosim::Settin
                                                              double u_max) {
   cosim::PlannerOptions po;
   po.u_max = u_max;
+  const std::string method = s.get_string("planner", "fast");
+  if (method == "fast")
+    po.method = cosim::PlannerMethod::kFast;
+  else if (method == "memo")
+    po.method = cosim::PlannerMethod::kMemoConjugateGradient;
+  else
+    s.fail("planner", "unknown planner method '" + method + "' (known: fast, memo)");
   if (mode == "online") return std::make_shared<cosim::OnlinePlanSource>(po, lqr);
   if (mode == "table") {
 #if COSIM_TWO_PHASE_TABLE_MODE
@@ -88,7 +100,12 @@ void configure(cosim::ParticipantRuntime& rt) {
   try {
     plan = &c->supervisor->command(target, 0);
   } catch (const std::exception& e) {
-    s.fail("target", std::string("cannot move there: ") + e.what());
+    // Name the component that is out of eq. (6.1)'s range when there is one.
+    const cosim::TendonPolarSetpoint p = cosim::to_polar(target);
+    std::string key = "target";
+    if (s.has("target.alpha") && p.alpha > std::numbers::pi / 4 + 1e-9) key = "target.alpha";
+    if (s.has("target.psi") && std::abs(p.psi) > std::numbers::pi / 4 + 1e-9) key = "target.psi";
+    s.fail(key, std::string("cannot move there: ") + e.what());
   }
   char ev[600];
   std::snprintf(ev, sizeof(ev),
@@ -101,6 +118,11 @@ void configure(cosim::ParticipantRuntime& rt) {
   std::fprintf(stderr, "controller: target theta = %.4f, phi = %.4f, psi = %.4f rad; %s\n",
                target.theta, target.phi, target.psi, ev);
 
+  // State handover (live swap / failover): phase, command time, cell and target as the
+  // supervisor's versioned blob; an incoming instance continues the same move.
+  rt.on_state([c] { return c->supervisor->export_state(); },
+              [c](const std::vector<std::uint8_t>& b) { c->supervisor->import_state(b); },
+              cosim::TwoPhaseSupervisor::kStateVersion);
   auto& state = rt.input<cosim::TendonArmState>("state");
   auto& command = rt.output<cosim::TendonArmCommand>("command");
   rt.on_outputs([c, &rt, &state, &command](const cosim::StepContext& ctx) {

@@ -1,0 +1,59 @@
+#pragma once
+// Metrics of a tendon-arm move (AI Memo 617 chapter 6), computed from the run's recorded CSVs
+// like the CMG metrics (cmg_run_metrics.hpp), so they describe exactly what is on disk:
+//   settle_time_s       first time after which the angle error |(theta, phi, psi) - target|
+//                       (Euclidean, rad) stays <= settle_radius (default 0.01 rad) to the end
+//                       of the run; null if it never does
+//   final_error_*       the last row's error per angle and its norm (rad)
+//   peak_current_I1..4  max current of each motor (A)
+//   saturation_time_s   time with some current clamped at a bound of eq. (5.13) (0 or u_max)
+//                       while the feedback law is in charge (after the controller's `phase`
+//                       event; the whole run for a controller without one), command held per
+//                       step (phase 1's bang-bang control sits on its bounds by design,
+//                       eqs. 3.24/3.25, and is not counted)
+#include <array>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "cosim/core/csv_signal_file.hpp"
+#include "cosim/core/scenario.hpp"
+#include "tendon_setpoint.hpp"
+
+namespace cosim {
+
+struct TendonMetricsOptions {
+  double settle_radius = 0.01;          // rad (chapter 6's "within 0.01 rad")
+  double u_max = 4.4;                   // A, the controller's clamp
+  double bound_tolerance = 1e-9;        // A, a current this close to a bound is on it
+  std::optional<double> switch_time_s;  // start of phase 2 (the controller's `phase` event)
+};
+
+struct TendonRunMetrics {
+  TendonJointSetpoint target;
+  double final_error_theta = 0, final_error_phi = 0, final_error_psi = 0, final_error = 0;
+  std::optional<double> settle_time_s;
+  std::array<double, 4> peak_current{};  // A; only with a command table
+  std::optional<double> saturation_time_s;
+  nlohmann::json to_json() const;
+};
+
+// `state`: a TendonArmState CSV; `command`: the TendonArmCommand CSV driving the plant, or
+// nullptr. Throws std::runtime_error on a missing column.
+TendonRunMetrics compute_tendon_metrics(const CsvTable& state, const CsvTable* command,
+                                        const TendonJointSetpoint& target,
+                                        const TendonMetricsOptions& options);
+
+// The run's tendon metrics: the first tendon_plant participant, the target and u_max of the
+// participant driving its command, the controller's `phase` event from `events` (the manifest's
+// list). Returns nullopt when the run has no tendon plant with a recorded state or its command
+// comes from a participant without a `target`; a JSON object with "error" when the metrics
+// cannot be computed (bad target, bad CSV).
+std::optional<nlohmann::json> tendon_metrics_for_run(const Scenario& sc,
+                                                     const std::filesystem::path& dir,
+                                                     const nlohmann::json& events);
+
+// The run summary's lines for the metrics above (no-op for other metrics).
+void print_tendon_summary(const nlohmann::json& metrics);
+
+}  // namespace cosim
