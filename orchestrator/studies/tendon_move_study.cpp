@@ -25,7 +25,7 @@ struct Target {
 
 struct Row {
   std::string target, mode;
-  double t_f = NAN, planning_ms = NAN, switch_error = NAN;
+  double t_f = NAN, planning_ms = NAN, switch_error = NAN, switch_psi = NAN;
   nlohmann::json metrics;
 };
 
@@ -81,12 +81,15 @@ int tendon_move_study(const StudyOptions& o) {
           r.planning_ms = number_after(d, "planning ");
         }
         if (e.value("kind", "") == "phase") {
-          // "error (theta, phi, psi) = (a, b, c) rad": its norm at the switch.
+          // "error (theta, phi, psi) = (a, b, c) rad" at the switch: |(a, b)| and c (psi is
+          // not controlled in phase 1, section 7.2 item 2).
           const auto at = d.find(") = (");
           double x = NAN, y = NAN, z = NAN;
           if (at != std::string::npos &&
-              std::sscanf(d.c_str() + at + 5, "%lf, %lf, %lf", &x, &y, &z) == 3)
-            r.switch_error = std::sqrt(x * x + y * y + z * z);
+              std::sscanf(d.c_str() + at + 5, "%lf, %lf, %lf", &x, &y, &z) == 3) {
+            r.switch_error = std::hypot(x, y);
+            r.switch_psi = z;
+          }
         }
       }
       rows.push_back(r);
@@ -94,11 +97,13 @@ int tendon_move_study(const StudyOptions& o) {
   }
 
   std::ostringstream md;
-  md << "| target (alpha, beta, psi) deg | mode | t_f (s) | planning (ms) | error at switch (rad) "
-        "| into 0.01 rad (s) | final error (rad) | peak I1, I2, I3, I4 (A) | saturated in phase 2 "
-        "(s) |\n|---|---|---|---|---|---|---|---|---|\n";
-  std::printf("  %-16s %-6s %7s %9s %9s %9s %10s %-27s %7s\n", "target", "mode", "t_f", "plan ms",
-              "sw error", "0.01 rad", "final err", "peak I1..I4 (A)", "sat s");
+  md << "| target (alpha, beta, psi) deg | mode | t_f (s) | planning (ms) | \\|(dtheta, dphi)\\| "
+        "at switch "
+        "(rad) | dpsi at switch (rad) | into 0.01 rad (s) | final error (rad) | peak I1, I2, I3, "
+        "I4 (A) | saturated in phase 2 "
+        "(s) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  std::printf("  %-16s %-6s %7s %8s %8s %8s %9s %10s %-27s %6s\n", "target", "mode", "t_f",
+              "plan ms", "sw th,ph", "sw psi", "0.01 rad", "final err", "peak I1..I4 (A)", "sat s");
   std::size_t i = 0;
   for (const Target& t : targets) {
     char label[64];
@@ -113,15 +118,17 @@ int tendon_move_study(const StudyOptions& o) {
                                 fmt("%.2f", x["peak_current_I2"].get<double>()) + ", " +
                                 fmt("%.2f", x["peak_current_I3"].get<double>()) + ", " +
                                 fmt("%.2f", x["peak_current_I4"].get<double>());
-      std::printf("  %-16s %-6s %7s %9s %9s %9s %10s %-27s %7s\n", label, r.mode.c_str(),
+      std::printf("  %-16s %-6s %7s %8s %8s %8s %9s %10s %-27s %6s\n", label, r.mode.c_str(),
                   fmt("%.3f", r.t_f).c_str(), fmt("%.1f", r.planning_ms).c_str(),
-                  fmt("%.4f", r.switch_error).c_str(), fmt_json("%.3f", x["settle_time_s"]).c_str(),
+                  fmt("%.4f", r.switch_error).c_str(), fmt("%.3f", r.switch_psi).c_str(),
+                  fmt_json("%.3f", x["settle_time_s"]).c_str(),
                   fmt_json("%.2e", x["final_error"]).c_str(), peaks.c_str(),
                   fmt_json("%.3f", x["saturation_time_s"]).c_str());
       md << "| " << label << " | " << r.mode << " | " << fmt("%.3f", r.t_f) << " | "
          << fmt("%.1f", r.planning_ms) << " | " << fmt("%.4f", r.switch_error) << " | "
-         << fmt_json("%.3f", x["settle_time_s"]) << " | " << fmt_json("%.2e", x["final_error"])
-         << " | " << peaks << " | " << fmt_json("%.3f", x["saturation_time_s"]) << " |\n";
+         << fmt("%.3f", r.switch_psi) << " | " << fmt_json("%.3f", x["settle_time_s"]) << " | "
+         << fmt_json("%.2e", x["final_error"]) << " | " << peaks << " | "
+         << fmt_json("%.3f", x["saturation_time_s"]) << " |\n";
     }
   }
   runner.write_file("tendon_move.md", md.str());
@@ -136,7 +143,8 @@ int tendon_move_study(const StudyOptions& o) {
         "set datafile separator ','\nset key autotitle columnhead\n"
         "set multiplot layout 1,3 title 'Two-phase control of the tendon arm (AI Memo 617 "
         "chapter 6, cf. figure 6-8): online solid, table dashed; gray: target'\n"
-        "set grid\nset xlabel 't (s)'\nset ylabel 'angle (rad)'\nset key bottom right\n";
+        "set grid\nset xlabel 't (s)'\nset ylabel 'angle (rad)'\nset key bottom right\n"
+        "set xrange [0:1.5]\n";
   i = 0;
   for (const Target& t : targets) {
     const Row& on = rows[i + 1];

@@ -127,6 +127,34 @@ TEST(TendonMove, TableModeReachesAndStaysAtARegionCentreAndOffCentre) {
   expect_reaches_and_stays(b, 40, 120, 10);
 }
 
+TEST(TendonMove, TableModeUsesTableFilesMadeByTendonDesign) {
+  // A finer partition than figure 6-4's, as files: the controller says it loaded them and uses
+  // the region of the file's partition.
+  const std::string tables = scratch_dir("tendon_move_tables");
+  const auto made = run_command(bin_dir() + "/tendon_design table --out " + tables +
+                                " --partition '15:1,30:4,45:8'");
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  const Move m = run_move(
+      "tendon_move_table_files", "tendon_move",
+      {"controller.mode=table", "controller.table=" + tables + "/trajectory_table.json",
+       "controller.gain_table=" + tables + "/gain_table.json", "controller.target.alpha=40",
+       "controller.target.beta=120", "controller.target.psi=10"});
+  expect_reaches_and_stays(m, 40, 120, 10);
+  const std::string d = (*event(m, "planning"))["detail"];
+  EXPECT_NE(d.find("tables (15:1,30:4,45:8, 13 regions) loaded"), std::string::npos) << d;
+  // A missing file is named with the setting that gave it.
+  const std::string dir = scratch_dir("tendon_move_no_table");
+  const auto r =
+      run_cosim({"run", scenario("tendon_move"), "--out", dir, "--quiet", "--set",
+                 "controller.mode=table", "--set", "controller.table=" + tables + "/missing.json"});
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  const std::string log = read_file(dir + "/logs/controller.log");
+  EXPECT_NE(log.find("--set controller.table: participant 'controller': 'table' cannot use the "
+                     "tables"),
+            std::string::npos)
+      << log;
+}
+
 TEST(TendonMove, BackwardDifferenceSensorVariantReachesAndStays) {
   const Move m = run_move("tendon_move_sensor", "tendon_move_sensor", {});
   expect_reaches_and_stays(m, 30, 45, 0);

@@ -41,7 +41,7 @@ struct Controller {
 std::shared_ptr<const cosim::TwoPhasePlanSource> make_source(const cosim::Settings& s,
                                                              const std::string& mode,
                                                              const cosim::TendonLqrOptions& lqr,
-                                                             double u_max) {
+                                                             double u_max, std::string& note) {
   cosim::PlannerOptions po;
   po.u_max = u_max;
   const std::string method = s.get_string("planner", "fast");
@@ -61,12 +61,22 @@ std::shared_ptr<const cosim::TwoPhasePlanSource> make_source(const cosim::Settin
     const std::string traj_path = s.get_string("table", "");
     const std::string gain_path = s.get_string("gain_table", "");
     const auto partition = cosim::WorkspacePartition::memo_figure_6_4();
+    const auto t0 = std::chrono::steady_clock::now();
     try {
       cosim::TrajectoryTable traj = traj_path.empty() ? cosim::TrajectoryTable::build(partition, po)
                                                       : cosim::TrajectoryTable::load(traj_path);
       cosim::GainTable gains = gain_path.empty() ? cosim::GainTable::build(cosim::FullTendonModel{},
                                                                            traj.partition(), go)
                                                  : cosim::GainTable::load(gain_path);
+      char n[200];
+      std::snprintf(
+          n, sizeof(n), "; tables (%s, %d regions) %s in %.1f ms",
+          traj.partition().to_string().c_str(), traj.partition().region_count(),
+          traj_path.empty() && gain_path.empty()   ? "built at start"
+          : traj_path.empty() || gain_path.empty() ? "built / loaded"
+                                                   : "loaded",
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      note = n;
       return std::make_shared<cosim::TablePlanSource>(std::move(traj), std::move(gains));
     } catch (const std::exception& e) {
       s.fail(traj_path.empty() && !gain_path.empty() ? "gain_table" : "table",
@@ -93,8 +103,9 @@ void configure(cosim::ParticipantRuntime& rt) {
   const cosim::TendonJointSetpoint target = cosim::tendon_target_from(s.child("target"));
 
   auto c = std::make_shared<Controller>();
+  std::string note;
   c->supervisor =
-      std::make_unique<cosim::TwoPhaseSupervisor>(make_source(s, mode, lqr, u_max), u_max);
+      std::make_unique<cosim::TwoPhaseSupervisor>(make_source(s, mode, lqr, u_max, note), u_max);
   // The set-point command of section 6.4, issued at t = 0.
   const cosim::TwoPhasePlan* plan = nullptr;
   try {
@@ -114,7 +125,7 @@ void configure(cosim::ParticipantRuntime& rt) {
                 mode.c_str(), plan->profile.t_f(), plan->profile.cells.size(),
                 plan->profile.dt * 1e3, plan->planning_s * 1e3, plan->source.c_str(), plan->u_f.I1,
                 plan->u_f.I2, plan->u_f.I3, plan->u_f.I4);
-  c->planning_event = ev;
+  c->planning_event = ev + note;
   std::fprintf(stderr, "controller: target theta = %.4f, phi = %.4f, psi = %.4f rad; %s\n",
                target.theta, target.phi, target.psi, ev);
 
