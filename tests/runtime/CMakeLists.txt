@@ -3,3 +3,5 @@ cosim_add_test(NAME runtime_unit_test LABEL unit
   LIBS cosim_core)
 cosim_add_test(NAME orchestrator_unit_test LABEL unit
   SOURCES cmg_run_metrics_test.cpp LIBS cosim_orchestrator)
+cosim_add_test(NAME tendon_run_metrics_test LABEL unit
+  SOURCES tendon_run_metrics_test.cpp LIBS cosim_orchestrator cosim_tendon_lqr)
