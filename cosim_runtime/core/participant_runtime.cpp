@@ -50,7 +50,8 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
                                              cv_.notify_all();
                                            });
   grant_reader_ = make_reader<StepGrant>(
-      *transport_, topics::grant(options_.name), topics::grant_qos(), [this](const StepGrant& g) { on_grant(g); },
+      *transport_, topics::grant(options_.name), topics::grant_qos(),
+      [this](const StepGrant& g) { on_grant(g); },
       [this](int alive) {
         std::lock_guard<std::mutex> lock(mu_);
         if (alive == 0 && alive_orchestrators_ > 0) orchestrator_lost_ = true;
@@ -177,8 +178,8 @@ void ParticipantRuntime::report_stray(const std::string& input, const std::strin
   std::fprintf(stderr, "%s: ignoring samples of '%s' on %s: not in the run's roster\n",
                options_.name.c_str(), source.c_str(), input.c_str());
   report_event(step, "stray",
-               "ignored samples of '" + source + "' on input " + input +
-                   " of " + options_.name + ": not an instance of the wired role");
+               "ignored samples of '" + source + "' on input " + input + " of " + options_.name +
+                   ": not an instance of the wired role");
 }
 
 const Roster* ParticipantRuntime::roster_for(StepIndex k) const {
@@ -290,9 +291,9 @@ void ParticipantRuntime::progress_locked() {
           const StateBlob blob = decode_state_blob(imp->second);
           if (blob.service == service_->name && blob.version == state_version_ && import_fn_) {
             import_fn_(blob.payload);
-            report_event(k, "handover",
-                         "imported " + std::to_string(state_blob_bytes(imp->second)) +
-                             " bytes of state");
+            report_event(
+                k, "handover",
+                "imported " + std::to_string(state_blob_bytes(imp->second)) + " bytes of state");
           }
         }
         pending_import_.erase(pending_import_.begin(), pending_import_.upper_bound(k));
@@ -325,8 +326,8 @@ void ParticipantRuntime::progress_locked() {
         early_published_ = k + 1;
       }
     } catch (const std::exception& e) {
-      fail_locked(at, options_.name + " at step " + std::to_string(at) + " (t = " +
-                          std::to_string(context(at).t()) + " s): " + e.what());
+      fail_locked(at, options_.name + " at step " + std::to_string(at) +
+                          " (t = " + std::to_string(context(at).t()) + " s): " + e.what());
       return;
     }
     next_step_ = k + 1;
@@ -375,8 +376,7 @@ int ParticipantRuntime::run() {
   announce(ParticipantState::ready, "");
 
   std::unique_lock<std::mutex> lock(mu_);
-  while (!shutdown_ && !failed_ && !orchestrator_lost_ && !swapped_out_ &&
-         !signal_flag().raised())
+  while (!shutdown_ && !failed_ && !orchestrator_lost_ && !swapped_out_ && !signal_flag().raised())
     cv_.wait_for(lock, std::chrono::milliseconds(100));
   const bool failed = failed_;
   const bool lost = orchestrator_lost_ && !shutdown_;

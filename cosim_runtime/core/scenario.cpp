@@ -9,9 +9,9 @@
 namespace cosim {
 namespace {
 
-const std::set<std::string> kTopLevelKeys = {"name", "description",  "step",    "duration",
-                                             "seed", "participants", "metrics", "swaps",
-                                             "faults"};
+const std::set<std::string> kTopLevelKeys = {"name",     "description", "step",
+                                             "duration", "seed",        "participants",
+                                             "metrics",  "swaps",       "faults"};
 
 std::vector<std::string> split_dots(const std::string& key) {
   std::vector<std::string> parts;
@@ -162,9 +162,8 @@ void parse_swaps(Scenario& sc, const YAML::Node& n, const std::string& origin) {
       w.at_step = s.get_int("at_step", 0);
     }
     if (w.at_step <= 0 || w.at_step >= sc.steps)
-      s.fail(s.has("at") ? "at" : "at_step",
-             "must fall inside the run, after step 0 (steps 1.." + std::to_string(sc.steps - 1) +
-                 ")");
+      s.fail(s.has("at") ? "at" : "at_step", "must fall inside the run, after step 0 (steps 1.." +
+                                                 std::to_string(sc.steps - 1) + ")");
     w.role = s.get_string("role", "");
     w.to = s.get_string("to", "");
     w.strict = s.get_bool("strict", false);

@@ -44,7 +44,16 @@ int service_main(int argc, char** argv, const std::string& service, const std::s
       return kExitBadConfig;
     }
     configure(rt);
-    return rt.run();
+    const int code = rt.run();
+    if (code == kExitInterrupted || code == kExitOrchestratorLost) {
+      // The orchestrator is gone (or we were told to stop): tearing down DDS entities would
+      // wait for acknowledgements from readers that will never answer (Cyclone waits on a
+      // killed peer until its lease expires), and the issue wants us gone within a lease.
+      // Files were flushed by the service's finish handler; the kernel closes the sockets.
+      std::fflush(nullptr);
+      std::_Exit(code);
+    }
+    return code;
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "%s: %s\n", opts.name.c_str(), e.what());
     return kExitBadConfig;

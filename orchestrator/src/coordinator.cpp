@@ -32,18 +32,18 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
     grant_writers_.push_back(
         make_writer<StepGrant>(*transport_, topics::grant(e.name), topics::grant_qos()));
   shutdown_writer_ = make_writer<Shutdown>(*transport_, topics::kShutdown, topics::shutdown_qos());
-  swap_reply_writer_ =
-      make_writer<SwapReply>(*transport_, topics::kSwapReply, topics::swap_qos());
+  swap_reply_writer_ = make_writer<SwapReply>(*transport_, topics::kSwapReply, topics::swap_qos());
   announce_reader_ =
       make_reader<Announcement>(*transport_, topics::kAnnouncement, topics::announcement_qos(),
                                 [this](const Announcement& a) { on_announcement(a); });
   done_reader_ = make_reader<StepDone>(*transport_, topics::kDone, topics::done_qos(),
                                        [this](const StepDone& d) { on_done(d); });
-  event_reader_ = make_reader<ParticipantEvent>(
-      *transport_, topics::kEvent, topics::event_qos(), [this](const ParticipantEvent& e) {
-        std::lock_guard<std::mutex> lock(mu_);
-        if (index_.count(e.name)) events_.push_back(e);  // roster members only
-      });
+  event_reader_ = make_reader<ParticipantEvent>(*transport_, topics::kEvent, topics::event_qos(),
+                                                [this](const ParticipantEvent& e) {
+                                                  std::lock_guard<std::mutex> lock(mu_);
+                                                  if (index_.count(e.name))
+                                                    events_.push_back(e);  // roster members only
+                                                });
   swap_reader_ = make_reader<SwapRequest>(*transport_, topics::kSwapRequest, topics::swap_qos(),
                                           [this](const SwapRequest& r) { on_swap_request(r); });
   const TopicQos alive_qos = topics::alive_qos(
@@ -59,9 +59,12 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
           }
           if (!ever_alive_[i]) return;
           ever_alive_[i] = 0;
-          const std::string abort = lost_locked(i, "its DDS liveliness lapsed (lease " +
-                                                       std::to_string(options_.lease.count()) +
-                                                       " ms)");
+          // Before stepping, a participant that dies is reported by the launcher (with its
+          // exit code and log) or by the join timeout, which say more than a lapsed lease.
+          if (!driving_) return;
+          const std::string abort =
+              lost_locked(i, "its DDS liveliness lapsed (lease " +
+                                 std::to_string(options_.lease.count()) + " ms)");
           if (!abort.empty() && failure_.empty() && !finished_) {
             failure_ = abort;
             failed_participant_ = expected_[i].name;
@@ -294,8 +297,9 @@ void Coordinator::apply_swaps_locked(StepIndex k) {
                                                              : "state handed over")
                                              : "different service: starts from the current "
                                                "measurement") +
-                        (exits ? "; the outgoing instance exits" : "; the outgoing instance "
-                                                                   "stays as a standby")}});
+                        (exits ? "; the outgoing instance exits"
+                               : "; the outgoing instance "
+                                 "stays as a standby")}});
     reply_locked(s, true, k, "applied at step " + std::to_string(k));
   }
 }
@@ -353,9 +357,9 @@ std::string Coordinator::lost_locked(std::size_t i, const std::string& reason) {
                     {"to", expected_[j].name},
                     {"mode", "failover"},
                     {"handover_bytes", state_blob_bytes(blob)},
-                    {"detail", who + " lost at step " + std::to_string(k) + ": " + reason +
-                                   "; '" + expected_[j].name + "' promoted, step " +
-                                   std::to_string(k) + " granted again"}});
+                    {"detail", who + " lost at step " + std::to_string(k) + ": " + reason + "; '" +
+                                   expected_[j].name + "' promoted, step " + std::to_string(k) +
+                                   " granted again"}});
       done_flags_[i] = 0;
       grant_locked(k, true);
       maybe_advance_locked();
@@ -366,13 +370,13 @@ std::string Coordinator::lost_locked(std::size_t i, const std::string& reason) {
     paused_for_ = x.name;
     pause_since_ = std::chrono::steady_clock::now();
     publish_roster_locked(k);
-    event_locked({{"step", k},
-                  {"kind", "paused"},
-                  {"participant", x.name},
-                  {"detail", who + " lost at step " + std::to_string(k) + ": " + reason +
-                                 "; waiting up to " +
-                                 std::to_string(options_.pause_timeout.count() / 1000) +
-                                 " s for a replacement under the same name"}});
+    event_locked(
+        {{"step", k},
+         {"kind", "paused"},
+         {"participant", x.name},
+         {"detail", who + " lost at step " + std::to_string(k) + ": " + reason +
+                        "; waiting up to " + std::to_string(options_.pause_timeout.count() / 1000) +
+                        " s for a replacement under the same name"}});
     return "";
   }
   e.present = true;  // still in the roster as it was: the run ends here
@@ -486,8 +490,8 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
     if (!abort.empty() && failure_.empty() && !finished_) failure_ = abort;
   }
   driving_ = false;
-  for (const auto& s : swaps_) reply_locked(s, false, -1, "the run ended before step " +
-                                                              std::to_string(s.at_step));
+  for (const auto& s : swaps_)
+    reply_locked(s, false, -1, "the run ended before step " + std::to_string(s.at_step));
   if (on_progress && finished_) {
     DriveProgress p{completed_, config_.steps,
                     std::chrono::duration<double>(t_last_done_ - t_first_grant_).count()};

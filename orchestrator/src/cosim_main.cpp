@@ -11,9 +11,9 @@
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/bench.hpp"
 #include "cosim/orchestrator/cmg_studies.hpp"
-#include "cosim/orchestrator/tendon_studies.hpp"
 #include "cosim/orchestrator/run_session.hpp"
 #include "cosim/orchestrator/swap_command.hpp"
+#include "cosim/orchestrator/tendon_studies.hpp"
 
 namespace {
 
@@ -95,10 +95,11 @@ int main(int argc, char** argv) {
   std::string study_name;
   auto* study = app.add_subcommand(
       "study", "reproduce a report table or run a study from real co-simulations");
-  study->add_option("name", study_name,
-                    "table1 (CMG Table I), table2 (CMG Table II), delay (sensor delay study), "
-                    "energy (time + energy k_bar sweep, PNG), polar (polar law trajectories, PNG), "
-                    "tendon_move (two-phase tendon arm moves, figure 6-8, PNG)")
+  study
+      ->add_option("name", study_name,
+                   "table1 (CMG Table I), table2 (CMG Table II), delay (sensor delay study), "
+                   "energy (time + energy k_bar sweep, PNG), polar (polar law trajectories, PNG), "
+                   "tendon_move (two-phase tendon arm moves, figure 6-8, PNG)")
       ->required()
       ->check(CLI::IsMember({"table1", "table2", "delay", "energy", "polar", "tendon_move"}));
   study->add_option("--out", study_opts.out_dir, "directory for the runs and results")

@@ -16,10 +16,10 @@
 #include "cosim/core/signal_flag.hpp"
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/cmg_run_metrics.hpp"
-#include "cosim/orchestrator/tendon_run_metrics.hpp"
 #include "cosim/orchestrator/coordinator.hpp"
 #include "cosim/orchestrator/process_launcher.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
+#include "cosim/orchestrator/tendon_run_metrics.hpp"
 
 namespace fs = std::filesystem;
 
@@ -188,12 +188,9 @@ int execute_run(const RunRequest& rq) {
 
   // Where `cosim swap RUN_DIR` finds the running orchestrator (run id, DDS domain and vendor).
   {
-    nlohmann::json live = {{"run_id", cfg.run_id},
-                           {"domain", rq.domain},
-                           {"dds", to_string(own_vendor)},
-                           {"pid", getpid()},
-                           {"scenario", sc.name},
-                           {"step_ns", sc.step_ns}};
+    nlohmann::json live = {{"run_id", cfg.run_id},         {"domain", rq.domain},
+                           {"dds", to_string(own_vendor)}, {"pid", getpid()},
+                           {"scenario", sc.name},          {"step_ns", sc.step_ns}};
     std::ofstream(dir / "run.json") << live.dump(2) << "\n";
   }
 
@@ -237,12 +234,12 @@ int execute_run(const RunRequest& rq) {
       return "interrupted by signal " + std::to_string(signal_flag().signal_number());
     for (const auto& c : launcher.poll()) {
       const std::string tail = last_line_of(c.log_path);
-      const std::string how =
-          c.exit_code > 128 ? "was killed by signal " + std::to_string(c.exit_code - 128)
-                            : "exited with code " + std::to_string(c.exit_code);
+      const std::string how = c.exit_code > 128
+                                  ? "was killed by signal " + std::to_string(c.exit_code - 128)
+                                  : "exited with code " + std::to_string(c.exit_code);
       // The fault policy decides: a failover or a pause goes on, an abort ends the run.
-      const std::string abort =
-          coord->participant_lost(c.name, "its process " + how + (tail.empty() ? "" : ": " + tail));
+      const std::string abort = coord->participant_lost(
+          c.name, "its process " + how + (tail.empty() ? "" : " (its log ends: " + tail + ")"));
       if (!abort.empty()) return abort;
     }
     return "";

@@ -8,5 +8,13 @@ target_include_directories(tendon_run_integration_test PRIVATE
 cosim_add_test(NAME cmg_report_reference_test LABEL reference TIMEOUT 600
   SOURCES cmg_report_test.cpp run_helpers.cpp
   LIBS cosim_core cosim_cmg_outer_gimbal_law nlohmann_json::nlohmann_json)
+
+# A process outside any run's roster that writes on a run's topic (used by swap_failover_test).
+add_executable(cosim_stray_writer stray_writer_main.cpp)
+target_link_libraries(cosim_stray_writer PRIVATE cosim_core cosim_transport CLI11::CLI11
+  cosim_warnings)
+cosim_add_test(NAME swap_failover_integration_test LABEL integration TIMEOUT 900
+  SOURCES swap_failover_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+add_dependencies(swap_failover_integration_test cosim_stray_writer)
 cosim_add_test(NAME tendon_move_integration_test LABEL integration TIMEOUT 600
   SOURCES tendon_move_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)

@@ -297,7 +297,7 @@ TEST(CosimRun, ParticipantKilledMidRunEndsTheRunAbortedKeepingEveryCompletedStep
   const auto m = read_manifest(dir);
   EXPECT_EQ(m["status"], "aborted");
   EXPECT_NE(m["failure"].get<std::string>().find("participant 'controller'"), std::string::npos);
-  EXPECT_NE(m["failure"].get<std::string>().find("code 137"), std::string::npos);
+  EXPECT_NE(m["failure"].get<std::string>().find("killed by signal 9"), std::string::npos);
   // Every completed step is on disk: one row per completed step (plus the header).
   const auto steps = m["steps"].get<std::size_t>();
   EXPECT_GE(lines_of(read_file(dir + "/plant.state.csv")).size(), steps + 1);

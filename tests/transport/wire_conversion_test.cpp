@@ -35,12 +35,12 @@ T cyclone_round_trip(const T& in) {
 template <class T>
 class TransportWireRoundTrip : public ::testing::Test {};
 
-using AllTypes = ::testing::Types<RunConfig, Announcement, StepGrant, StepDone, ParticipantEvent,
-                                  Roster, Shutdown, SwapRequest, SwapReply,
-                                  Ping, Stamped<CmgState>, Stamped<CmgMeasurement>,
-                                  Stamped<CmgCommand>, Stamped<CmgDisturbance>,
-                                  Stamped<CmgSaturationFlags>, Stamped<TendonArmState>,
-                                  Stamped<TendonArmCommand>, Stamped<TendonArmOutputs>>;
+using AllTypes =
+    ::testing::Types<RunConfig, Announcement, StepGrant, StepDone, ParticipantEvent, Roster,
+                     Shutdown, SwapRequest, SwapReply, Ping, Stamped<CmgState>,
+                     Stamped<CmgMeasurement>, Stamped<CmgCommand>, Stamped<CmgDisturbance>,
+                     Stamped<CmgSaturationFlags>, Stamped<TendonArmState>,
+                     Stamped<TendonArmCommand>, Stamped<TendonArmOutputs>>;
 TYPED_TEST_SUITE(TransportWireRoundTrip, AllTypes);
 
 TYPED_TEST(TransportWireRoundTrip, FastDdsGivesBackTheSameValue) {

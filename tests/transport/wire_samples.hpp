@@ -71,10 +71,9 @@ inline Roster sample<Roster>() {
   Roster r;
   r.version = 2;
   r.effective_step = 100;
-  r.entries = {
-      {"plant", "plant", true, false, true},
-      {"ctrl-a", "controller", false, true, true},
-      {"ctrl-b", "controller", true, false, false}};
+  r.entries = {{"plant", "plant", true, false, true},
+               {"ctrl-a", "controller", false, true, true},
+               {"ctrl-b", "controller", true, false, false}};
   return r;
 }
 

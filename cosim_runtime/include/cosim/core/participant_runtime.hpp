@@ -91,7 +91,9 @@ class Input final : public InputPortBase {
   const T& at(StepIndex k) const { return stamped_at(k).value; }
   const SampleHeader& header_at(StepIndex k) const { return stamped_at(k).header; }
   // False when no sample is due at k (see SourceResolver); then at(k) must not be called.
-  bool due(StepIndex k) const { return !wired_ || !resolver_->source_for(source_, follow_role_, k).empty(); }
+  bool due(StepIndex k) const {
+    return !wired_ || !resolver_->source_for(source_, follow_role_, k).empty();
+  }
   bool has(StepIndex k) const override {
     if (!wired_) return true;
     const std::string src = resolver_->source_for(source_, follow_role_, k);
@@ -297,8 +299,8 @@ Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std
   if (feedthrough) any_feedthrough_ = true;
   if (raw->wired_) {
     raw->reader_ = make_reader<Stamped<T>>(
-        *transport_, topics::data(scenario_.topic_owner(source), source_port),
-        topics::data_qos(), [this, raw](const Stamped<T>& s) {
+        *transport_, topics::data(scenario_.topic_owner(source), source_port), topics::data_qos(),
+        [this, raw](const Stamped<T>& s) {
           std::lock_guard<std::mutex> lock(mu_);
           if (!accepts_source(raw->source_, raw->follow_role_, s.header.source)) {
             // Instances of one role share its topics: another instance's sample is expected

@@ -90,9 +90,9 @@ struct ParticipantEvent {
 struct RosterEntry {
   std::string name;
   std::string role;
-  bool active = true;    // the one instance of its role whose samples consumers take
-  bool shadow = false;   // a standby that publishes, marked as shadow (recorded, not consumed)
-  bool present = true;   // false once lost (a `pause` waits for a replacement)
+  bool active = true;   // the one instance of its role whose samples consumers take
+  bool shadow = false;  // a standby that publishes, marked as shadow (recorded, not consumed)
+  bool present = true;  // false once lost (a `pause` waits for a replacement)
   bool operator==(const RosterEntry&) const = default;
 };
 
@@ -109,9 +109,9 @@ struct SwapRequest {
   std::string request_id;
   std::string role;
   std::string to;
-  StepIndex at_step = -1;      // -1: the first step boundary after the request
-  SimTimeNs at_time_ns = -1;   // -1: not given (else the first step starting at or after it)
-  bool strict = false;         // refuse a swap whose state cannot be handed over
+  StepIndex at_step = -1;     // -1: the first step boundary after the request
+  SimTimeNs at_time_ns = -1;  // -1: not given (else the first step starting at or after it)
+  bool strict = false;        // refuse a swap whose state cannot be handed over
   bool operator==(const SwapRequest&) const = default;
 };
 

@@ -102,7 +102,7 @@ class Coordinator {
   bool wait_finished(std::chrono::milliseconds timeout);
 
   std::map<std::string, Announcement> announcements() const;
-  std::vector<std::string> strays() const;  // names that announced but are not in the scenario
+  std::vector<std::string> strays() const;       // names that announced but are not in the scenario
   std::vector<ParticipantEvent> events() const;  // reported by participants, in arrival order
   // The orchestrator's own events (swap, failover, standby_lost, paused, resumed, refused
   // swaps), each a JSON object with step, kind, participant, detail and kind-specific fields.
@@ -162,10 +162,10 @@ class Coordinator {
   std::vector<std::string> strays_;
   std::vector<ParticipantEvent> events_;
   std::vector<nlohmann::json> run_events_;
-  Roster roster_;                     // current version; entries in expected_ order
-  std::vector<std::string> state_;    // last state blob (hex) reported in a done, per participant
-  std::vector<Handover> handover_;    // what the next grant to a participant hands over
-  std::vector<char> ever_alive_;      // liveliness seen at least once
+  Roster roster_;                   // current version; entries in expected_ order
+  std::vector<std::string> state_;  // last state blob (hex) reported in a done, per participant
+  std::vector<Handover> handover_;  // what the next grant to a participant hands over
+  std::vector<char> ever_alive_;    // liveliness seen at least once
   std::vector<PendingSwap> swaps_;
   bool driving_ = false;
   StepIndex current_ = -1;
