@@ -155,6 +155,35 @@ TEST(TendonMove, TableModeUsesTableFilesMadeByTendonDesign) {
       << log;
 }
 
+TEST(TendonMove, LiveSwapInPhaseOneHandsOverTheSupervisorStateBitForBit) {
+  // controller_b is configured for another target (10, 200, 0) deg; at 0.1 s (cell 20 of the
+  // 45-cell open loop) it takes over with the outgoing controller's exported state: it plans
+  // for the handed-over target and continues the same cell, so the plant recording is
+  // byte-identical to the run without the swap.
+  const std::string with = scratch_dir("tendon_move_swap");
+  const std::string without = scratch_dir("tendon_move_noswap");
+  const auto r = run_cosim({"run", scenario("tendon_move_swap"), "--out", with, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto r0 = run_cosim(
+      {"run", scenario("tendon_move_swap"), "--out", without, "--quiet", "--set", "swaps=[]"});
+  ASSERT_EQ(r0.exit_code, 0) << r0.output;
+  EXPECT_EQ(read_file(with + "/plant.state.csv"), read_file(without + "/plant.state.csv"));
+  // Before the swap controller_b computed (in shadow) the commands of its own target.
+  const auto a = cosim::read_csv_table(with + "/controller.command.csv");
+  const auto b = cosim::read_csv_table(with + "/controller_b.command.csv");
+  ASSERT_GT(b.rows.size(), 20u);
+  bool differed = false;
+  for (std::size_t k = 0; k < 20; ++k)
+    for (int c = 2; c < 6; ++c) differed |= a.rows[k][c] != b.rows[k][c];
+  EXPECT_TRUE(differed) << "the standby had the same plan: the handover is not what is tested";
+  const auto m = read_manifest(with);
+  bool imported = false;
+  for (const auto& e : m["events"])
+    imported |= e["kind"] == "handover" && e["participant"] == "controller_b" && e["step"] == 20;
+  EXPECT_TRUE(imported) << m["events"].dump();
+  EXPECT_TRUE(m["metrics"]["settle_time_s"].is_number());
+}
+
 TEST(TendonMove, BackwardDifferenceSensorVariantReachesAndStays) {
   const Move m = run_move("tendon_move_sensor", "tendon_move_sensor", {});
   expect_reaches_and_stays(m, 30, 45, 0);
