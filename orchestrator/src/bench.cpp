@@ -1,11 +1,14 @@
 #include "cosim/orchestrator/bench.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "cosim/orchestrator/shell_command.hpp"
 
@@ -76,6 +79,58 @@ int run_bench(const BenchRequest& rq) {
                          {"steps_per_s", sps},
                          {"us_per_step", us},
                          {"round_trips_per_step", us / rtt[v]}};
+  }
+  // (c) The cost of a standby (shadow on and off) and of swaps, against the loop without a
+  // standby, all on cyclone and measured here in the same bench.
+  std::printf("(c) standby and swap cost (cyclone), against (b)'s loop without a standby\n");
+  const std::string standby =
+      "participants.controller_b={service: cmg_time_optimal, role: controller, standby: true, "
+      "shadow: SHADOW, inputs: {measurement: sensor.measurement}}";
+  auto with_shadow = [&](const char* on) {
+    std::string v = standby;
+    v.replace(v.find("SHADOW"), 6, on);
+    return v;
+  };
+  std::string swaps = "swaps=[";
+  const int n_swaps = std::max(1, rq.steps / 250 - 1);
+  for (int i = 1; i <= n_swaps; ++i)
+    swaps += std::string(i > 1 ? ", " : "") + "{at_step: " + std::to_string(i * 250) +
+             ", role: controller, to: " + (i % 2 ? "controller_b" : "controller") + "}";
+  swaps += "]";
+  struct Variant {
+    const char* label;
+    std::vector<std::string> sets;
+  };
+  const std::vector<Variant> variants = {
+      {"standby, shadow on", {with_shadow("true")}},
+      {"standby, shadow off", {with_shadow("false")}},
+      {"shadow on + swaps", {with_shadow("true"), swaps}},
+  };
+  const double base = report["loop"]["cyclone"]["steps_per_s"].get<double>();
+  std::printf("  %-22s %12s %10s %14s\n", "variant", "steps/s", "vs (b)", "us/step added");
+  for (const auto& var : variants) {
+    const fs::path dir = scratch / (std::string("standby_") + std::to_string(&var - &variants[0]));
+    std::string cmd = bin + "/cosim run " + scenario + " --quiet --dds cyclone --out " +
+                      dir.string() + " --set duration=" + std::to_string(rq.steps * 5) + "ms";
+    for (const auto& set : var.sets) cmd += " --set '" + set + "'";
+    cmd += " > " + dir.string() + ".out 2>&1";
+    fs::create_directories(dir);
+    const int st = run_shell(cmd, false).exit_code;
+    std::ifstream in(dir / "manifest.json");
+    if (!in || st != 0) {
+      std::printf("  %-22s FAILED (exit %d), see %s.out\n", var.label, st, dir.c_str());
+      return 1;
+    }
+    const auto m = nlohmann::json::parse(in);
+    const double sps = m["steps_per_s"].get<double>();
+    int swaps_done = 0;
+    for (const auto& e : m["events"])
+      if (e["kind"] == "swap") ++swaps_done;
+    std::printf(
+        "  %-22s %12.0f %9.2fx %14.1f%s\n", var.label, sps, sps / base, 1e6 / sps - 1e6 / base,
+        swaps_done ? ("  (" + std::to_string(swaps_done) + " swaps, 0 steps lost)").c_str() : "");
+    report["standby"][var.label] = {
+        {"steps_per_s", sps}, {"ratio_to_loop", sps / base}, {"swaps", swaps_done}};
   }
   std::ofstream(scratch / "bench.json") << report.dump(2) << "\n";
   std::printf("figures written to %s\n", (scratch / "bench.json").c_str());

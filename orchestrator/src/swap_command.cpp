@@ -83,7 +83,8 @@ int run_swap_command(const SwapCommand& cmd) {
                                          cv.notify_all();
                                        });
   auto writer = make_writer<SwapRequest>(*transport, topics::kSwapRequest, topics::swap_qos());
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(cmd.timeout_s);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto deadline = t0 + std::chrono::seconds(cmd.timeout_s);
   // The request is volatile: write it once the orchestrator's reader (and its reply writer)
   // are matched, so it is neither lost nor answered before we listen.
   while (writer.matched_readers() < 1 || reader.matched_writers() < 1) {
@@ -96,6 +97,7 @@ int run_swap_command(const SwapCommand& cmd) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  const auto t_matched = std::chrono::steady_clock::now();
   writer.write(rq);
   std::unique_lock<std::mutex> lock(mu);
   if (!cv.wait_until(lock, deadline, [&] { return reply.has_value(); })) {
@@ -103,8 +105,13 @@ int run_swap_command(const SwapCommand& cmd) {
                  run_id.c_str(), cmd.timeout_s);
     return 3;
   }
+  const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
+  const double answer_ms = ms(std::chrono::steady_clock::now() - t_matched);
+  const double discovery_ms = ms(t_matched - t0);
   if (!reply->accepted) {
     std::printf("swap refused: %s\n", reply->detail.c_str());
+    std::printf("answered %.1f ms after the request (DDS discovery took %.0f ms before it)\n",
+                answer_ms, discovery_ms);
     return 1;
   }
   if (step_ns > 0)
@@ -114,6 +121,8 @@ int run_swap_command(const SwapCommand& cmd) {
   else
     std::printf("swap applied: %s is the active %s from step %lld\n", cmd.to.c_str(),
                 cmd.role.c_str(), static_cast<long long>(reply->step));
+  std::printf("answered %.1f ms after the request (DDS discovery took %.0f ms before it)\n",
+              answer_ms, discovery_ms);
   return 0;
 }
 

@@ -272,6 +272,34 @@ TEST(Failover, Kill9OfTheActiveControllerAtARandomStepLeavesThePlantRecordingByt
       << "killed after " << kill_after << " rows, failover at step " << fo[0]["step"];
 }
 
+TEST(Faults, PausePolicyWaitsForAReplacementUnderTheSameNameAndContinues) {
+  const std::vector<std::string> sets = {"duration=40s"};
+  const std::string& ref = reference_run("cmg_initial_state", sets);
+  const std::string dir = scratch_dir("pause");
+  const pid_t pid = start_cosim({"run", scenario("cmg_initial_state"), "--out", dir, "--quiet",
+                                 "--set", sets[0], "--set", "controller.on_fault=pause"},
+                                dir + ".log");
+  const std::string run_id = run_id_of(dir);
+  ASSERT_TRUE(wait_rows(dir + "/plant.state.csv", 500)) << read_file(dir + ".log");
+  const int victim = participant_pid(run_id, "controller");
+  ASSERT_GT(victim, 0);
+  ::kill(victim, SIGKILL);
+  // The run waits: no step completes until a replacement joins (by hand, as an operator would).
+  const auto m_rows = rows_of(dir + "/plant.state.csv");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_LE(rows_of(dir + "/plant.state.csv"), m_rows + 1);
+  const auto repl =
+      run_command(bin_dir() + "/cmg_time_optimal --name controller --run " + run_id, 120);
+  EXPECT_EQ(repl.exit_code, 0) << repl.output;
+  EXPECT_EQ(wait_exit_code(pid), 0) << read_file(dir + ".log");
+  const auto m = read_manifest(dir);
+  ASSERT_EQ(events_of_kind(m, "paused").size(), 1u) << m["events"].dump(1);
+  ASSERT_EQ(events_of_kind(m, "resumed").size(), 1u) << m["events"].dump(1);
+  EXPECT_EQ(events_of_kind(m, "paused")[0]["step"], events_of_kind(m, "resumed")[0]["step"]);
+  // The law is memoryless, so the replacement continues exactly where the lost one stopped.
+  EXPECT_EQ(read_file(dir + "/plant.state.csv"), read_file(ref + "/plant.state.csv"));
+}
+
 TEST(Faults, Kill9OfThePlantAbortsNamingItKeepsEveryStepAndLeavesNoProcess) {
   const std::string dir = scratch_dir("plant_killed");
   const pid_t pid = start_cosim(
