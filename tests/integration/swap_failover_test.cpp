@@ -19,21 +19,25 @@ using namespace cosim::testing;
 
 namespace {
 
-// `cosim ARGS...` in the background, output to `log`.
-pid_t start_cosim(const std::vector<std::string>& args, const std::string& log) {
-  const std::string cosim = bin_dir() + "/cosim";
+// `EXE ARGS...` in the background, output to `log`.
+pid_t start_process(const std::string& exe, const std::vector<std::string>& args,
+                    const std::string& log) {
   pid_t pid = fork();
   if (pid == 0) {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(fd, 1);
     dup2(fd, 2);
-    std::vector<char*> argv{const_cast<char*>(cosim.c_str())};
+    std::vector<char*> argv{const_cast<char*>(exe.c_str())};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    execv(cosim.c_str(), argv.data());
+    execv(exe.c_str(), argv.data());
     _exit(127);
   }
   return pid;
+}
+
+pid_t start_cosim(const std::vector<std::string>& args, const std::string& log) {
+  return start_process(bin_dir() + "/cosim", args, log);
 }
 
 int wait_exit_code(pid_t pid) {
@@ -101,6 +105,16 @@ bool wait_gone(const std::string& run_id, std::chrono::milliseconds within) {
   }
   if (!left.empty()) ADD_FAILURE() << "still running:" << left;
   return left.empty();
+}
+
+// Once the run in `dir` has recorded more than `rows` plant rows, kill -9 its participant
+// `name`; returns the pid killed (-1 if not found).
+int kill_participant_after(const std::string& dir, std::size_t rows, const std::string& name) {
+  const std::string run_id = run_id_of(dir);
+  if (run_id.empty() || !wait_rows(dir + "/plant.state.csv", rows)) return -1;
+  const int victim = participant_pid(run_id, name);
+  if (victim > 0) ::kill(victim, SIGKILL);
+  return victim;
 }
 
 std::vector<nlohmann::json> events_of_kind(const nlohmann::json& m, const std::string& kind) {
@@ -254,12 +268,7 @@ TEST(Failover, Kill9OfTheActiveControllerAtARandomStepLeavesThePlantRecordingByt
   const std::string dir = scratch_dir("failover");
   const pid_t pid = start_cosim(
       {"run", scenario("cmg_failover"), "--out", dir, "--quiet", "--set", sets[0]}, dir + ".log");
-  const std::string run_id = run_id_of(dir);
-  ASSERT_FALSE(run_id.empty());
-  ASSERT_TRUE(wait_rows(dir + "/plant.state.csv", kill_after)) << read_file(dir + ".log");
-  const int victim = participant_pid(run_id, "controller");
-  ASSERT_GT(victim, 0);
-  ::kill(victim, SIGKILL);
+  ASSERT_GT(kill_participant_after(dir, kill_after, "controller"), 0) << read_file(dir + ".log");
   EXPECT_EQ(wait_exit_code(pid), 0) << read_file(dir + ".log");
   const auto m = read_manifest(dir);
   EXPECT_EQ(m["status"], "completed");
@@ -280,10 +289,7 @@ TEST(Faults, PausePolicyWaitsForAReplacementUnderTheSameNameAndContinues) {
                                  "--set", sets[0], "--set", "controller.on_fault=pause"},
                                 dir + ".log");
   const std::string run_id = run_id_of(dir);
-  ASSERT_TRUE(wait_rows(dir + "/plant.state.csv", 500)) << read_file(dir + ".log");
-  const int victim = participant_pid(run_id, "controller");
-  ASSERT_GT(victim, 0);
-  ::kill(victim, SIGKILL);
+  ASSERT_GT(kill_participant_after(dir, 500, "controller"), 0) << read_file(dir + ".log");
   // The run waits: no step completes until a replacement joins (by hand, as an operator would).
   const auto m_rows = rows_of(dir + "/plant.state.csv");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
@@ -306,10 +312,8 @@ TEST(Faults, Kill9OfThePlantAbortsNamingItKeepsEveryStepAndLeavesNoProcess) {
       {"run", scenario("cmg_failover"), "--out", dir, "--quiet", "--set", "duration=600s"},
       dir + ".log");
   const std::string run_id = run_id_of(dir);
-  ASSERT_TRUE(wait_rows(dir + "/plant.state.csv", 300)) << read_file(dir + ".log");
-  const int victim = participant_pid(run_id, "plant");
-  ASSERT_GT(victim, 0);
-  ::kill(victim, SIGKILL);
+  const int victim = kill_participant_after(dir, 300, "plant");
+  ASSERT_GT(victim, 0) << read_file(dir + ".log");
   EXPECT_NE(wait_exit_code(pid), 0) << read_file(dir + ".log");
   const auto m = read_manifest(dir);
   EXPECT_EQ(m["status"], "aborted");
@@ -339,18 +343,8 @@ TEST(Faults, OrchestratorKilledMakesEveryHandStartedParticipantExitWithinItsLeas
                                                         {"sensor", "cmg_sensor"},
                                                         {"controller", "cmg_time_optimal"},
                                                         {"recorder", "cosim_recorder"}}) {
-    const pid_t p = fork();
-    if (p == 0) {
-      const std::string log = dir + "." + name + ".log";
-      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(fd, 1);
-      dup2(fd, 2);
-      const std::string path = bin_dir() + "/" + exe;
-      execl(path.c_str(), path.c_str(), "--name", name.c_str(), "--run", run_id.c_str(),
-            static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    parts.push_back(p);
+    parts.push_back(start_process(bin_dir() + "/" + exe, {"--name", name, "--run", run_id},
+                                  dir + "." + name + ".log"));
   }
   ASSERT_TRUE(wait_rows(dir + "/plant.state.csv", 300)) << read_file(dir + ".log");
   ::kill(orch, SIGKILL);
