@@ -464,6 +464,21 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
         missing += (missing.empty() ? "" : "; ") + describe_locked(i) + " has not reported it" +
                    (from.empty() ? "" : " (it waits on the outputs of " + from + ")");
       }
+      // Blame the root of the stall: a missing reporter none of whose sources is missing too
+      // (a plant waiting on a stalled controller is not the one to fail over or abort on).
+      for (std::size_t i = 0; i < expected_.size(); ++i) {
+        if (!roster_.entries[i].present || !expected_[i].reports_done || done_flags_[i]) continue;
+        bool waits_on_missing = false;
+        for (const auto& src : expected_[i].sources) {
+          const std::size_t j = index_.at(src);
+          if (roster_.entries[j].present && expected_[j].reports_done && !done_flags_[j])
+            waits_on_missing = true;
+        }
+        if (!waits_on_missing) {
+          first = i;
+          break;
+        }
+      }
       const std::string reason = "step " + std::to_string(current_) + " not done within " +
                                  std::to_string(options_.step_deadline.count()) + " ms: " + missing;
       last_change = now;

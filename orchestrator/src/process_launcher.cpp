@@ -71,6 +71,11 @@ bool ProcessLauncher::all_exited() const {
   return true;
 }
 
+void ProcessLauncher::kill_child(const std::string& name) {
+  for (auto& c : children_)
+    if (c.name == name && !c.exited) kill(c.pid, SIGKILL);
+}
+
 void ProcessLauncher::stop_all(std::chrono::milliseconds grace) {
   auto wait_all = [&](std::chrono::milliseconds limit) {
     const auto deadline = std::chrono::steady_clock::now() + limit;

@@ -249,6 +249,10 @@ int execute_run(const RunRequest& rq) {
                     const std::string& failure, int code) {
     coord->shutdown(status == "completed" ? RunStatus::completed : RunStatus::aborted, steps - 1,
                     failure);
+    // Fence whoever the run declared lost but still runs (a stalled process past the step
+    // deadline): it is out of the roster and must not linger.
+    for (const auto& r : coord->roster().entries)
+      if (!r.present) launcher.kill_child(r.name);
     if (status == "completed") coord->wait_finished(std::chrono::seconds(10));
     launcher.stop_all(std::chrono::milliseconds(status == "completed" ? 10000 : 3000));
     manifest["status"] = status;
@@ -280,7 +284,7 @@ int execute_run(const RunRequest& rq) {
       for (const auto& r : roster.entries)
         if (r.name == p.name) {
           j["active_at_end"] = r.active;
-          if (!r.present) j["lost"] = true;
+          if (!r.present) j["present_at_end"] = false;  // lost, or swapped out and gone
         }
       manifest["participants"].push_back(j);
     }

@@ -281,6 +281,33 @@ TEST(Failover, Kill9OfTheActiveControllerAtARandomStepLeavesThePlantRecordingByt
       << "killed after " << kill_after << " rows, failover at step " << fo[0]["step"];
 }
 
+TEST(Failover, AStalledControllerMissesTheStepDeadlineAndTheStandbyTakesOver) {
+  // SIGSTOP keeps the process (and, with a 30 s lease, its liveliness) alive but stalled: only
+  // the step deadline can tell. The plant waits on it too, but the stall's root is blamed.
+  const std::vector<std::string> sets = {"duration=20s"};
+  const std::string& ref = reference_run("cmg_failover", sets);
+  const std::string dir = scratch_dir("stalled");
+  const pid_t pid =
+      start_cosim({"run", scenario("cmg_failover"), "--out", dir, "--quiet", "--set", sets[0],
+                   "--set", "faults.lease=30s", "--set", "faults.step_deadline=2s"},
+                  dir + ".log");
+  const std::string run_id = run_id_of(dir);
+  ASSERT_TRUE(wait_rows(dir + "/plant.state.csv", 400)) << read_file(dir + ".log");
+  const int victim = participant_pid(run_id, "controller");
+  ASSERT_GT(victim, 0);
+  ::kill(victim, SIGSTOP);
+  EXPECT_EQ(wait_exit_code(pid), 0) << read_file(dir + ".log");
+  ::kill(victim, SIGKILL);
+  const auto m = read_manifest(dir);
+  const auto fo = events_of_kind(m, "failover");
+  ASSERT_EQ(fo.size(), 1u) << m["events"].dump(1);
+  EXPECT_EQ(fo[0]["from"], "controller");
+  EXPECT_NE(fo[0]["detail"].get<std::string>().find("missed the step deadline"), std::string::npos);
+  EXPECT_NE(fo[0]["detail"].get<std::string>().find("it waits on the outputs of controller"),
+            std::string::npos);
+  EXPECT_EQ(read_file(dir + "/plant.state.csv"), read_file(ref + "/plant.state.csv"));
+}
+
 TEST(Faults, PausePolicyWaitsForAReplacementUnderTheSameNameAndContinues) {
   const std::vector<std::string> sets = {"duration=40s"};
   const std::string& ref = reference_run("cmg_initial_state", sets);

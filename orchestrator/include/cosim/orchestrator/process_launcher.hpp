@@ -32,6 +32,9 @@ class ProcessLauncher {
   std::vector<ChildProcess> poll();
   // Waits up to `grace` for all to exit, then SIGTERM, then SIGKILL after another grace.
   void stop_all(std::chrono::milliseconds grace);
+  // SIGKILL to a child that is no longer part of the run (fencing a stalled participant the
+  // orchestrator declared lost, so it cannot wake up and publish later).
+  void kill_child(const std::string& name);
   const std::vector<ChildProcess>& children() const { return children_; }
   bool all_exited() const;
 
