@@ -43,6 +43,12 @@ int CsvTable::column(const std::string& name) const {
   return -1;
 }
 
+int CsvTable::require_column(const std::string& name) const {
+  const int c = column(name);
+  if (c < 0) throw std::runtime_error("metrics: column '" + name + "' missing");
+  return c;
+}
+
 CsvTable read_csv_table(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);

@@ -189,21 +189,20 @@ const Roster* ParticipantRuntime::roster_for(StepIndex k) const {
   return r == rosters_.end() ? nullptr : &r->second;
 }
 
-std::string ParticipantRuntime::source_for(const std::string& wired, bool follow_role,
-                                           StepIndex k) const {
-  if (!dynamic_roster_) return wired;
+const std::string* ParticipantRuntime::source_for(const std::string& wired, bool follow_role,
+                                                  StepIndex k) const {
+  if (!dynamic_roster_) return &wired;
   const Roster* r = roster_for(k);
-  if (!r) return wired;  // progress_locked never asks before the roster is here
+  if (!r) return &wired;  // progress_locked never asks before the roster is here
   const ParticipantSpec* w = scenario_.find(wired);
   for (const auto& e : r->entries) {
     if (follow_role) {
-      if (w && e.role == w->role && e.active) return e.present ? e.name : "";
+      if (w && e.role == w->role && e.active) return e.present ? &e.name : nullptr;
     } else if (e.name == wired) {
-      if (!e.present) return "";
-      return e.active || e.shadow ? e.name : "";
+      return e.present && (e.active || e.shadow) ? &e.name : nullptr;
     }
   }
-  return follow_role ? "" : wired;
+  return follow_role ? nullptr : &wired;
 }
 
 void ParticipantRuntime::update_activity_locked(StepIndex k) {
@@ -217,17 +216,18 @@ void ParticipantRuntime::update_activity_locked(StepIndex k) {
   }
 }
 
+void ParticipantRuntime::republish_if_promoted_locked(StepIndex k) {
+  // Promoted at a step already computed as a standby: make that step's outputs count.
+  const bool was_active = active_;
+  update_activity_locked(k);
+  if (active_ && !was_active)
+    for (auto& o : outputs_) o->republish(k);
+}
+
 void ParticipantRuntime::on_roster(const Roster& r) {
   std::lock_guard<std::mutex> lock(mu_);
   rosters_[r.version] = r;
-  // Promoted at a step already computed (as a standby): make that step's outputs count.
-  if (started_ && next_step_ > 0) {
-    const StepIndex last = next_step_ - 1;
-    const bool was_active = active_;
-    update_activity_locked(last);
-    if (active_ && !was_active)
-      for (auto& o : outputs_) o->republish(last);
-  }
+  if (started_ && next_step_ > 0) republish_if_promoted_locked(next_step_ - 1);
   progress_locked();
   cv_.notify_all();
 }
@@ -239,12 +239,7 @@ void ParticipantRuntime::on_grant(const StepGrant& g) {
     if (g.roster_version > v) v = g.roster_version;
     if (!g.handover.empty() && (!started_ || g.step >= next_step_))
       pending_import_[g.step] = g.handover;
-    if (started_ && g.step < next_step_) {
-      const bool was_active = active_;
-      update_activity_locked(g.step);
-      if (active_ && !was_active)
-        for (auto& o : outputs_) o->republish(g.step);
-    }
+    if (started_ && g.step < next_step_) republish_if_promoted_locked(g.step);
   }
   if (!started_) {
     // The first explicit grant says where this participant starts: step 0 at the start of a

@@ -142,10 +142,10 @@ void parse_swaps(Scenario& sc, const YAML::Node& n, const std::string& origin) {
     throw ScenarioError(location_of(n, origin),
                         "swaps: expected a list such as [{at: 1s, role: controller, to: NAME}]");
   for (std::size_t i = 0; i < n.size(); ++i) {
-    const Settings s(n[i], origin, "swaps[" + std::to_string(i) + "]");
     if (!n[i].IsMap())
       throw ScenarioError(location_of(n[i], origin),
                           "swaps[" + std::to_string(i) + "]: expected {at: 1s, role: R, to: NAME}");
+    const Settings s(n[i], origin, "swaps[" + std::to_string(i) + "]");
     for (const auto& key : s.keys())
       if (key != "at" && key != "at_step" && key != "role" && key != "to" && key != "strict")
         s.fail(key, "is not a swap setting (known: at, at_step, role, to, strict)");

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,6 +16,29 @@
 namespace fs = std::filesystem;
 
 namespace cosim {
+namespace {
+
+// One `cosim run` of the loop scenario into `dir`; its manifest, or nullopt (with the reason
+// printed under `label`) when the run failed.
+std::optional<nlohmann::json> run_loop(const std::string& bin, const std::string& scenario,
+                                       const BenchRequest& rq, const char* vendor,
+                                       const std::vector<std::string>& sets, const fs::path& dir,
+                                       const char* label) {
+  std::string cmd = bin + "/cosim run " + scenario + " --quiet --dds " + vendor + " --out " +
+                    dir.string() + " --set duration=" + std::to_string(rq.steps * 5) + "ms";
+  for (const auto& set : sets) cmd += " --set '" + set + "'";
+  cmd += " > " + dir.string() + ".out 2>&1";
+  fs::create_directories(dir);
+  const int st = run_shell(cmd, false).exit_code;
+  std::ifstream in(dir / "manifest.json");
+  if (!in || st != 0) {
+    std::printf("  %-22s FAILED (exit %d), see %s.out\n", label, st, dir.c_str());
+    return std::nullopt;
+  }
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
 
 int run_bench(const BenchRequest& rq) {
   const std::string bin = executable_dir();
@@ -60,18 +84,9 @@ int run_bench(const BenchRequest& rq) {
   std::printf("  %-8s %10s %12s %14s %18s\n", "vendor", "us/step", "steps/s", "round trip us",
               "step / round trip");
   for (const char* v : {"cyclone", "fast", "mixed"}) {
-    const fs::path dir = scratch / (std::string("loop_") + v);
-    const std::string cmd = bin + "/cosim run " + scenario + " --quiet --dds " + v + " --out " +
-                            dir.string() + " --set duration=" + std::to_string(rq.steps * 5) +
-                            "ms > " + (dir.string() + ".out") + " 2>&1";
-    fs::create_directories(dir);
-    const int st = run_shell(cmd, false).exit_code;
-    std::ifstream in(dir / "manifest.json");
-    if (!in || st != 0) {
-      std::printf("  %-8s FAILED (exit %d), see %s.out\n", v, st, dir.c_str());
-      return 1;
-    }
-    const auto m = nlohmann::json::parse(in);
+    const auto run = run_loop(bin, scenario, rq, v, {}, scratch / (std::string("loop_") + v), v);
+    if (!run) return 1;
+    const auto& m = *run;
     const double sps = m["steps_per_s"].get<double>();
     const double us = 1e6 / sps;
     std::printf("  %-8s %10.1f %12.0f %14.1f %18.2f\n", v, us, sps, rtt[v], us / rtt[v]);
@@ -110,18 +125,9 @@ int run_bench(const BenchRequest& rq) {
   std::printf("  %-22s %12s %10s %14s\n", "variant", "steps/s", "vs (b)", "us/step added");
   for (const auto& var : variants) {
     const fs::path dir = scratch / (std::string("standby_") + std::to_string(&var - &variants[0]));
-    std::string cmd = bin + "/cosim run " + scenario + " --quiet --dds cyclone --out " +
-                      dir.string() + " --set duration=" + std::to_string(rq.steps * 5) + "ms";
-    for (const auto& set : var.sets) cmd += " --set '" + set + "'";
-    cmd += " > " + dir.string() + ".out 2>&1";
-    fs::create_directories(dir);
-    const int st = run_shell(cmd, false).exit_code;
-    std::ifstream in(dir / "manifest.json");
-    if (!in || st != 0) {
-      std::printf("  %-22s FAILED (exit %d), see %s.out\n", var.label, st, dir.c_str());
-      return 1;
-    }
-    const auto m = nlohmann::json::parse(in);
+    const auto run = run_loop(bin, scenario, rq, "cyclone", var.sets, dir, var.label);
+    if (!run) return 1;
+    const auto& m = *run;
     const double sps = m["steps_per_s"].get<double>();
     int swaps_done = 0;
     for (const auto& e : m["events"])

@@ -4,23 +4,15 @@
 #include <stdexcept>
 
 namespace cosim {
-namespace {
-
-int need(const CsvTable& t, const std::string& col) {
-  const int c = t.column(col);
-  if (c < 0) throw std::runtime_error("metrics: column '" + col + "' missing");
-  return c;
-}
-
-}  // namespace
 
 CmgRunMetrics compute_cmg_metrics(const CsvTable& state, const CsvTable* command,
                                   const CmgMetricsOptions& o, const CsvTable* saturation) {
   CmgRunMetrics m;
   if (state.rows.empty()) return m;
-  const int ct = need(state, "t"), cx = need(state, "theta_x"), cy = need(state, "theta_y"),
-            cz = need(state, "theta_z"), c1 = need(state, "theta1"), c2 = need(state, "theta2"),
-            c3 = need(state, "theta3");
+  const int ct = state.require_column("t"), cx = state.require_column("theta_x"),
+            cy = state.require_column("theta_y"), cz = state.require_column("theta_z"),
+            c1 = state.require_column("theta1"), c2 = state.require_column("theta2"),
+            c3 = state.require_column("theta3");
   const auto& last = state.rows.back();
   m.final_theta_x = last[cx];
   m.final_theta_y = last[cy];
@@ -45,9 +37,9 @@ CmgRunMetrics compute_cmg_metrics(const CsvTable& state, const CsvTable* command
     m.settle_time_s = state.rows[*last_outside + 1][ct];
   }
   if (command && !command->rows.empty()) {
-    const int u1 = need(*command, "u1"), u2 = need(*command, "u2"), u3 = need(*command, "u3"),
-              tc = need(*command, "t");
-    const int c10 = need(state, "theta3_dot");
+    const int u1 = command->require_column("u1"), u2 = command->require_column("u2"),
+              u3 = command->require_column("u3"), tc = command->require_column("t");
+    const int c10 = state.require_column("theta3_dot");
     double j = 0.0;
     const std::size_t n = std::min(command->rows.size(), state.rows.size());
     for (std::size_t i = 0; i < n; ++i) {
@@ -70,7 +62,7 @@ CmgRunMetrics compute_cmg_metrics(const CsvTable& state, const CsvTable* command
     nlohmann::json events = nlohmann::json::object();
     long total = 0;
     for (const char* flag : {"u1", "u2", "u3", "theta3_dot"}) {
-      const int c = need(*saturation, flag);
+      const int c = saturation->require_column(flag);
       long n = 0;
       double prev = 0.0;
       for (const auto& r : saturation->rows) {

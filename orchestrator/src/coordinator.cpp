@@ -273,16 +273,10 @@ void Coordinator::apply_swaps_locked(StepIndex k) {
     }
     const std::size_t from = *active_of_locked(s.role);
     const std::size_t to = index_.at(s.to);
-    roster_.entries[from].active = false;
-    roster_.entries[from].shadow = expected_[from].shadow;
-    roster_.entries[to].active = true;
-    roster_.entries[to].shadow = false;
     const bool exits = expected_[from].exit_after_swap;
     if (exits) roster_.entries[from].present = false;
     const bool same_service = expected_[from].service == expected_[to].service;
-    const std::string blob = same_service ? state_[from] : "";
-    handover_[to] = Handover{k, expected_[from].name, blob};
-    publish_roster_locked(k);
+    const std::string blob = hand_over_locked(from, to, k);
     event_locked(
         {{"step", k},
          {"t", to_seconds(step_start(k, config_.step_ns))},
@@ -302,6 +296,43 @@ void Coordinator::apply_swaps_locked(StepIndex k) {
                                  "stays as a standby")}});
     reply_locked(s, true, k, "applied at step " + std::to_string(k));
   }
+}
+
+std::string Coordinator::hand_over_locked(std::size_t from, std::size_t to, StepIndex k) {
+  roster_.entries[from].active = false;
+  roster_.entries[from].shadow = expected_[from].shadow;
+  roster_.entries[to].active = true;
+  roster_.entries[to].shadow = false;
+  // Only an instance of the same service can import the outgoing one's state.
+  const std::string blob =
+      expected_[from].service == expected_[to].service ? state_[from] : std::string();
+  handover_[to] = Handover{k, expected_[from].name, blob};
+  publish_roster_locked(k);
+  return blob;
+}
+
+bool Coordinator::awaited_locked(std::size_t i) const {
+  return roster_.entries[i].present && expected_[i].reports_done && !done_flags_[i];
+}
+
+std::optional<std::size_t> Coordinator::stall_root_locked(std::string& report) const {
+  std::optional<std::size_t> first, root;
+  for (std::size_t i = 0; i < expected_.size(); ++i) {
+    if (!awaited_locked(i)) continue;
+    if (!first) first = i;
+    std::string from;
+    bool waits_on_awaited = false;
+    for (const auto& src : expected_[i].sources) {
+      from += (from.empty() ? "" : ", ") + src;
+      if (awaited_locked(index_.at(src))) waits_on_awaited = true;
+    }
+    // The root of the stall is a missing reporter none of whose sources is missing too (a
+    // plant waiting on a stalled controller is not the one to fail over or abort on).
+    if (!waits_on_awaited && !root) root = i;
+    report += (report.empty() ? "" : "; ") + describe_locked(i) + " has not reported it" +
+              (from.empty() ? "" : " (it waits on the outputs of " + from + ")");
+  }
+  return root ? root : first;
 }
 
 std::string Coordinator::participant_lost(const std::string& name, const std::string& reason) {
@@ -341,13 +372,7 @@ std::string Coordinator::lost_locked(std::size_t i, const std::string& reason) {
       }
     if (standby && driving_) {
       const std::size_t j = *standby;
-      e.active = false;
-      roster_.entries[j].active = true;
-      roster_.entries[j].shadow = false;
-      const bool same_service = expected_[j].service == x.service;
-      const std::string blob = same_service ? state_[i] : "";
-      handover_[j] = Handover{k, x.name, blob};
-      publish_roster_locked(k);
+      const std::string blob = hand_over_locked(i, j, k);
       event_locked({{"step", k},
                     {"t", to_seconds(step_start(k, config_.step_ns))},
                     {"kind", "failover"},
@@ -408,7 +433,7 @@ void Coordinator::on_done(const StepDone& d) {
 void Coordinator::maybe_advance_locked() {
   if (!driving_ || finished_ || !paused_for_.empty()) return;
   for (std::size_t i = 0; i < expected_.size(); ++i)
-    if (roster_.entries[i].present && expected_[i].reports_done && !done_flags_[i]) return;
+    if (awaited_locked(i)) return;
   completed_ = current_ + 1;
   t_last_done_ = std::chrono::steady_clock::now();
   cv_.notify_all();
@@ -429,8 +454,7 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
   driving_ = true;
   current_ = 0;
   t_first_grant_ = t_last_done_ = std::chrono::steady_clock::now();
-  apply_swaps_locked(0);
-  grant_locked(0, true);
+  grant_locked(0, true);  // swaps start at step 1 at the earliest (scenario and requests)
   StepIndex last_seen = -1;
   auto last_progress_print = std::chrono::steady_clock::now();
   auto last_change = last_progress_print;
@@ -455,30 +479,7 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
         now - last_change > options_.step_deadline) {
       // The step deadline: name who has not reported, and whose outputs they wait on.
       std::string missing;
-      std::optional<std::size_t> first;
-      for (std::size_t i = 0; i < expected_.size(); ++i) {
-        if (!roster_.entries[i].present || !expected_[i].reports_done || done_flags_[i]) continue;
-        if (!first) first = i;
-        std::string from;
-        for (const auto& s : expected_[i].sources) from += (from.empty() ? "" : ", ") + s;
-        missing += (missing.empty() ? "" : "; ") + describe_locked(i) + " has not reported it" +
-                   (from.empty() ? "" : " (it waits on the outputs of " + from + ")");
-      }
-      // Blame the root of the stall: a missing reporter none of whose sources is missing too
-      // (a plant waiting on a stalled controller is not the one to fail over or abort on).
-      for (std::size_t i = 0; i < expected_.size(); ++i) {
-        if (!roster_.entries[i].present || !expected_[i].reports_done || done_flags_[i]) continue;
-        bool waits_on_missing = false;
-        for (const auto& src : expected_[i].sources) {
-          const std::size_t j = index_.at(src);
-          if (roster_.entries[j].present && expected_[j].reports_done && !done_flags_[j])
-            waits_on_missing = true;
-        }
-        if (!waits_on_missing) {
-          first = i;
-          break;
-        }
-      }
+      const std::optional<std::size_t> first = stall_root_locked(missing);
       const std::string reason = "step " + std::to_string(current_) + " not done within " +
                                  std::to_string(options_.step_deadline.count()) + " ms: " + missing;
       last_change = now;

@@ -9,12 +9,6 @@
 namespace cosim {
 namespace {
 
-int need(const CsvTable& t, const std::string& col) {
-  const int c = t.column(col);
-  if (c < 0) throw std::runtime_error("metrics: column '" + col + "' missing");
-  return c;
-}
-
 nlohmann::json opt(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
@@ -27,8 +21,8 @@ TendonRunMetrics compute_tendon_metrics(const CsvTable& state, const CsvTable* c
   TendonRunMetrics m;
   m.target = target;
   if (state.rows.empty()) return m;
-  const int ct = need(state, "t"), c1 = need(state, "theta"), c2 = need(state, "phi"),
-            c3 = need(state, "psi");
+  const int ct = state.require_column("t"), c1 = state.require_column("theta"),
+            c2 = state.require_column("phi"), c3 = state.require_column("psi");
   auto error = [&](const std::vector<double>& r) {
     return std::array<double, 3>{r[c1] - target.theta, r[c2] - target.phi, r[c3] - target.psi};
   };
@@ -49,9 +43,9 @@ TendonRunMetrics compute_tendon_metrics(const CsvTable& state, const CsvTable* c
   else if (*last_outside + 1 < state.rows.size())
     m.settle_time_s = state.rows[*last_outside + 1][ct];
   if (command && !command->rows.empty()) {
-    const int tc = need(*command, "t");
-    const int cu[4] = {need(*command, "I1"), need(*command, "I2"), need(*command, "I3"),
-                       need(*command, "I4")};
+    const int tc = command->require_column("t");
+    const int cu[4] = {command->require_column("I1"), command->require_column("I2"),
+                       command->require_column("I3"), command->require_column("I4")};
     double sat = 0.0;
     const auto& rows = command->rows;
     for (std::size_t i = 0; i < rows.size(); ++i) {

@@ -82,26 +82,20 @@ int participant_pid(const std::string& run_id, const std::string& name) {
   return pids.empty() ? -1 : pids.front();
 }
 
-// Processes of a process group (the launcher puts each participant in its own group; `cosim`
-// is the leader of the test's own group only when started with setsid, so check both ways).
-std::vector<int> processes_of_run(const std::string& run_id) { return processes_matching(run_id); }
-
+// Every participant of a run carries `--run ID` on its command line, so the run's participant
+// processes are the ones matching its run id (the orchestrator is waited for by pid).
 bool wait_gone(const std::string& run_id, std::chrono::milliseconds within) {
   const auto deadline = std::chrono::steady_clock::now() + within;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (processes_of_run(run_id).empty()) return true;
+    if (processes_matching(run_id).empty()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   std::string left;
-  for (int pid : processes_of_run(run_id)) {
+  for (int pid : processes_matching(run_id)) {
     std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline");
     std::string cmd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::replace(cmd.begin(), cmd.end(), '\0', ' ');
     left += "\n  pid " + std::to_string(pid) + ": " + cmd;
-    if (std::getenv("COSIM_DEBUG_LEFT"))
-      left += run_command("grep -E 'State|PPid|Sig' /proc/" + std::to_string(pid) +
-                          "/status; ps -o pid,ppid,pgid,etime,cmd -p " + std::to_string(pid))
-                  .output;
   }
   if (!left.empty()) ADD_FAILURE() << "still running:" << left;
   return left.empty();
@@ -392,7 +386,7 @@ TEST(Faults, OrchestratorKilledMakesEveryHandStartedParticipantExitWithinItsLeas
   }
   EXPECT_NE(read_file(dir + ".plant.log").find("lost the orchestrator"), std::string::npos)
       << read_file(dir + ".plant.log");
-  EXPECT_TRUE(processes_of_run(run_id).empty());
+  EXPECT_TRUE(processes_matching(run_id).empty());
 }
 
 TEST(Faults, CosimRunKilledTakesItsParticipantsWithIt) {

@@ -32,6 +32,8 @@ struct CsvTable {
   std::vector<std::string> header;
   std::vector<std::vector<double>> rows;
   int column(const std::string& name) const;  // -1 if absent
+  // The column's index; throws std::runtime_error naming it when absent.
+  int require_column(const std::string& name) const;
 };
 CsvTable read_csv_table(const std::string& path);
 

@@ -59,9 +59,10 @@ class ParticipantRuntime;
 class SourceResolver {
  public:
   virtual ~SourceResolver() = default;
-  // The instance whose sample of step k this input takes, or "" when none is due (a recorded
-  // standby that does not publish at k, or a lost participant).
-  virtual std::string source_for(const std::string& wired, bool follow_role, StepIndex k) const = 0;
+  // The instance whose sample of step k this input takes, or nullptr when none is due (a
+  // recorded standby that does not publish at k, or a lost participant).
+  virtual const std::string* source_for(const std::string& wired, bool follow_role,
+                                        StepIndex k) const = 0;
   virtual void report_stray(const std::string& input, const std::string& source,
                             StepIndex step) = 0;
 };
@@ -92,14 +93,14 @@ class Input final : public InputPortBase {
   const SampleHeader& header_at(StepIndex k) const { return stamped_at(k).header; }
   // False when no sample is due at k (see SourceResolver); then at(k) must not be called.
   bool due(StepIndex k) const {
-    return !wired_ || !resolver_->source_for(source_, follow_role_, k).empty();
+    return !wired_ || resolver_->source_for(source_, follow_role_, k) != nullptr;
   }
   bool has(StepIndex k) const override {
     if (!wired_) return true;
-    const std::string src = resolver_->source_for(source_, follow_role_, k);
-    if (src.empty()) return true;
+    const std::string* src = resolver_->source_for(source_, follow_role_, k);
+    if (!src) return true;
     auto it = samples_.find(k);
-    return it != samples_.end() && it->second.count(src) != 0;
+    return it != samples_.end() && it->second.count(*src) != 0;
   }
   void drop_through(StepIndex k) override {
     samples_.erase(samples_.begin(), samples_.upper_bound(k));
@@ -109,7 +110,7 @@ class Input final : public InputPortBase {
  private:
   friend class ParticipantRuntime;
   const Stamped<T>& stamped_at(StepIndex k) const {
-    return samples_.at(k).at(resolver_->source_for(source_, follow_role_, k));
+    return samples_.at(k).at(*resolver_->source_for(source_, follow_role_, k));
   }
   std::string source_;        // the wired participant
   bool follow_role_ = false;  // take the sample of whichever instance of its role is active
@@ -214,12 +215,14 @@ class ParticipantRuntime final : private SourceResolver {
   StepContext context(StepIndex k) const;
   void fail_locked(StepIndex k, const std::string& why);
   // SourceResolver
-  std::string source_for(const std::string& wired, bool follow_role, StepIndex k) const override;
+  const std::string* source_for(const std::string& wired, bool follow_role,
+                                StepIndex k) const override;
   void report_stray(const std::string& input, const std::string& source, StepIndex step) override;
   bool accepts_source(const std::string& wired, bool follow_role, const std::string& source) const;
   void on_roster(const Roster& r);
   const Roster* roster_for(StepIndex k) const;  // the roster that step k runs under
-  void update_activity_locked(StepIndex k);     // active_/publishing_ for step k
+  void update_activity_locked(StepIndex k);     // active_/shadow_/swapped_out_ for step k
+  void republish_if_promoted_locked(StepIndex k);
   std::string export_state_locked() const;
 
   ParticipantOptions options_;

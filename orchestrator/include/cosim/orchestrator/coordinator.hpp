@@ -137,6 +137,12 @@ class Coordinator {
   void apply_swaps_locked(StepIndex k);
   void reply_locked(const PendingSwap& s, bool accepted, StepIndex step, const std::string& why);
   std::optional<std::size_t> active_of_locked(const std::string& role) const;
+  // Makes `to` the active instance of its role from step k (roster bumped) and queues the
+  // outgoing instance's last state for `to`'s grant of k; returns that blob ("" if none).
+  std::string hand_over_locked(std::size_t from, std::size_t to, StepIndex k);
+  bool awaited_locked(std::size_t i) const;  // a present reporter whose done is still missing
+  // Appends who has not reported the current step to `report`; returns the one to blame.
+  std::optional<std::size_t> stall_root_locked(std::string& report) const;
   std::string describe_locked(std::size_t i) const;  // "'plant' (pid 12, host h)"
   void event_locked(nlohmann::json e);
 
