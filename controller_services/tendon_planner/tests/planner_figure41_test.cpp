@@ -65,6 +65,15 @@ PlannerOptions memo_method() {
 }
 
 // The memo's procedure (section 4.3 rounds, bounded CG).
+// Eq. (3.16): 0 <= u_i <= u_max = 4.4 A in every cell.
+void expect_within_current_bounds(const ControlSequence& controls) {
+  for (const PlanVec& u : controls)
+    for (double i : u) {
+      EXPECT_GE(i, 0.0);
+      EXPECT_LE(i, 4.4);
+    }
+}
+
 TEST(TendonPlannerFigure41, MatchesTheMemosDescriptionOfTheOptimalControl) {
   const auto t0 = std::chrono::steady_clock::now();
   const PlanResult r = plan_time_optimal(kTheta, kPhi, memo_method());
@@ -94,13 +103,7 @@ TEST(TendonPlannerFigure41, MatchesTheMemosDescriptionOfTheOptimalControl) {
   EXPECT_GT(r.bang_bang.switch_cell, 0);
   EXPECT_LT(r.bang_bang.switch_cell, r.steps - 1);
   EXPECT_LT(r.other_pair.saturated, 0.8);
-  // Bounds of eq. (3.16).
-  for (const PlanVec& u : r.controls) {
-    for (double i : u) {
-      EXPECT_GE(i, 0.0);
-      EXPECT_LE(i, 4.4);
-    }
-  }
+  expect_within_current_bounds(r.controls);
   // Eq. (3.10) on the converged penalty solution one step below T_min.
   ASSERT_GE(r.rounds.size(), 2u);
   const PlanRound& below = r.rounds[r.rounds.size() - 2];
@@ -136,12 +139,7 @@ TEST(TendonPlannerFigure41, FastMethodAgreesWithTheMemoProcedure) {
   EXPECT_NEAR(r.bang_bang.switch_cell, memo.bang_bang.switch_cell, 1);
   EXPECT_GE(r.bang_bang.saturated, 0.9);
   EXPECT_LT(r.other_pair.saturated, r.bang_bang.saturated);
-  for (const PlanVec& u : r.controls) {
-    for (double i : u) {
-      EXPECT_GE(i, 0.0);
-      EXPECT_LE(i, 4.4);
-    }
-  }
+  expect_within_current_bounds(r.controls);
   ASSERT_GE(r.rounds.size(), 2u);
   const PlanRound& below = r.rounds[r.rounds.size() - 2];
   for (std::size_t i = 1; i < r.rounds.size(); ++i) {
