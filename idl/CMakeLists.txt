@@ -9,7 +9,8 @@ set(COSIM_IDLS
     ${CMAKE_CURRENT_SOURCE_DIR}/cosim_protocol.idl
     ${CMAKE_CURRENT_SOURCE_DIR}/ping.idl
     ${CMAKE_CURRENT_SOURCE_DIR}/cmg.idl
-    ${CMAKE_CURRENT_SOURCE_DIR}/tendon.idl)
+    ${CMAKE_CURRENT_SOURCE_DIR}/tendon.idl
+    ${CMAKE_CURRENT_SOURCE_DIR}/channel.idl)
 
 cosim_idl_fastdds(TARGET cosim_idl_fastdds OUTDIR ${CMAKE_CURRENT_BINARY_DIR}/gen/fastdds
                   IDLS ${COSIM_IDLS})

@@ -4,6 +4,8 @@ add_library(cosim_core
   scenario.cpp
   service_catalog.cpp
   step_graph.cpp
+  sample_lags.cpp
+  channel_settings.cpp
   csv_signal_file.cpp
   signal_flag.cpp
   state_blob.cpp

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cosim/core/sample_lags.hpp"
 #include "cosim/core/signal_flag.hpp"
 #include "cosim/core/state_blob.hpp"
 
@@ -132,6 +133,10 @@ void ParticipantRuntime::announce(ParticipantState state, const std::string& det
   a.state = state;
   a.detail = detail.substr(0, 1000);
   announce_writer_.write(a);
+}
+
+std::vector<SimTimeNs> ParticipantRuntime::sample_lags(const std::string& port) const {
+  return requested_sample_lags(scenario_, options_.name, port);
 }
 
 void ParticipantRuntime::report_event(StepIndex step, const std::string& kind,

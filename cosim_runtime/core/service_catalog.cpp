@@ -1,18 +1,80 @@
 #include "cosim/core/service_catalog.hpp"
 
+#include "cosim/core/channel_settings.hpp"
+#include "cosim/core/record_fields.hpp"
+
 namespace cosim {
 namespace {
 
 bool never(const Settings&, const std::string&) { return false; }
 bool always(const Settings&, const std::string&) { return true; }
-// A delay channel holds its first input for the first d steps (y[k] = u[0] for k < d, see
+// A channel holds its first input until the first sample arrives (y[k] = u[0] for k < d, see
 // plant_services/channels/model/delay_line.hpp), so its output of step 0 needs its input of
 // step 0: it is declared feedthrough whatever the delay. Only a plant breaks a loop.
 
+// The impairments every channel takes (cosim/core/channel_settings.hpp).
+std::vector<SettingSpec> channel_settings(const std::string& noise_fields,
+                                          std::vector<SettingSpec> extra = {}) {
+  std::vector<SettingSpec> s = {
+      {"delay", SettingKind::string,
+       "transport delay, any duration (e.g. 12.5ms), or 'replay FILE' (a draws log)"},
+      {"delay_steps", SettingKind::integer, "delay in whole steps (shorthand for delay)"},
+      {"buffer", SettingKind::duration,
+       "longest delay held (default 1024 steps); later samples are dropped (late)"},
+      {"buffer_steps", SettingKind::integer, "buffer in steps"},
+      {"jitter", SettingKind::mapping,
+       "{distribution: uniform, min, max} | {distribution: normal, mean, std} | "
+       "{distribution: exponential, mean, offset} | {distribution: empirical, file}"},
+      {"loss", SettingKind::mapping,
+       "{model: bernoulli, p} | {model: gilbert_elliott, p_good_to_bad, p_bad_to_good, "
+       "loss_good, loss_bad}"},
+      {"on_loss", SettingKind::string, "hold (default) | zero"},
+      {"noise_std", SettingKind::number,
+       "white Gaussian noise: a number (on " + noise_fields + ") or {FIELD: std}"},
+      {"bias", SettingKind::number, "a number (every field) or {FIELD: bias}"},
+      {"quantization", SettingKind::number, "LSB: a number (every field) or {FIELD: lsb}"},
+      {"saturation", SettingKind::list, "[lo, hi] (every field) or {FIELD: [lo, hi]}"}};
+  s.insert(s.end(), extra.begin(), extra.end());
+  return s;
+}
+
+template <class Out>
+ChannelFields fields_of(std::vector<std::string> noise_fields) {
+  return {RecordFields<Out>::names(), std::move(noise_fields)};
+}
+
+template <class Out>
+std::function<void(const Settings&, const Scenario&)> channel_check(
+    ChannelKind kind, std::vector<std::string> noise_fields) {
+  return [kind, noise_fields](const Settings& s, const Scenario& sc) {
+    parse_channel_settings(s, sc, fields_of<Out>(noise_fields), kind);
+  };
+}
+
+// A sensor channel whose delay is not a whole number of steps samples its input between steps.
+template <class Out>
+std::function<std::vector<SimTimeNs>(const Settings&, const std::string&, const Scenario&)>
+sensor_lags(std::vector<std::string> noise_fields) {
+  return [noise_fields](const Settings& s, const std::string&, const Scenario& sc) {
+    const ChannelSettings c =
+        parse_channel_settings(s, sc, fields_of<Out>(noise_fields), ChannelKind::sensor);
+    const SimTimeNs lag = sensor_sampling_lag(c, sc.step_ns);
+    return lag > 0 ? std::vector<SimTimeNs>{lag} : std::vector<SimTimeNs>{};
+  };
+}
+
+void check_tendon_sensor(const Settings& s, const Scenario& sc) {
+  channel_check<TendonArmState>(ChannelKind::sensor, {"theta", "phi", "psi"})(s, sc);
+  const std::string v = s.get_string("velocity", "measured");
+  if (v != "measured" && v != "backward_difference")
+    s.fail("velocity", "unknown velocity source '" + v + "' (known: measured, backward_difference)");
+}
+
 std::vector<ServiceSpec> build_catalog() {
-  const std::vector<SettingSpec> channel_settings = {
-      {"delay_steps", SettingKind::integer, "delay in steps (0 = pass through in the same step)"},
-      {"buffer_steps", SettingKind::integer, "ring buffer capacity in steps (default 1024)"}};
+  const std::vector<std::string> cmg_angles = {"theta_x", "theta_y", "theta_z"};
+  const std::vector<std::string> tendon_angles = {"theta", "phi", "psi"};
+  const std::vector<std::string> cmg_u = {"u1", "u2", "u3"};
+  const std::vector<std::string> tendon_i = {"I1", "I2", "I3", "I4"};
   return {
       {"cmg_plant",
        "cmg_plant",
@@ -30,21 +92,27 @@ std::vector<ServiceSpec> build_catalog() {
        true},
       {"cmg_sensor",
        "cmg_sensor",
-       "passes the CMG state on as a measurement, delayed by delay_steps, with optional noise",
+       "CMG state -> measurement through an impaired channel (delay, jitter, loss, noise, bias, "
+       "quantization, saturation)",
        {{"state", TypeId::cmg_state, true}},
-       {{"measurement", TypeId::cmg_measurement}},
-       {channel_settings[0], channel_settings[1],
-        {"noise_std", SettingKind::number,
-         "white Gaussian noise on theta_x, theta_y, theta_z, rad (default 0), seeded from the "
-         "run's seed"}},
-       always},
+       {{"measurement", TypeId::cmg_measurement}, {"draws", TypeId::channel_draw}},
+       channel_settings("theta_x, theta_y, theta_z"),
+       always,
+       false,
+       false,
+       channel_check<CmgMeasurement>(ChannelKind::sensor, cmg_angles),
+       sensor_lags<CmgMeasurement>(cmg_angles)},
       {"cmg_actuator",
        "cmg_actuator",
-       "passes CMG commands on, delayed by delay_steps",
+       "CMG command -> command through an impaired channel (delay, jitter, loss, ...)",
        {{"command", TypeId::cmg_command, true}},
-       {{"command", TypeId::cmg_command}},
-       channel_settings,
-       always},
+       {{"command", TypeId::cmg_command}, {"draws", TypeId::channel_draw}},
+       channel_settings("u1, u2, u3"),
+       always,
+       false,
+       false,
+       channel_check<CmgCommand>(ChannelKind::actuator, cmg_u),
+       nullptr},
       {"cmg_time_optimal",
        "cmg_time_optimal",
        "suboptimal time-optimal law, eqs. (38)-(41) with (26), (27)",
@@ -146,13 +214,28 @@ std::vector<ServiceSpec> build_catalog() {
        always},
       {"tendon_sensor",
        "tendon_sensor",
-       "tendon arm angles -> measurement; velocities measured or by backward differences (AI "
-       "Memo 617 7.2, 1b)",
+       "tendon arm state -> measurement through an impaired channel; velocities measured or by "
+       "backward differences (AI Memo 617 7.2, 1b)",
        {{"state", TypeId::tendon_state, true}},
-       {{"measurement", TypeId::tendon_state}},
-       {{"velocity", SettingKind::string, "measured (default) | backward_difference"},
-        {"delay_steps", SettingKind::integer, "delay in steps (0 = same step)"}},
-       always},
+       {{"measurement", TypeId::tendon_state}, {"draws", TypeId::channel_draw}},
+       channel_settings("theta, phi, psi", {{"velocity", SettingKind::string,
+                                             "measured (default) | backward_difference"}}),
+       always,
+       false,
+       false,
+       check_tendon_sensor,
+       sensor_lags<TendonArmState>(tendon_angles)},
+      {"tendon_actuator",
+       "tendon_actuator",
+       "tendon arm currents -> currents through an impaired channel (delay, jitter, loss, ...)",
+       {{"command", TypeId::tendon_command, true}},
+       {{"command", TypeId::tendon_command}, {"draws", TypeId::channel_draw}},
+       channel_settings("I1, I2, I3, I4"),
+       always,
+       false,
+       false,
+       channel_check<TendonArmCommand>(ChannelKind::actuator, tendon_i),
+       nullptr},
       {"recorder",
        "cosim_recorder",
        "writes every recorded signal to SOURCE.PORT.csv in the run directory",
@@ -206,6 +289,8 @@ const char* type_name(TypeId t) {
       return "TendonArmCommand";
     case TypeId::tendon_outputs:
       return "TendonArmOutputs";
+    case TypeId::channel_draw:
+      return "ChannelDraw";
   }
   return "?";
 }

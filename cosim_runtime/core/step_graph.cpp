@@ -74,6 +74,7 @@ StepGraph StepGraph::build(const Scenario& sc) {
   for (const auto& p : sc.participants) {
     const ServiceSpec& svc = service_of(p);
     check_setting_keys(p, svc);
+    if (svc.check_settings) svc.check_settings(p.settings, sc);
     if (svc.records_signals) {
       if (!p.inputs.empty())
         throw ScenarioError(p.inputs.front().where,

@@ -102,7 +102,9 @@ inline Ping sample<Ping>() {
   return p;
 }
 
-inline SampleHeader sample_header() { return SampleHeader{41, std::string(64, 'p'), true}; }
+inline SampleHeader sample_header() {
+  return SampleHeader{41, std::string(64, 'p'), true, -1'250'000, 3, 4};
+}
 
 template <>
 inline Stamped<CmgState> sample<Stamped<CmgState>>() {
@@ -166,6 +168,14 @@ inline Stamped<TendonArmOutputs> sample<Stamped<TendonArmOutputs>>() {
   Stamped<TendonArmOutputs> s{sample_header(), {}};
   double v = 7.0;
   COSIM_TENDON_OUTPUT_FIELDS(COSIM_TEST_SET)
+  return s;
+}
+
+template <>
+inline Stamped<ChannelDraw> sample<Stamped<ChannelDraw>>() {
+  Stamped<ChannelDraw> s{sample_header(), {}};
+  double v = 0.0125;
+  COSIM_CHANNEL_DRAW_FIELDS(COSIM_TEST_SET)
 #undef COSIM_TEST_SET
   return s;
 }
@@ -178,7 +188,8 @@ bool same(const T& a, const T& b) {
 template <class T>
 bool same(const Stamped<T>& a, const Stamped<T>& b) {
   return a.header.step == b.header.step && a.header.source == b.header.source &&
-         a.header.shadow == b.header.shadow && a.value == b.value;
+         a.header.shadow == b.header.shadow && a.header.offset_ns == b.header.offset_ns &&
+         a.header.part == b.header.part && a.header.parts == b.header.parts && a.value == b.value;
 }
 
 }  // namespace cosim::test

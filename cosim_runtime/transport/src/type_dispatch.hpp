@@ -48,6 +48,8 @@ decltype(auto) visit_type(TypeId id, F&& f) {
       return f(std::type_identity<Stamped<TendonArmCommand>>{});
     case TypeId::tendon_outputs:
       return f(std::type_identity<Stamped<TendonArmOutputs>>{});
+    case TypeId::channel_draw:
+      return f(std::type_identity<Stamped<ChannelDraw>>{});
   }
   throw std::invalid_argument("unknown cosim::TypeId " + std::to_string(static_cast<int>(id)));
 }

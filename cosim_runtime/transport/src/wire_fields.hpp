@@ -91,7 +91,10 @@
 #define COSIM_WIRE_SAMPLE_HEADER_FIELDS(X) \
   X(step, num, 0)                          \
   X(source, str, 64)                       \
-  X(shadow, num, 0)
+  X(shadow, num, 0)                         \
+  X(offset_ns, num, 0)                      \
+  X(part, num, 0)                           \
+  X(parts, num, 0)
 
 namespace cosim::wire_fields {
 

@@ -1,5 +1,5 @@
-foreach(exe cmg_sensor cmg_actuator)
+foreach(exe cmg_sensor cmg_actuator tendon_actuator)
   add_executable(${exe} ${exe}_main.cpp)
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${exe} PRIVATE cosim_delay_line cosim_participant cosim_warnings)
+  target_link_libraries(${exe} PRIVATE cosim_channel_model cosim_participant cosim_warnings)
 endforeach()

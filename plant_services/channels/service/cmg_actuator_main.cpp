@@ -1,13 +1,15 @@
-// cmg_actuator: passes CMG commands on, delayed by delay_steps steps (the actuator delay of
-// NASA CR-66904 section IV-F).
+// cmg_actuator: the CMG command channel (NASA CR-66904 section IV-F's actuator delay), with
+// every impairment of a channel: any delay (the command sent at t_k takes effect at the plant at
+// t_k + delay, inside a step if need be), jitter, loss, bias, quantization, saturation.
+#include "channel_service.hpp"
 #include "cosim/core/service_main.hpp"
-#include "delay_channel_service.hpp"
 
 int main(int argc, char** argv) {
   return cosim::service_main(
-      argc, argv, "cmg_actuator", "cmg_actuator: CMG command -> command, delayed by delay_steps",
+      argc, argv, "cmg_actuator", "cmg_actuator: CMG command -> command through an impaired channel",
       [](cosim::ParticipantRuntime& rt) {
-        cosim::configure_delay_channel<cosim::CmgCommand, cosim::CmgCommand>(
-            rt, "command", "command", [](const cosim::CmgCommand& u) { return u; });
+        cosim::configure_channel<cosim::CmgCommand, cosim::CmgCommand>(
+            rt, {cosim::ChannelKind::actuator, "command", "command", {"u1", "u2", "u3"},
+                 [](const cosim::CmgCommand& u) { return u; }, nullptr});
       });
 }

@@ -1,31 +1,20 @@
-// cmg_sensor: passes the CMG plant state on as a measurement, delayed by delay_steps steps
-// (the sensor delay of NASA CR-66904 section IV-F), with optional white Gaussian noise of
-// standard deviation noise_std (rad) on the platform angles theta_x, theta_y, theta_z, seeded
-// from the run's seed.
-#include <memory>
-
+// cmg_sensor: the CMG platform's sensors (NASA CR-66904 section IV-F's sensor delay): the plant
+// state as a measurement through an impaired channel. Any delay (the measurement of step k is
+// x(t_k - delay), sampled between steps by the plant when the delay is not a whole number of
+// steps), jitter, loss, bias, quantization, saturation, and white Gaussian noise (`noise_std`: a
+// number applies to theta_x, theta_y, theta_z, rad), all seeded from the run's seed.
+#include "channel_service.hpp"
 #include "cosim/core/service_main.hpp"
-#include "delay_channel_service.hpp"
-#include "measurement_noise.hpp"
 
 int main(int argc, char** argv) {
   return cosim::service_main(
       argc, argv, "cmg_sensor",
-      "cmg_sensor: CMG state -> measurement, delayed by delay_steps, optional noise_std",
+      "cmg_sensor: CMG state -> measurement through an impaired channel (delay, jitter, loss, "
+      "noise, bias, quantization, saturation)",
       [](cosim::ParticipantRuntime& rt) {
-        const double noise_std = rt.settings().get_double("noise_std", 0.0);
-        if (!(noise_std >= 0.0)) rt.settings().fail("noise_std", "must be >= 0 (rad)");
-        auto noise =
-            std::make_shared<cosim::MeasurementNoise>(noise_std, rt.config().seed, rt.name());
-        cosim::configure_delay_channel<cosim::CmgState, cosim::CmgMeasurement>(
-            rt, "state", "measurement", [noise](const cosim::CmgState& x) {
-              cosim::CmgMeasurement m = cosim::to_measurement(x);
-              if (noise->enabled()) {
-                m.theta_x += noise->sample();
-                m.theta_y += noise->sample();
-                m.theta_z += noise->sample();
-              }
-              return m;
-            });
+        cosim::configure_channel<cosim::CmgState, cosim::CmgMeasurement>(
+            rt, {cosim::ChannelKind::sensor, "state", "measurement",
+                 {"theta_x", "theta_y", "theta_z"},
+                 [](const cosim::CmgState& x) { return cosim::to_measurement(x); }, nullptr});
       });
 }

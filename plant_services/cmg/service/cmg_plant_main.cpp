@@ -1,6 +1,9 @@
 // cmg_plant: the NASA CR-66904 control moment gyro and platform as a lock-step participant.
 // Output `state` of step k is x(t_k); on update(k) the command and disturbance of step k are
 // held over [t_k, t_k + h] and CVODE integrates eq. (23) (with eq. 20's disturbance torques).
+// A command with sub-step parts (an actuator channel's delay) switches at their exact instants,
+// and a delayed sensor's sampling instants are states of their own (step_segments.hpp): the step
+// is integrated piecewise, and `state` of step k + 1 carries x(t_{k+1} - lag) for each lag.
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -13,6 +16,7 @@
 #include "cosim/core/record_fields.hpp"
 #include "cosim/core/require_finite.hpp"
 #include "cosim/core/service_main.hpp"
+#include "step_segments.hpp"
 
 namespace {
 
@@ -50,7 +54,13 @@ struct PlantState {
   cosim::CmgActuatorLimits limits;
   cosim::CmgSaturation saturation;      // of the step being integrated
   cosim::CmgSaturation ever_saturated;  // for the log: first activation of each limit
+  std::vector<cosim::SimTimeNs> lags;   // sampling lags the consumers of `state` need
+  std::vector<cosim::OffsetValue<CmgState>> lagged;  // x(t_k - lag), largest lag first
 };
+
+cosim::CmgSaturation either(const cosim::CmgSaturation& a, const cosim::CmgSaturation& b) {
+  return {a.u1 || b.u1, a.u2 || b.u2, a.u3 || b.u3, a.theta3_dot || b.theta3_dot};
+}
 
 cosim::CmgSaturationFlags to_flags(const cosim::CmgSaturation& s) {
   return {s.u1 ? 1.0 : 0.0, s.u2 ? 1.0 : 0.0, s.u3 ? 1.0 : 0.0, s.theta3_dot ? 1.0 : 0.0};
@@ -91,7 +101,12 @@ void configure(cosim::ParticipantRuntime& rt) {
                                               s.get_bool("limits", true),
                                               cosim::CmgActuatorLimits{},
                                               {},
+                                              {},
+                                              rt.sample_lags("state"),
                                               {}});
+  // Before t = 0 the state is x(0) (a sensor with a delay reports x(0) while t_k < delay).
+  for (auto it = plant->lags.rbegin(); it != plant->lags.rend(); ++it)
+    plant->lagged.push_back({-*it, plant->x});
   auto& command = rt.input<CmgCommand>("command");
   auto& disturbance = rt.input<CmgDisturbance>("disturbance");
   auto& state = rt.output<CmgState>("state");
@@ -99,23 +114,35 @@ void configure(cosim::ParticipantRuntime& rt) {
   const std::string command_source = rt.self().find_input("command")->signal();
   // Outputs of step k: x(t_k) and the limits that were active over step k-1 (none at step 0).
   rt.on_outputs([plant, &state, &saturation](const cosim::StepContext& ctx) {
-    state.publish(ctx, plant->x);
+    state.publish(ctx, plant->x, plant->lagged);
     saturation.publish(ctx, to_flags(plant->saturation));
   });
   rt.on_update([plant, &rt, &command, &disturbance, command_source](const cosim::StepContext& ctx) {
-    const CmgCommand& u = command.at(ctx.step);
-    cosim::require_finite(u, "command " + command_source, ctx.step);
+    const auto& parts = command.parts_at(ctx.step);
+    std::vector<cosim::SimTimeNs> switches;
+    for (const auto& part : parts) {
+      cosim::require_finite(part.value, "command " + command_source, ctx.step);
+      if (part.header.part > 0) switches.push_back(part.header.offset_ns);
+    }
     const CmgDisturbance d = disturbance.wired() ? disturbance.at(ctx.step) : CmgDisturbance{};
     cosim::require_finite(d, "disturbance", ctx.step);
-    CmgCommand applied = u;
     plant->saturation = {};
-    if (plant->limits_on) {
-      const auto limited = plant->limits.apply(plant->x, u, ctx.h());
-      applied = limited.applied;
-      plant->saturation = limited.saturation;
-      log_first_activations(*plant, ctx, rt);
+    for (const auto& seg : cosim::split_step(ctx.step_ns, switches, plant->lags)) {
+      const CmgCommand& u = parts[seg.input].value;
+      const double h = cosim::to_seconds(seg.end_ns - seg.begin_ns);
+      CmgCommand applied = u;
+      if (plant->limits_on) {
+        const auto limited = plant->limits.apply(plant->x, u, h);
+        applied = limited.applied;
+        plant->saturation = either(plant->saturation, limited.saturation);
+      }
+      plant->x =
+          plant->stepper.step(plant->x, applied, d, cosim::to_seconds(ctx.t_ns + seg.begin_ns), h);
+      if (seg.sample >= 0)  // lags ascending, `lagged` largest lag first
+        plant->lagged[plant->lags.size() - 1 - static_cast<std::size_t>(seg.sample)].value =
+            plant->x;
     }
-    plant->x = plant->stepper.step(plant->x, applied, d, ctx.t(), ctx.h());
+    if (plant->limits_on) log_first_activations(*plant, ctx, rt);
     cosim::require_finite(plant->x, "plant state at the end", ctx.step);
   });
 }

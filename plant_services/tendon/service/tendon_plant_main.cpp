@@ -3,17 +3,22 @@
 //
 // Output `state` of step k is x(t_k); `outputs` of step k are the tensions, motor angles and
 // wrapping case at x(t_k) under the command held over step k-1 (zero command at step 0).
-// update(k) integrates [t_k, t_k + h] with the command of step k held. A domain violation
+// update(k) integrates [t_k, t_k + h] with the command of step k held; a command with sub-step
+// parts (an actuator channel's delay) switches at their exact instants, and a delayed sensor's
+// sampling instants are states of their own (step_segments.hpp): the step is integrated
+// piecewise, and `state` of step k + 1 carries x(t_{k+1} - lag) for each lag. A domain violation
 // (|theta| or |phi| >= pi/2, a tendon that would have to push) stops the run with the values
 // (`on_domain_violation: stop`, default) or is logged with its step and values (`continue`).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cosim/core/require_finite.hpp"
 #include "cosim/core/service_main.hpp"
+#include "step_segments.hpp"
 #include "tendon_plant_stepper.hpp"
 #include "tendon_settings.hpp"
 #include "tendon_simulation.hpp"
@@ -53,6 +58,8 @@ struct Plant {
   cosim::TendonState x;
   cosim::TendonOutputs outputs;
   long long violation_steps = 0;
+  std::vector<cosim::SimTimeNs> lags;                       // sampling lags of `state`
+  std::vector<cosim::OffsetValue<TendonArmState>> lagged;  // x(t_k - lag), largest lag first
 };
 
 void configure(cosim::ParticipantRuntime& rt) {
@@ -63,18 +70,38 @@ void configure(cosim::ParticipantRuntime& rt) {
       *plant->model, cosim::tendon_cvode_from(s), cosim::tendon_policy_from(s));
   plant->x = cosim::tendon_initial_state_from(s);
   plant->outputs = plant->model->outputs(plant->x, cosim::TendonCommand{});
+  plant->lags = rt.sample_lags("state");
+  // Before t = 0 the state is x(0) (a sensor with a delay reports x(0) while t_k < delay).
+  for (auto it = plant->lags.rbegin(); it != plant->lags.rend(); ++it)
+    plant->lagged.push_back({-*it, to_wire(plant->x)});
   auto& command = rt.input<TendonArmCommand>("command");
   auto& state = rt.output<TendonArmState>("state");
   auto& outputs = rt.output<TendonArmOutputs>("outputs");
   const std::string source = rt.self().find_input("command")->signal();
   rt.on_outputs([plant, &state, &outputs](const cosim::StepContext& ctx) {
-    state.publish(ctx, to_wire(plant->x));
+    state.publish(ctx, to_wire(plant->x), plant->lagged);
     outputs.publish(ctx, to_wire(plant->outputs));
   });
   rt.on_update([plant, &rt, &command, source](const cosim::StepContext& ctx) {
-    const TendonArmCommand& u = command.at(ctx.step);
-    cosim::require_finite(u, "command " + source, ctx.step);
-    const auto r = plant->stepper->step(plant->x, from_wire(u), ctx.t(), ctx.h());
+    const auto& parts = command.parts_at(ctx.step);
+    std::vector<cosim::SimTimeNs> switches;
+    for (const auto& part : parts) {
+      cosim::require_finite(part.value, "command " + source, ctx.step);
+      if (part.header.part > 0) switches.push_back(part.header.offset_ns);
+    }
+    cosim::TendonStepResult r;
+    r.state = plant->x;
+    std::optional<cosim::TendonDomainViolation> violation;
+    for (const auto& seg : cosim::split_step(ctx.step_ns, switches, plant->lags)) {
+      r = plant->stepper->step(r.state, from_wire(parts[seg.input].value),
+                               cosim::to_seconds(ctx.t_ns + seg.begin_ns),
+                               cosim::to_seconds(seg.end_ns - seg.begin_ns));
+      if (r.violation && !violation) violation = r.violation;
+      if (seg.sample >= 0)  // lags ascending, `lagged` largest lag first
+        plant->lagged[plant->lags.size() - 1 - static_cast<std::size_t>(seg.sample)].value =
+            to_wire(r.state);
+    }
+    r.violation = violation;
     plant->x = r.state;
     // A switch between the wrapped and unwrapped cases of appendix A is an event worth a line.
     if (r.outputs.wrapping != plant->outputs.wrapping) {

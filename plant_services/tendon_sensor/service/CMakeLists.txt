@@ -1,3 +1,4 @@
 add_executable(tendon_sensor tendon_sensor_main.cpp)
-target_link_libraries(tendon_sensor PRIVATE cosim_tendon_sensor_model cosim_delay_line
+target_include_directories(tendon_sensor PRIVATE ${PROJECT_SOURCE_DIR}/plant_services/channels/service)
+target_link_libraries(tendon_sensor PRIVATE cosim_tendon_sensor_model cosim_channel_model
   cosim_participant cosim_warnings)

@@ -35,6 +35,9 @@ void with_data_type(TypeId t, F&& f) {
     case TypeId::tendon_outputs:
       f(TendonArmOutputs{});
       return;
+    case TypeId::channel_draw:
+      f(ChannelDraw{});
+      return;
     default:
       break;
   }

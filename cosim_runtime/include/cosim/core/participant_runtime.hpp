@@ -16,6 +16,7 @@
 // stepping -> finished | failed. Step logic runs on DDS listener threads, serialized by one mutex;
 // an exception in it fails the step: the runtime reports a failed done with the message and
 // run() returns a non-zero exit code.
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -23,6 +24,7 @@
 #include <memory>
 #include <mutex>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -88,9 +90,15 @@ class InputPortBase {
 template <class T>
 class Input final : public InputPortBase {
  public:
-  // The sample of step k; only valid in the phase where the input is guaranteed (see above).
-  const T& at(StepIndex k) const { return stamped_at(k).value; }
-  const SampleHeader& header_at(StepIndex k) const { return stamped_at(k).header; }
+  // The sample of step k (its part 0, the value at t_k); only valid in the phase where the
+  // input is guaranteed (see above).
+  const T& at(StepIndex k) const { return parts_at(k).front().value; }
+  const SampleHeader& header_at(StepIndex k) const { return parts_at(k).front().header; }
+  // Every part of the sample of step k, part 0 first (see SampleHeader): the sub-step values a
+  // writer sent with it, at t_k + header.offset_ns.
+  const std::vector<Stamped<T>>& parts_at(StepIndex k) const {
+    return samples_.at(k).at(*resolver_->source_for(source_, follow_role_, k)).items;
+  }
   // False when no sample is due at k (see SourceResolver); then at(k) must not be called.
   bool due(StepIndex k) const {
     return !wired_ || resolver_->source_for(source_, follow_role_, k) != nullptr;
@@ -100,7 +108,9 @@ class Input final : public InputPortBase {
     const std::string* src = resolver_->source_for(source_, follow_role_, k);
     if (!src) return true;
     auto it = samples_.find(k);
-    return it != samples_.end() && it->second.count(*src) != 0;
+    if (it == samples_.end()) return false;
+    auto part = it->second.find(*src);
+    return part != it->second.end() && part->second.complete();
   }
   void drop_through(StepIndex k) override {
     samples_.erase(samples_.begin(), samples_.upper_bound(k));
@@ -109,13 +119,26 @@ class Input final : public InputPortBase {
 
  private:
   friend class ParticipantRuntime;
-  const Stamped<T>& stamped_at(StepIndex k) const {
-    return samples_.at(k).at(*resolver_->source_for(source_, follow_role_, k));
-  }
+  // The parts of one writer's sample of one step, by part index, as they arrive.
+  struct Parts {
+    std::vector<Stamped<T>> items;
+    std::size_t received = 0;
+    bool complete() const { return received != 0 && received == items.size(); }
+    void add(const Stamped<T>& s) {
+      const std::size_t n = std::max<std::size_t>(s.header.parts, 1);
+      if (items.size() != n) {  // first part seen, or a writer that changed its mind
+        items.assign(n, Stamped<T>{});
+        received = 0;
+      }
+      if (s.header.part >= n) return;  // malformed: never completes, the deadline names it
+      items[s.header.part] = s;
+      ++received;
+    }
+  };
   std::string source_;        // the wired participant
   bool follow_role_ = false;  // take the sample of whichever instance of its role is active
   SourceResolver* resolver_ = nullptr;
-  std::map<StepIndex, std::map<std::string, Stamped<T>>> samples_;  // step -> source -> sample
+  std::map<StepIndex, std::map<std::string, Parts>> samples_;  // step -> source -> sample
   Reader<Stamped<T>> reader_;
 };
 
@@ -130,15 +153,30 @@ class OutputPortBase {
 template <class T>
 class Output final : public OutputPortBase {
  public:
-  void publish(const StepContext& ctx, const T& value) {
-    last_ = Stamped<T>{SampleHeader{ctx.step, *name_, !*active_}, value};
-    have_last_ = true;
-    if (*active_ || *shadow_) writer_.write(last_);
+  void publish(const StepContext& ctx, const T& value) { publish(ctx, value, {}); }
+  // The sample of step k with sub-step parts (offsets non-zero, increasing): at most
+  // kMaxSampleParts - 1 of them; more throw std::length_error (the step fails, named).
+  void publish(const StepContext& ctx, const T& value, const std::vector<OffsetValue<T>>& extra) {
+    if (extra.size() + 1 > kMaxSampleParts)
+      throw std::length_error("output sample of step " + std::to_string(ctx.step) + " has " +
+                              std::to_string(extra.size() + 1) + " parts, more than the " +
+                              std::to_string(kMaxSampleParts) + " a sample may have");
+    const auto parts = static_cast<std::uint16_t>(extra.size() + 1);
+    last_.resize(parts);
+    last_[0] = Stamped<T>{SampleHeader{ctx.step, *name_, !*active_, 0, 0, parts}, value};
+    for (std::uint16_t i = 1; i < parts; ++i)
+      last_[i] = Stamped<T>{
+          SampleHeader{ctx.step, *name_, !*active_, extra[i - 1].offset_ns, i, parts},
+          extra[i - 1].value};
+    if (*active_ || *shadow_)
+      for (const auto& s : last_) writer_.write(s);
   }
   void republish(StepIndex k) override {
-    if (!have_last_ || last_.header.step != k) return;
-    last_.header.shadow = false;
-    writer_.write(last_);
+    if (last_.empty() || last_.front().header.step != k) return;
+    for (auto& s : last_) {
+      s.header.shadow = false;
+      writer_.write(s);
+    }
   }
 
  private:
@@ -147,8 +185,7 @@ class Output final : public OutputPortBase {
   const bool* active_ = nullptr;  // this instance is its role's active one at this step
   const bool* shadow_ = nullptr;  // a standby publishes (marked) rather than stays silent
   Writer<Stamped<T>> writer_;
-  Stamped<T> last_{};
-  bool have_last_ = false;
+  std::vector<Stamped<T>> last_;  // the parts of the last sample published
 };
 
 struct ParticipantOptions {
@@ -186,6 +223,11 @@ class ParticipantRuntime final : private SourceResolver {
   Input<T>& signal_input(const std::string& signal);
   template <class T>
   Output<T>& output(const std::string& name);
+  // The sampling lags (ns, each in (0, step)) that this participant's consumers need on output
+  // `port`: for each lag f, the sample of step k should carry the value at t_k - f as a part
+  // with offset -f (see SampleHeader). Empty for almost every port; delayed sensor channels ask
+  // for it (ServiceSpec::sample_lags).
+  std::vector<SimTimeNs> sample_lags(const std::string& port) const;
 
   void on_outputs(std::function<void(const StepContext&)> f) { outputs_fn_ = std::move(f); }
   void on_update(std::function<void(const StepContext&)> f) { update_fn_ = std::move(f); }
@@ -316,7 +358,7 @@ Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std
           // the step decides whose sample counts (source_for), so all are kept until then.
           if (!dynamic_roster_ && raw->follow_role_ && s.header.shadow) return;
           if (started_ && s.header.step < next_step_) return;
-          raw->samples_[s.header.step].emplace(s.header.source, s);
+          raw->samples_[s.header.step][s.header.source].add(s);
           if (raw->implies_grant_ && !s.header.shadow && s.header.step > granted_)
             granted_ = s.header.step;
           progress_locked();

@@ -49,7 +49,8 @@ inline TopicQos alive_qos(SimTimeNs lease_ns) {
   return {true, 1, std::chrono::milliseconds{lease_ns / 1'000'000}};
 }
 // Data is transient-local so that a sample written just before a reader matched still reaches it
-// (the first samples after matching can otherwise be lost across vendors).
-inline TopicQos data_qos() { return {true, 32, std::chrono::milliseconds{0}}; }
+// (the first samples after matching can otherwise be lost across vendors). Deep enough for four
+// steps of samples of kMaxSampleParts parts each (sample_header.hpp).
+inline TopicQos data_qos() { return {true, 64, std::chrono::milliseconds{0}}; }
 
 }  // namespace cosim::topics

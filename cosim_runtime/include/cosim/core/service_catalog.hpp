@@ -12,6 +12,8 @@
 
 namespace cosim {
 
+struct Scenario;
+
 const char* type_name(TypeId t);  // "CmgState", ...
 
 struct InputSpec {
@@ -49,6 +51,16 @@ struct ServiceSpec {
   // service without it finishes step k when it has published its outputs of step k, so its
   // done can be implied by a consumer's (see StepRoles in step_graph.hpp).
   bool has_update = false;
+  // Checks the values of the service's settings (not only their keys), so that `cosim validate`
+  // refuses what the service would refuse at start; throws ScenarioError naming the key. Empty:
+  // the service checks its settings only when it starts.
+  std::function<void(const Settings& settings, const Scenario& scenario)> check_settings = nullptr;
+  // The sampling lags (ns, in (0, step_ns)) that this service needs on `input`: the producer
+  // then sends, with its sample of step k, the value at t_k - lag (SampleHeader parts). A sensor
+  // channel with a delay that is not a whole number of steps asks for its fractional part.
+  std::function<std::vector<SimTimeNs>(const Settings& settings, const std::string& input,
+                                       const Scenario& scenario)>
+      sample_lags = nullptr;
 };
 
 const std::vector<ServiceSpec>& service_catalog();

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cosim/types/channel_types.hpp"
 #include "cosim/types/cmg_types.hpp"
 #include "cosim/types/ping.hpp"
 #include "cosim/types/protocol_types.hpp"
@@ -45,6 +46,7 @@ enum class TypeId : std::uint8_t {
   tendon_state,
   tendon_command,
   tendon_outputs,
+  channel_draw,
 };
 
 template <class T>
@@ -73,6 +75,7 @@ COSIM_TYPE_ID(Stamped<CmgSaturationFlags>, cmg_saturation)
 COSIM_TYPE_ID(Stamped<TendonArmState>, tendon_state)
 COSIM_TYPE_ID(Stamped<TendonArmCommand>, tendon_command)
 COSIM_TYPE_ID(Stamped<TendonArmOutputs>, tendon_outputs)
+COSIM_TYPE_ID(Stamped<ChannelDraw>, channel_draw)
 #undef COSIM_TYPE_ID
 
 // QoS is always RELIABLE. Durability and history depth vary per topic kind.

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cosim/transport/transport.hpp"
+#include "cyclone/channel.h"
 #include "cyclone/cmg.h"
 #include "cyclone/cosim_protocol.h"
 #include "cyclone/ping.h"
@@ -140,6 +141,7 @@ COSIM_CYC_STAMPED_CONVERSION(CmgSaturationFlags, COSIM_CMG_SATURATION_FIELDS)
 COSIM_CYC_STAMPED_CONVERSION(TendonArmState, COSIM_TENDON_STATE_FIELDS)
 COSIM_CYC_STAMPED_CONVERSION(TendonArmCommand, COSIM_TENDON_COMMAND_FIELDS)
 COSIM_CYC_STAMPED_CONVERSION(TendonArmOutputs, COSIM_TENDON_OUTPUT_FIELDS)
+COSIM_CYC_STAMPED_CONVERSION(ChannelDraw, COSIM_CHANNEL_DRAW_FIELDS)
 
 #undef COSIM_CYC_STAMPED_CONVERSION
 #undef COSIM_CYC_FLAT_CONVERSION

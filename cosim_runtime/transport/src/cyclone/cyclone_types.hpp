@@ -1,6 +1,7 @@
 #pragma once
 // Plain type -> Cyclone generated C type and its topic descriptor.
 #include "cosim/transport/transport.hpp"
+#include "cyclone/channel.h"
 #include "cyclone/cmg.h"
 #include "cyclone/cosim_protocol.h"
 #include "cyclone/ping.h"
@@ -36,6 +37,7 @@ COSIM_CYC_TYPES(Stamped<CmgSaturationFlags>, CmgSaturationFlags)
 COSIM_CYC_TYPES(Stamped<TendonArmState>, TendonArmState)
 COSIM_CYC_TYPES(Stamped<TendonArmCommand>, TendonArmCommand)
 COSIM_CYC_TYPES(Stamped<TendonArmOutputs>, TendonArmOutputs)
+COSIM_CYC_TYPES(Stamped<ChannelDraw>, ChannelDraw)
 
 #undef COSIM_CYC_TYPES
 

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "cosim/transport/transport.hpp"
+#include "fastdds/channel.h"
 #include "fastdds/cmg.h"
 #include "fastdds/cosim_protocol.h"
 #include "fastdds/ping.h"
@@ -115,6 +116,7 @@ COSIM_FAST_STAMPED_CONVERSION(CmgSaturationFlags, COSIM_CMG_SATURATION_FIELDS)
 COSIM_FAST_STAMPED_CONVERSION(TendonArmState, COSIM_TENDON_STATE_FIELDS)
 COSIM_FAST_STAMPED_CONVERSION(TendonArmCommand, COSIM_TENDON_COMMAND_FIELDS)
 COSIM_FAST_STAMPED_CONVERSION(TendonArmOutputs, COSIM_TENDON_OUTPUT_FIELDS)
+COSIM_FAST_STAMPED_CONVERSION(ChannelDraw, COSIM_CHANNEL_DRAW_FIELDS)
 
 #undef COSIM_FAST_STAMPED_CONVERSION
 #undef COSIM_FAST_FLAT_CONVERSION

@@ -1,6 +1,7 @@
 #pragma once
 // Plain type -> Fast DDS generated type and its TopicDataType.
 #include "cosim/transport/transport.hpp"
+#include "fastdds/channelPubSubTypes.h"
 #include "fastdds/cmgPubSubTypes.h"
 #include "fastdds/cosim_protocolPubSubTypes.h"
 #include "fastdds/pingPubSubTypes.h"
@@ -36,6 +37,7 @@ COSIM_FAST_TYPES(Stamped<CmgSaturationFlags>, CmgSaturationFlags)
 COSIM_FAST_TYPES(Stamped<TendonArmState>, TendonArmState)
 COSIM_FAST_TYPES(Stamped<TendonArmCommand>, TendonArmCommand)
 COSIM_FAST_TYPES(Stamped<TendonArmOutputs>, TendonArmOutputs)
+COSIM_FAST_TYPES(Stamped<ChannelDraw>, ChannelDraw)
 
 #undef COSIM_FAST_TYPES
 
