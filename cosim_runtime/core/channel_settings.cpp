@@ -355,8 +355,6 @@ ChannelSettings parse_channel_settings(const Settings& s, const Scenario& sc,
                                        const ChannelFields& fields, ChannelKind kind) {
   ChannelSettings c;
   const SimTimeNs h = sc.step_ns > 0 ? sc.step_ns : 1;
-  if (s.has("delay") && s.has("delay_steps"))
-    s.fail("delay_steps", "and 'delay' are both set: give one (delay_steps is delay in steps)");
   if (s.has("buffer") && s.has("buffer_steps"))
     s.fail("buffer_steps", "and 'buffer' are both set: give one");
   if (s.has("delay_steps")) {
@@ -372,7 +370,13 @@ ChannelSettings parse_channel_settings(const Settings& s, const Scenario& sc,
         s.fail("delay", "replays the jitter and losses of a draws log: remove 'jitter' and 'loss'");
       read_replay(s, sc, c.replay_file, c);
     } else {
-      c.delay_ns = s.get_duration("delay", 0);
+      // delay_steps is a shorthand: a scenario's `delay_steps: 0` does not stand in the way of
+      // `--set sensor.delay=2.5ms`, but two different non-zero delays are a contradiction.
+      const SimTimeNs d = s.get_duration("delay", 0);
+      if (c.delay_ns != 0 && d != 0 && c.delay_ns != d)
+        s.fail("delay", "= " + format_seconds(d) + " s contradicts delay_steps = " +
+                            format_seconds(c.delay_ns) + " s: give one of them");
+      c.delay_ns = std::max(c.delay_ns, d);
     }
   }
   if (s.has("buffer_steps")) {
