@@ -21,6 +21,11 @@ std::string fmt_s(double seconds) {
   return os.str();
 }
 
+// A key that is present and not null (`--set sensor.jitter=null` removes an impairment).
+bool set(const Settings& s, const std::string& key) {
+  return s.has(key) && !s.node()[key].IsNull();
+}
+
 // A time in seconds: a duration with its unit (2ms, 250us) or a plain number of seconds.
 double seconds_of(const Settings& s, const std::string& key) {
   if (!s.has(key)) s.fail(key, "is missing");
@@ -110,7 +115,7 @@ void read_empirical(const Settings& s, const std::string& key, const std::string
 
 JitterSpec parse_jitter(const Settings& s, const Scenario& sc) {
   JitterSpec j;
-  if (!s.has("jitter")) return j;
+  if (!set(s, "jitter")) return j;
   const Settings js = s.child("jitter");
   const std::string dist = js.get_string("distribution", "");
   auto key = [](const std::string& k) { return k; };
@@ -148,7 +153,7 @@ JitterSpec parse_jitter(const Settings& s, const Scenario& sc) {
 
 LossSpec parse_loss(const Settings& s) {
   LossSpec l;
-  if (!s.has("loss")) return l;
+  if (!set(s, "loss")) return l;
   const Settings ls = s.child("loss");
   const std::string model = ls.get_string("model", "");
   if (model == "bernoulli") {
@@ -366,8 +371,10 @@ ChannelSettings parse_channel_settings(const Settings& s, const Scenario& sc,
     const std::string text = s.get_string("delay", "");
     if (text.rfind("replay ", 0) == 0) {
       c.replay_file = resolve_scenario_path(sc, text.substr(7));
-      if (s.has("jitter") || s.has("loss"))
-        s.fail("delay", "replays the jitter and losses of a draws log: remove 'jitter' and 'loss'");
+      if (set(s, "jitter") || set(s, "loss"))
+        s.fail("delay",
+               "replays the jitter and losses of a draws log: remove 'jitter' and 'loss' (or set "
+               "them to null)");
       read_replay(s, sc, c.replay_file, c);
     } else {
       // delay_steps is a shorthand: a scenario's `delay_steps: 0` does not stand in the way of

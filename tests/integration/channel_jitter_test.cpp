@@ -116,3 +116,11 @@ TEST(CmgJitter, ExponentialJitterAndGilbertElliottLossHaveTheirDistributionsInTh
               chi2, kChi2Critical, z);
   EXPECT_LT(chi2, kChi2Critical);
 }
+
+TEST(CmgJitter, ADrawsLogReplaysTheRunExactly) {
+  const std::string a = run_jitter("jit_recorded", {});
+  const std::string b = run_jitter(
+      "jit_replayed", {"--set", "sensor.delay=replay " + a + "/sensor.draws.csv", "--set",
+                       "sensor.jitter=null", "--set", "sensor.loss=null", "--set", "seed=99"});
+  for (const auto& f : kCsvs) EXPECT_EQ(read_file(a + "/" + f), read_file(b + "/" + f)) << f;
+}
