@@ -14,6 +14,7 @@ add_library(cosim_orchestrator
   studies/cmg_energy_study.cpp
   studies/cmg_polar_study.cpp
   studies/tendon_move_study.cpp
+  studies/channel_study.cpp
 )
 target_include_directories(cosim_orchestrator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cosim_orchestrator PUBLIC cosim_core cosim_transport nlohmann_json::nlohmann_json

@@ -10,6 +10,7 @@
 #include "cosim/core/service_catalog.hpp"
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/bench.hpp"
+#include "cosim/orchestrator/channel_study.hpp"
 #include "cosim/orchestrator/cmg_studies.hpp"
 #include "cosim/orchestrator/run_session.hpp"
 #include "cosim/orchestrator/swap_command.hpp"
@@ -99,9 +100,11 @@ int main(int argc, char** argv) {
       ->add_option("name", study_name,
                    "table1 (CMG Table I), table2 (CMG Table II), delay (sensor delay study), "
                    "energy (time + energy k_bar sweep, PNG), polar (polar law trajectories, PNG), "
-                   "tendon_move (two-phase tendon arm moves, figure 6-8, PNG)")
+                   "tendon_move (two-phase tendon arm moves, figure 6-8, PNG), channels "
+                   "(fractional delays, jitter and loss in both reports' loops, PNG)")
       ->required()
-      ->check(CLI::IsMember({"table1", "table2", "delay", "energy", "polar", "tendon_move"}));
+      ->check(CLI::IsMember(
+          {"table1", "table2", "delay", "energy", "polar", "tendon_move", "channels"}));
   study->add_option("--out", study_opts.out_dir, "directory for the runs and results")
       ->capture_default_str();
   study->add_option("--dds", study_opts.dds, "DDS vendor of the runs")
@@ -156,6 +159,7 @@ int main(int argc, char** argv) {
       if (study_name == "energy") return cosim::cmg_energy_study(study_opts);
       if (study_name == "polar") return cosim::cmg_polar_study(study_opts);
       if (study_name == "tendon_move") return cosim::tendon_move_study(study_opts);
+      if (study_name == "channels") return cosim::channel_study(study_opts);
     }
   } catch (const cosim::ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
