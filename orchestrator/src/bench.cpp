@@ -138,6 +138,43 @@ int run_bench(const BenchRequest& rq) {
     report["standby"][var.label] = {
         {"steps_per_s", sps}, {"ratio_to_loop", sps / base}, {"swaps", swaps_done}};
   }
+  // (d) The cost of the impairments of a channel: the loop's sensor as a plain delay line of two
+  // steps, against the same sensor with every impairment on (jitter, Gilbert-Elliott loss,
+  // noise, bias, quantization, saturation; and then a fractional delay, which also makes the
+  // plant integrate each step in two pieces). Alternated three times, best of each kept (the
+  // machine is noisy, and the fastest run is the one least disturbed).
+  std::printf("(d) impairment channel cost (cyclone): the sensor as a plain 2-step delay line, "
+              "against every impairment on\n");
+  const std::string impaired =
+      "sensor.jitter={distribution: uniform, min: 0ms, max: 2ms}";
+  const std::vector<std::string> all_on = {
+      impaired, "sensor.loss={model: gilbert_elliott, p_good_to_bad: 0.02, p_bad_to_good: 0.3}",
+      "sensor.noise_std=1e-7", "sensor.bias={theta_x: 1e-8}", "sensor.quantization=1e-9",
+      "sensor.saturation=[-1, 1]"};
+  std::vector<std::string> fractional = all_on;
+  fractional.push_back("sensor.delay=7.5ms");
+  std::vector<std::string> whole = all_on;
+  whole.push_back("sensor.delay_steps=2");
+  const std::vector<Variant> channel_variants = {
+      {"plain delay line", {"sensor.delay_steps=2"}},
+      {"every impairment", whole},
+      {"... + fractional delay", fractional}};
+  std::vector<double> best(channel_variants.size(), 0.0);
+  for (int round = 0; round < 3; ++round)
+    for (std::size_t i = 0; i < channel_variants.size(); ++i) {
+      const fs::path dir = scratch / ("channel_" + std::to_string(i) + "_" + std::to_string(round));
+      const auto run = run_loop(bin, scenario, rq, "cyclone", channel_variants[i].sets, dir,
+                                channel_variants[i].label);
+      if (!run) return 1;
+      best[i] = std::max(best[i], (*run)["steps_per_s"].get<double>());
+    }
+  std::printf("  %-22s %12s %10s %14s\n", "variant", "steps/s", "vs plain", "us/step added");
+  for (std::size_t i = 0; i < channel_variants.size(); ++i) {
+    std::printf("  %-22s %12.0f %9.2fx %14.1f\n", channel_variants[i].label, best[i],
+                best[i] / best[0], 1e6 / best[i] - 1e6 / best[0]);
+    report["channel"][channel_variants[i].label] = {{"steps_per_s", best[i]},
+                                                    {"ratio_to_plain", best[i] / best[0]}};
+  }
   std::ofstream(scratch / "bench.json") << report.dump(2) << "\n";
   std::printf("figures written to %s\n", (scratch / "bench.json").c_str());
   return 0;
