@@ -39,15 +39,10 @@ std::vector<SettingSpec> channel_settings(const std::string& noise_fields,
 }
 
 template <class Out>
-ChannelFields fields_of(std::vector<std::string> noise_fields) {
-  return {RecordFields<Out>::names(), std::move(noise_fields)};
-}
-
-template <class Out>
 std::function<void(const Settings&, const Scenario&)> channel_check(
     ChannelKind kind, std::vector<std::string> noise_fields) {
   return [kind, noise_fields](const Settings& s, const Scenario& sc) {
-    parse_channel_settings(s, sc, fields_of<Out>(noise_fields), kind);
+    parse_channel_settings(s, sc, channel_fields<Out>(noise_fields), kind);
   };
 }
 
@@ -57,7 +52,7 @@ std::function<std::vector<SimTimeNs>(const Settings&, const std::string&, const 
 sensor_lags(std::vector<std::string> noise_fields) {
   return [noise_fields](const Settings& s, const std::string&, const Scenario& sc) {
     const ChannelSettings c =
-        parse_channel_settings(s, sc, fields_of<Out>(noise_fields), ChannelKind::sensor);
+        parse_channel_settings(s, sc, channel_fields<Out>(noise_fields), ChannelKind::sensor);
     const SimTimeNs lag = sensor_sampling_lag(c, sc.step_ns);
     return lag > 0 ? std::vector<SimTimeNs>{lag} : std::vector<SimTimeNs>{};
   };

@@ -29,12 +29,6 @@
 
 namespace cosim {
 
-// The catalog's description of a channel's value fields (ServiceSpec::check_settings).
-template <class Out>
-ChannelFields channel_fields(std::vector<std::string> noise_fields) {
-  return {RecordFields<Out>::names(), std::move(noise_fields)};
-}
-
 template <class In, class Out>
 struct ChannelDefinition {
   ChannelKind kind = ChannelKind::sensor;

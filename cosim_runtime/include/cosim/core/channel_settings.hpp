@@ -18,8 +18,10 @@
 //   saturation: [lo, hi] for every field, or {FIELD: [lo, hi]}
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "cosim/core/record_fields.hpp"
 #include "cosim/core/scenario.hpp"
 #include "cosim/core/settings.hpp"
 #include "cosim/sim_time.hpp"
@@ -82,6 +84,12 @@ struct ChannelFields {
   std::vector<std::string> names;        // the value type's fields, in order
   std::vector<std::string> noise_fields;  // which fields a scalar noise_std applies to
 };
+
+// The fields of a channel whose values are of type Out.
+template <class Out>
+ChannelFields channel_fields(std::vector<std::string> noise_fields) {
+  return {RecordFields<Out>::names(), std::move(noise_fields)};
+}
 
 // Parses and checks a channel participant's settings; throws ScenarioError naming the key (and
 // the file, for empirical and replayed delays). Relative file names are taken from the
