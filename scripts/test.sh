@@ -5,7 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 BUILD_DIR="${BUILD_DIR:-build}"
-# Fast DDS leaves /dev/shm/fastrtps_* segments after a kill -9 (we run UDP only, but clean up
-# anyway in case a user profile enabled shared memory).
-rm -f /dev/shm/fastrtps_* /dev/shm/sem.fastrtps_* 2>/dev/null || true
+# No machine-wide clean-up here: the machine is shared, and our DDS configs run UDP only
+# (deploy/dds), so our runs leave no /dev/shm segments of their own to remove.
 exec ctest --test-dir "$BUILD_DIR" --output-on-failure "$@"

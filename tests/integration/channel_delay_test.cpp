@@ -180,3 +180,24 @@ TEST(TendonDelay, SensorAndActuatorPlacementsShareTheStabilityBoundary) {
         EXPECT_TRUE(left_domain || late > kTheta0) << place << " " << set.str();
     }
 }
+
+// Sub-step parts (the actuator's switches, the plant's state at t_k - lag) cross both vendors'
+// wire the same way: fractional delays in both channels give byte-identical recordings.
+TEST(TendonDelay, FractionalDelaysAreByteIdenticalOnEveryVendor) {
+  std::map<std::string, std::string> dirs;
+  for (const char* dds : {"cyclone", "fast", "mixed"}) {
+    const std::string dir = scratch_dir(std::string("parts_") + dds);
+    const auto r = run_cosim({"run", scenario("tendon_delay"), "--out", dir, "--quiet", "--dds", dds,
+                              "--set", "actuator.delay=12.5ms", "--set", "sensor.delay=7.5ms",
+                              "--set", "duration=1s"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    dirs[dds] = dir;
+  }
+  for (const char* f : {"plant.state.csv", "sensor.measurement.csv", "actuator.command.csv",
+                        "controller.command.csv", "actuator.draws.csv"}) {
+    const std::string ref = read_file(dirs["cyclone"] + "/" + f);
+    ASSERT_FALSE(ref.empty()) << f;
+    EXPECT_EQ(ref, read_file(dirs["fast"] + "/" + f)) << f;
+    EXPECT_EQ(ref, read_file(dirs["mixed"] + "/" + f)) << f;
+  }
+}
