@@ -41,7 +41,8 @@ double seconds_of(const Settings& s, const std::string& key) {
 
 double probability(const Settings& s, const std::string& key, double fallback) {
   const double p = s.get_double(key, fallback);
-  if (!(p >= 0.0 && p <= 1.0)) s.fail(key, "must be a probability in [0, 1], got " + s.get_string(key, ""));
+  if (!(p >= 0.0 && p <= 1.0))
+    s.fail(key, "must be a probability in [0, 1], got " + s.get_string(key, ""));
   return p;
 }
 
@@ -108,8 +109,8 @@ void read_empirical(const Settings& s, const std::string& key, const std::string
     if (count_col >= 0) j.weights.push_back(w);
   }
   if (j.values.empty()) s.fail(key, "empirical delay file '" + path + "' holds no delay");
-  if (!j.weights.empty() && std::all_of(j.weights.begin(), j.weights.end(),
-                                        [](double w) { return w == 0; }))
+  if (!j.weights.empty() &&
+      std::all_of(j.weights.begin(), j.weights.end(), [](double w) { return w == 0; }))
     s.fail(key, "empirical delay file '" + path + "': every count is 0");
 }
 
@@ -392,17 +393,21 @@ ChannelSettings parse_channel_settings(const Settings& s, const Scenario& sc,
     c.buffer_ns = b * h;
   } else {
     c.buffer_ns = s.get_duration("buffer", kDefaultBufferSteps * h);
-    if (c.buffer_ns < h) s.fail("buffer", "must be at least one step (" + format_seconds(h) + " s)");
+    if (c.buffer_ns < h)
+      s.fail("buffer", "must be at least one step (" + format_seconds(h) + " s)");
   }
   const std::string delay_key = s.has("delay") ? "delay" : "delay_steps";
   if (c.delay_ns > c.buffer_ns)
-    s.fail(delay_key, "= " + format_seconds(c.delay_ns) + " s is longer than the channel's buffer of " +
+    s.fail(delay_key, "= " + format_seconds(c.delay_ns) +
+                          " s is longer than the channel's buffer of " +
                           format_seconds(c.buffer_ns) +
                           " s (raise buffer / buffer_steps or shorten the delay)");
   c.jitter = parse_jitter(s, sc);
   const double upper = c.jitter.upper_bound();
-  if (upper >= 0 && static_cast<double>(c.delay_ns) + upper * 1e9 > static_cast<double>(c.buffer_ns))
-    s.fail("jitter", "can reach a delay of " + fmt_s(static_cast<double>(c.delay_ns) * 1e-9 + upper) +
+  if (upper >= 0 &&
+      static_cast<double>(c.delay_ns) + upper * 1e9 > static_cast<double>(c.buffer_ns))
+    s.fail("jitter", "can reach a delay of " +
+                         fmt_s(static_cast<double>(c.delay_ns) * 1e-9 + upper) +
                          ", longer than the channel's buffer of " + format_seconds(c.buffer_ns) +
                          " s (raise buffer)");
   c.loss = parse_loss(s);

@@ -62,7 +62,8 @@ void check_tendon_sensor(const Settings& s, const Scenario& sc) {
   channel_check<TendonArmState>(ChannelKind::sensor, {"theta", "phi", "psi"})(s, sc);
   const std::string v = s.get_string("velocity", "measured");
   if (v != "measured" && v != "backward_difference")
-    s.fail("velocity", "unknown velocity source '" + v + "' (known: measured, backward_difference)");
+    s.fail("velocity",
+           "unknown velocity source '" + v + "' (known: measured, backward_difference)");
 }
 
 std::vector<ServiceSpec> build_catalog() {

@@ -143,22 +143,24 @@ int run_bench(const BenchRequest& rq) {
   // noise, bias, quantization, saturation; and then a fractional delay, which also makes the
   // plant integrate each step in two pieces). Alternated three times, best of each kept (the
   // machine is noisy, and the fastest run is the one least disturbed).
-  std::printf("(d) impairment channel cost (cyclone): the sensor as a plain 2-step delay line, "
-              "against every impairment on\n");
-  const std::string impaired =
-      "sensor.jitter={distribution: uniform, min: 0ms, max: 2ms}";
+  std::printf(
+      "(d) impairment channel cost (cyclone): the sensor as a plain 2-step delay line, "
+      "against every impairment on\n");
+  const std::string impaired = "sensor.jitter={distribution: uniform, min: 0ms, max: 2ms}";
   const std::vector<std::string> all_on = {
-      impaired, "sensor.loss={model: gilbert_elliott, p_good_to_bad: 0.02, p_bad_to_good: 0.3}",
-      "sensor.noise_std=1e-7", "sensor.bias={theta_x: 1e-8}", "sensor.quantization=1e-9",
+      impaired,
+      "sensor.loss={model: gilbert_elliott, p_good_to_bad: 0.02, p_bad_to_good: 0.3}",
+      "sensor.noise_std=1e-7",
+      "sensor.bias={theta_x: 1e-8}",
+      "sensor.quantization=1e-9",
       "sensor.saturation=[-1, 1]"};
   std::vector<std::string> fractional = all_on;
   fractional.push_back("sensor.delay=7.5ms");
   std::vector<std::string> whole = all_on;
   whole.push_back("sensor.delay_steps=2");
-  const std::vector<Variant> channel_variants = {
-      {"plain delay line", {"sensor.delay_steps=2"}},
-      {"every impairment", whole},
-      {"... + fractional delay", fractional}};
+  const std::vector<Variant> channel_variants = {{"plain delay line", {"sensor.delay_steps=2"}},
+                                                 {"every impairment", whole},
+                                                 {"... + fractional delay", fractional}};
   std::vector<double> best(channel_variants.size(), 0.0);
   for (int round = 0; round < 3; ++round)
     for (std::size_t i = 0; i < channel_variants.size(); ++i) {

@@ -22,11 +22,12 @@ void tendon_part(const StudyRunner& runner, std::ostringstream& md) {
   md << "| delay in | delay (ms) | error norm at 0.3 s (rad) | largest error over 3-4 s (rad) |\n"
         "|---|---|---|---|\n";
   std::ostringstream plot;
-  plot << "set terminal pngcairo size 900,600 noenhanced\nset output '"
-       << runner.path("tendon_delay.png")
-       << "'\nset title 'Tendon arm LQR at upright: actuator delay (solid), sensor delay (dashed)'\n"
-          "set xlabel 't (s)'\nset ylabel '|(theta, phi, psi)| (rad)'\nset logscale y\n"
-          "set yrange [1e-12:1]\nset grid\nset key outside right\nplot ";
+  plot
+      << "set terminal pngcairo size 900,600 noenhanced\nset output '"
+      << runner.path("tendon_delay.png")
+      << "'\nset title 'Tendon arm LQR at upright: actuator delay (solid), sensor delay (dashed)'\n"
+         "set xlabel 't (s)'\nset ylabel '|(theta, phi, psi)| (rad)'\nset logscale y\n"
+         "set yrange [1e-12:1]\nset grid\nset key outside right\nplot ";
   bool first = true;
   for (const char* place : {"actuator", "sensor"})
     for (std::size_t i = 0; i < std::size(delays_ms); ++i) {
@@ -34,8 +35,8 @@ void tendon_part(const StudyRunner& runner, std::ostringstream& md) {
       std::ostringstream name, set;
       name << "tendon_" << place << "_" << ms << "ms";
       set << place << ".delay=" << std::llround(ms * 1000) << "us";
-      const std::string dir = runner.run(name.str(), "tendon_delay",
-                                         {set.str(), "duration=4s", "recorder.record=[plant.state]"});
+      const std::string dir = runner.run(
+          name.str(), "tendon_delay", {set.str(), "duration=4s", "recorder.record=[plant.state]"});
       const CsvTable t = StudyRunner::signal(dir, "plant.state");
       double at_03 = 0, late = 0;
       for (const auto& row : t.rows) {
@@ -63,7 +64,8 @@ void cmg_part(const StudyRunner& runner, std::ostringstream& md) {
   std::printf("CMG time-optimal law from theta_x = 7.5e-4 rad, 5 ms steps, 3 s\n");
   const std::string ideal = runner.run("cmg_ideal", "cmg_initial_state", {});
   const std::string jitter = runner.run("cmg_jitter", "cmg_jitter", {});
-  md << "\n| sensor | settle time (s) | final theta_x (rad) | lost | superseded | mean delay (ms) |\n"
+  md << "\n| sensor | settle time (s) | final theta_x (rad) | lost | superseded | mean delay (ms) "
+        "|\n"
         "|---|---|---|---|---|---|\n";
   for (const auto& [label, dir] : {std::pair<std::string, std::string>{"ideal", ideal},
                                    {"jittery, lossy (cmg_jitter)", jitter}}) {
@@ -77,10 +79,11 @@ void cmg_part(const StudyRunner& runner, std::ostringstream& md) {
       n += 1;
     }
     const double settle = m["settle_time_s"].is_number() ? m["settle_time_s"].get<double>() : NAN;
-    std::printf("  %-28s settle %.3f s, final theta_x %.3e rad, lost %.1f %%, superseded %.1f %%, "
-                "mean delay %.2f ms\n",
-                label.c_str(), settle, m["final_theta_x"].get<double>(), 100 * lost / n,
-                100 * superseded / n, 1e3 * delay / n);
+    std::printf(
+        "  %-28s settle %.3f s, final theta_x %.3e rad, lost %.1f %%, superseded %.1f %%, "
+        "mean delay %.2f ms\n",
+        label.c_str(), settle, m["final_theta_x"].get<double>(), 100 * lost / n,
+        100 * superseded / n, 1e3 * delay / n);
     char line[256];
     std::snprintf(line, sizeof(line), "| %s | %.3f | %.3e | %.1f %% | %.1f %% | %.2f |\n",
                   label.c_str(), settle, m["final_theta_x"].get<double>(), 100 * lost / n,
@@ -89,15 +92,19 @@ void cmg_part(const StudyRunner& runner, std::ostringstream& md) {
   }
   runner.gnuplot(
       "cmg_jitter.gp",
-      "set terminal pngcairo size 900,900 noenhanced\nset output '" + runner.path("cmg_jitter.png") +
+      "set terminal pngcairo size 900,900 noenhanced\nset output '" +
+          runner.path("cmg_jitter.png") +
           "'\nset datafile separator ','\nset multiplot layout 2,1\n"
           "set title 'CMG time-optimal law: ideal sensor vs jittery, lossy sensor'\n"
           "set xlabel 't (s)'\nset ylabel 'theta_x (rad)'\nset grid\n"
-          "plot '" + ideal + "/plant.state.csv' every ::1 using 2:3 with lines title 'ideal', '" +
-          jitter + "/plant.state.csv' every ::1 using 2:3 with lines title 'jittery, lossy'\n"
+          "plot '" +
+          ideal + "/plant.state.csv' every ::1 using 2:3 with lines title 'ideal', '" + jitter +
+          "/plant.state.csv' every ::1 using 2:3 with lines title 'jittery, lossy'\n"
           "set title 'sensor.draws.csv: delay of each sample (lost samples at -1 ms)'\n"
           "set ylabel 'delay (ms)'\n"
-          "plot '" + jitter + "/sensor.draws.csv' every ::1 using 2:($7 > 0 ? -1 : 1000*$4) "
+          "plot '" +
+          jitter +
+          "/sensor.draws.csv' every ::1 using 2:($7 > 0 ? -1 : 1000*$4) "
           "with points pt 7 ps 0.4 title 'delay', 5 with lines lc rgb 'gray' title 'one step'\n"
           "unset multiplot\n");
 }

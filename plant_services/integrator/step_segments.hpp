@@ -7,9 +7,11 @@
 // is the state at its exact instant. No cut: one segment, the plain zero-order-hold step.
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "cosim/sim_time.hpp"
+#include "cosim/types/sample_header.hpp"
 
 namespace cosim {
 
@@ -22,7 +24,8 @@ struct StepSegment {
 
 // switch_offsets: increasing, each in (0, h): input part i + 1 takes effect at switch_offsets[i].
 // lags: each in (0, h): the state at h - lag is wanted (the sample of step k + 1 at offset -lag).
-inline std::vector<StepSegment> split_step(SimTimeNs h, const std::vector<SimTimeNs>& switch_offsets,
+inline std::vector<StepSegment> split_step(SimTimeNs h,
+                                           const std::vector<SimTimeNs>& switch_offsets,
                                            const std::vector<SimTimeNs>& lags) {
   std::vector<SimTimeNs> cuts;
   for (SimTimeNs s : switch_offsets)
@@ -45,5 +48,34 @@ inline std::vector<StepSegment> split_step(SimTimeNs h, const std::vector<SimTim
   }
   return out;
 }
+
+// The switch offsets of a command sample's parts (part 0 acts from t_k, part i from its offset).
+template <class T>
+std::vector<SimTimeNs> switch_offsets(const std::vector<Stamped<T>>& parts) {
+  std::vector<SimTimeNs> out;
+  for (const auto& p : parts)
+    if (p.header.part > 0) out.push_back(p.header.offset_ns);
+  return out;
+}
+
+// The states a plant sends with its sample of step k at t_k - lag, one per lag the consumers
+// asked for, as sub-step parts (largest lag first, so offsets increase). x(t) = x(0) for t < 0.
+template <class T>
+class LaggedStates {
+ public:
+  LaggedStates(std::vector<SimTimeNs> lags, const T& x0) : lags_(std::move(lags)) {
+    for (auto it = lags_.rbegin(); it != lags_.rend(); ++it) parts_.push_back({-*it, x0});
+  }
+  const std::vector<SimTimeNs>& lags() const { return lags_; }
+  // The state at the end of a segment that split_step marked with `sample` (an index into lags).
+  void record(int sample, const T& x) {
+    if (sample >= 0) parts_[lags_.size() - 1 - static_cast<std::size_t>(sample)].value = x;
+  }
+  const std::vector<OffsetValue<T>>& parts() const { return parts_; }
+
+ private:
+  std::vector<SimTimeNs> lags_;  // ascending
+  std::vector<OffsetValue<T>> parts_;
+};
 
 }  // namespace cosim

@@ -84,7 +84,8 @@ void expect_matches_the_linear_loop(const std::string& place_key, DelayPlace pla
   for (double ms : {10.0, 12.5, 15.0}) {
     std::ostringstream set;
     set << place_key << ".delay=" << ms << "ms";
-    const std::string dir = run_tendon_delay(place_key + "_" + std::to_string(int(ms * 10)), {set.str()});
+    const std::string dir =
+        run_tendon_delay(place_key + "_" + std::to_string(int(ms * 10)), {set.str()});
     cosim[ms] = column(dir + "/plant.state.csv", "theta");
     ASSERT_GT(cosim[ms].size(), static_cast<std::size_t>(kSteps));
   }
@@ -161,7 +162,8 @@ TEST(TendonDelay, SensorAndActuatorPlacementsShareTheStabilityBoundary) {
     for (double factor : {0.85, 1.15}) {
       std::ostringstream set;
       set << place << ".delay=" << std::llround(tau_s * factor * 1e6) << "us";
-      const std::string dir = scratch_dir(std::string("boundary_") + place + std::to_string(factor));
+      const std::string dir =
+          scratch_dir(std::string("boundary_") + place + std::to_string(factor));
       const auto r = run_cosim({"run", scenario("tendon_delay"), "--out", dir, "--quiet", "--set",
                                 set.str(), "--set", "duration=6s"});
       // An unstable loop swings the arm out of its domain (a tendon that would have to push,
@@ -187,9 +189,9 @@ TEST(TendonDelay, FractionalDelaysAreByteIdenticalOnEveryVendor) {
   std::map<std::string, std::string> dirs;
   for (const char* dds : {"cyclone", "fast", "mixed"}) {
     const std::string dir = scratch_dir(std::string("parts_") + dds);
-    const auto r = run_cosim({"run", scenario("tendon_delay"), "--out", dir, "--quiet", "--dds", dds,
-                              "--set", "actuator.delay=12.5ms", "--set", "sensor.delay=7.5ms",
-                              "--set", "duration=1s"});
+    const auto r =
+        run_cosim({"run", scenario("tendon_delay"), "--out", dir, "--quiet", "--dds", dds, "--set",
+                   "actuator.delay=12.5ms", "--set", "sensor.delay=7.5ms", "--set", "duration=1s"});
     ASSERT_EQ(r.exit_code, 0) << r.output;
     dirs[dds] = dir;
   }

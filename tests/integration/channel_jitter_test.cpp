@@ -88,9 +88,10 @@ TEST(CmgJitter, ByteIdenticalOnRerunAndOnEveryVendorAndAnotherSeedGivesAnotherRu
 
 TEST(CmgJitter, UniformJitterAndBernoulliLossHaveTheirDistributionsInTheDrawsLog) {
   const double p = 0.2, lo = 0.001, hi = 0.004;
-  const std::string dir = run_jitter(
-      "jit_uniform", {"--set", "seed=3", "--set", "duration=30s", "--set", "sensor.jitter={distribution: uniform, min: 1ms, max: 4ms}",
-                      "--set", "sensor.loss={model: bernoulli, p: 0.2}"});
+  const std::string dir =
+      run_jitter("jit_uniform", {"--set", "seed=3", "--set", "duration=30s", "--set",
+                                 "sensor.jitter={distribution: uniform, min: 1ms, max: 4ms}",
+                                 "--set", "sensor.loss={model: bernoulli, p: 0.2}"});
   const Draws d = draws_of(dir);
   ASSERT_EQ(d.n, 6000);
   const double z = (d.lost / d.n - p) / std::sqrt(p * (1 - p) / d.n);
@@ -111,7 +112,8 @@ TEST(CmgJitter, ExponentialJitterAndGilbertElliottLossHaveTheirDistributionsInTh
   const double se = std::sqrt(pi_bad * (1 - pi_bad) / d.n * (1 + lambda) / (1 - lambda));
   const double z = (d.lost / d.n - pi_bad) / se;
   EXPECT_LE(std::abs(z), 5.0) << "loss rate " << d.lost / d.n << " vs " << pi_bad;
-  const double chi2 = chi_square(d.jitter, [](double v) { return 1 - std::exp(-(v - 0.0005) / 0.003); });
+  const double chi2 =
+      chi_square(d.jitter, [](double v) { return 1 - std::exp(-(v - 0.0005) / 0.003); });
   std::printf("exponential jitter: chi2 = %.2f (critical %.2f); Gilbert-Elliott loss z = %.2f\n",
               chi2, kChi2Critical, z);
   EXPECT_LT(chi2, kChi2Critical);

@@ -4,11 +4,11 @@
 #include "cosim/core/channel_settings.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "cosim/core/step_graph.hpp"
 
@@ -79,7 +79,8 @@ TEST(ChannelSettings, DelayStepsIsAShorthandThatMayNotContradictDelay) {
 }
 
 TEST(ChannelSettings, EachBadImpairmentIsOneErrorNamingTheKey) {
-  expect_error({"sensor.delay=-5ms"}, "'delay' invalid duration '-5ms': a duration cannot be negative");
+  expect_error({"sensor.delay=-5ms"},
+               "'delay' invalid duration '-5ms': a duration cannot be negative");
   expect_error({"sensor.delay_steps=-1"}, "'delay_steps' must be >= 0");
   expect_error({"sensor.delay=6s"}, "longer than the channel's buffer of 5.12 s");
   expect_error({"sensor.jitter={distribution: uniform, min: 1ms}"}, "'max' is missing");
@@ -97,7 +98,8 @@ TEST(ChannelSettings, EachBadImpairmentIsOneErrorNamingTheKey) {
   expect_error({"sensor.bias={theta_w: 1}"}, "'bias.theta_w' is not a field");
   expect_error({"sensor.saturation=[1, -1]"}, "lo <= hi");
   // The error points into the scenario (or at the --set that caused it).
-  EXPECT_NE(error_of({"sensor.loss={model: bernoulli, p: -0.1}"}).find("sensor"), std::string::npos);
+  EXPECT_NE(error_of({"sensor.loss={model: bernoulli, p: -0.1}"}).find("sensor"),
+            std::string::npos);
 }
 
 class EmpiricalFile : public ::testing::Test {

@@ -40,8 +40,7 @@ using AllTypes =
                      Shutdown, SwapRequest, SwapReply, Ping, Stamped<CmgState>,
                      Stamped<CmgMeasurement>, Stamped<CmgCommand>, Stamped<CmgDisturbance>,
                      Stamped<CmgSaturationFlags>, Stamped<TendonArmState>,
-                     Stamped<TendonArmCommand>, Stamped<TendonArmOutputs>,
-                     Stamped<ChannelDraw>>;
+                     Stamped<TendonArmCommand>, Stamped<TendonArmOutputs>, Stamped<ChannelDraw>>;
 TYPED_TEST_SUITE(TransportWireRoundTrip, AllTypes);
 
 TYPED_TEST(TransportWireRoundTrip, FastDdsGivesBackTheSameValue) {

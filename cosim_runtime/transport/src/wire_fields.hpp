@@ -34,7 +34,7 @@
 #define COSIM_WIRE_STEP_GRANT_FIELDS(X) \
   X(step, num, 0)                       \
   X(t_ns, num, 0)                       \
-  X(roster_version, num, 0)              \
+  X(roster_version, num, 0)             \
   X(handover_from, str, 64)             \
   X(handover, str, 0)
 
@@ -91,9 +91,9 @@
 #define COSIM_WIRE_SAMPLE_HEADER_FIELDS(X) \
   X(step, num, 0)                          \
   X(source, str, 64)                       \
-  X(shadow, num, 0)                         \
-  X(offset_ns, num, 0)                      \
-  X(part, num, 0)                           \
+  X(shadow, num, 0)                        \
+  X(offset_ns, num, 0)                     \
+  X(part, num, 0)                          \
   X(parts, num, 0)
 
 namespace cosim::wire_fields {

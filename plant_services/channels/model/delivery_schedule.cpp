@@ -26,8 +26,8 @@ SampleFate DeliverySchedule::draw(StepIndex j) {
     f.lost = loss_->lose();
   } else {
     if (j >= static_cast<StepIndex>(settings_.replayed.size()))
-      throw std::runtime_error("replayed draws file '" + settings_.replay_file + "' has no row for step " +
-                               std::to_string(j));
+      throw std::runtime_error("replayed draws file '" + settings_.replay_file +
+                               "' has no row for step " + std::to_string(j));
     const ReplayedDraw& r = settings_.replayed[static_cast<std::size_t>(j)];
     f.jitter_ns = std::llround(r.jitter * 1e9);
     f.lost = r.lost;
@@ -51,7 +51,8 @@ SampleFate DeliverySchedule::next() {
     const StepIndex last = f.step + f.jitter_ns / step_ns_;
     for (StepIndex j = f.step + 1; j <= last && !f.superseded; ++j) {
       const std::size_t i = static_cast<std::size_t>(j - f.step - 1);
-      while (ahead_.size() <= i) ahead_.push_back(draw(f.step + 1 + static_cast<StepIndex>(ahead_.size())));
+      while (ahead_.size() <= i)
+        ahead_.push_back(draw(f.step + 1 + static_cast<StepIndex>(ahead_.size())));
       const SampleFate& newer = ahead_[i];
       if (newer.arrives && newer.arrival_ns <= f.arrival_ns) f.superseded = true;
     }

@@ -42,15 +42,15 @@ struct ChannelDefinition {
 };
 
 inline ChannelDraw to_draw(const SampleFate& f) {
-  return {to_seconds(f.sampled_at_ns),   to_seconds(f.delay_ns),     to_seconds(f.jitter_ns),
-          to_seconds(f.arrival_ns),      f.lost ? 1.0 : 0.0,         f.superseded ? 1.0 : 0.0,
+  return {to_seconds(f.sampled_at_ns), to_seconds(f.delay_ns), to_seconds(f.jitter_ns),
+          to_seconds(f.arrival_ns),    f.lost ? 1.0 : 0.0,     f.superseded ? 1.0 : 0.0,
           f.late ? 1.0 : 0.0};
 }
 
 template <class In, class Out>
 void configure_channel(ParticipantRuntime& rt, ChannelDefinition<In, Out> def) {
-  const ChannelSettings c = parse_channel_settings(
-      rt.settings(), rt.scenario(), channel_fields<Out>(def.noise_fields), def.kind);
+  const ChannelSettings c = parse_channel_settings(rt.settings(), rt.scenario(),
+                                                   channel_fields<Out>(def.noise_fields), def.kind);
   const SimTimeNs h = rt.config().step_ns;
   struct State {
     ChannelSettings settings;
@@ -66,11 +66,11 @@ void configure_channel(ParticipantRuntime& rt, ChannelDefinition<In, Out> def) {
   const SimTimeNs lag = sensor ? sensor_sampling_lag(c, h) : 0;
   const auto steps_back = static_cast<std::size_t>(sensor ? c.delay_ns / h : 0);
   const auto capacity = static_cast<std::size_t>(c.buffer_ns / h) + 1;
-  auto st = std::make_shared<State>(State{c, def, lag, DelayLine<Out>(steps_back, capacity),
-                                          ValueShaper(c, rt.config().seed, rt.name()),
-                                          DeliverySchedule(c, def.kind, h, rt.config().seed, rt.name()),
-                                          ImpairedLink<Out>{},
-                                          rt.self().find_input(def.input_port)->signal()});
+  auto st = std::make_shared<State>(
+      State{c, def, lag, DelayLine<Out>(steps_back, capacity),
+            ValueShaper(c, rt.config().seed, rt.name()),
+            DeliverySchedule(c, def.kind, h, rt.config().seed, rt.name()), ImpairedLink<Out>{},
+            rt.self().find_input(def.input_port)->signal()});
   auto& in = rt.input<In>(def.input_port);
   auto& out = rt.output<Out>(def.output_port);
   auto& draws = rt.output<ChannelDraw>("draws");

@@ -5,11 +5,15 @@
 #include "cosim/core/service_main.hpp"
 
 int main(int argc, char** argv) {
-  return cosim::service_main(
-      argc, argv, "cmg_actuator", "cmg_actuator: CMG command -> command through an impaired channel",
-      [](cosim::ParticipantRuntime& rt) {
-        cosim::configure_channel<cosim::CmgCommand, cosim::CmgCommand>(
-            rt, {cosim::ChannelKind::actuator, "command", "command", {"u1", "u2", "u3"},
-                 [](const cosim::CmgCommand& u) { return u; }, nullptr});
-      });
+  return cosim::service_main(argc, argv, "cmg_actuator",
+                             "cmg_actuator: CMG command -> command through an impaired channel",
+                             [](cosim::ParticipantRuntime& rt) {
+                               cosim::configure_channel<cosim::CmgCommand, cosim::CmgCommand>(
+                                   rt, {cosim::ChannelKind::actuator,
+                                        "command",
+                                        "command",
+                                        {"u1", "u2", "u3"},
+                                        [](const cosim::CmgCommand& u) { return u; },
+                                        nullptr});
+                             });
 }

@@ -13,8 +13,11 @@ int main(int argc, char** argv) {
       "noise, bias, quantization, saturation)",
       [](cosim::ParticipantRuntime& rt) {
         cosim::configure_channel<cosim::CmgState, cosim::CmgMeasurement>(
-            rt, {cosim::ChannelKind::sensor, "state", "measurement",
+            rt, {cosim::ChannelKind::sensor,
+                 "state",
+                 "measurement",
                  {"theta_x", "theta_y", "theta_z"},
-                 [](const cosim::CmgState& x) { return cosim::to_measurement(x); }, nullptr});
+                 [](const cosim::CmgState& x) { return cosim::to_measurement(x); },
+                 nullptr});
       });
 }

@@ -10,7 +10,11 @@ int main(int argc, char** argv) {
       "tendon_actuator: tendon arm currents -> currents through an impaired channel",
       [](cosim::ParticipantRuntime& rt) {
         cosim::configure_channel<cosim::TendonArmCommand, cosim::TendonArmCommand>(
-            rt, {cosim::ChannelKind::actuator, "command", "command", {"I1", "I2", "I3", "I4"},
-                 [](const cosim::TendonArmCommand& u) { return u; }, nullptr});
+            rt, {cosim::ChannelKind::actuator,
+                 "command",
+                 "command",
+                 {"I1", "I2", "I3", "I4"},
+                 [](const cosim::TendonArmCommand& u) { return u; },
+                 nullptr});
       });
 }

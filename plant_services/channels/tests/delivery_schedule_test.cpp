@@ -78,7 +78,7 @@ TEST(DeliverySchedule, ReplayedDrawsGiveTheRecordedFates) {
   EXPECT_EQ(b.arrival_ns, kH + 6'500'000);
   EXPECT_TRUE(d.lost);
   EXPECT_EQ(e.arrival_ns, 3 * kH + 3'500'000);
-  EXPECT_FALSE(b.superseded);  // sample 3 arrives after sample 1
+  EXPECT_FALSE(b.superseded);                  // sample 3 arrives after sample 1
   EXPECT_THROW(s.next(), std::runtime_error);  // the log has no row for step 4
 }
 

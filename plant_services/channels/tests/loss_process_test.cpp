@@ -81,8 +81,7 @@ TEST(LossProcess, GilbertElliottLossesInsideTheStates) {
   const double expected = (1 - pi_bad) * s.loss_good + pi_bad * s.loss_bad;
   // Conservative: the variance of a loss indicator, inflated as for the chain above.
   const double lambda = 1 - s.p_good_to_bad - s.p_bad_to_good;
-  const double se =
-      std::sqrt(expected * (1 - expected) / kSamples * (1 + lambda) / (1 - lambda));
+  const double se = std::sqrt(expected * (1 - expected) / kSamples * (1 + lambda) / (1 - lambda));
   EXPECT_LE(std::abs(rate(fates(s)) - expected), test::kZ * se);
 }
 

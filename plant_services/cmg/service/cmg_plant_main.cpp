@@ -52,10 +52,9 @@ struct PlantState {
   CmgState x;
   bool limits_on = true;
   cosim::CmgActuatorLimits limits;
-  cosim::CmgSaturation saturation;      // of the step being integrated
-  cosim::CmgSaturation ever_saturated;  // for the log: first activation of each limit
-  std::vector<cosim::SimTimeNs> lags;   // sampling lags the consumers of `state` need
-  std::vector<cosim::OffsetValue<CmgState>> lagged;  // x(t_k - lag), largest lag first
+  cosim::CmgSaturation saturation;       // of the step being integrated
+  cosim::CmgSaturation ever_saturated;   // for the log: first activation of each limit
+  cosim::LaggedStates<CmgState> lagged;  // x(t_k - lag) for the consumers of `state`
 };
 
 cosim::CmgSaturation either(const cosim::CmgSaturation& a, const cosim::CmgSaturation& b) {
@@ -95,18 +94,14 @@ void configure(cosim::ParticipantRuntime& rt) {
   } catch (const std::invalid_argument& e) {
     s.fail("model", e.what());
   }
-  auto plant =
-      std::make_shared<PlantState>(PlantState{cosim::CmgPlantStepper(std::move(m), cvode_from(s)),
-                                              initial_state_from(s),
-                                              s.get_bool("limits", true),
-                                              cosim::CmgActuatorLimits{},
-                                              {},
-                                              {},
-                                              rt.sample_lags("state"),
-                                              {}});
-  // Before t = 0 the state is x(0) (a sensor with a delay reports x(0) while t_k < delay).
-  for (auto it = plant->lags.rbegin(); it != plant->lags.rend(); ++it)
-    plant->lagged.push_back({-*it, plant->x});
+  auto plant = std::make_shared<PlantState>(
+      PlantState{cosim::CmgPlantStepper(std::move(m), cvode_from(s)),
+                 initial_state_from(s),
+                 s.get_bool("limits", true),
+                 cosim::CmgActuatorLimits{},
+                 {},
+                 {},
+                 cosim::LaggedStates<CmgState>(rt.sample_lags("state"), initial_state_from(s))});
   auto& command = rt.input<CmgCommand>("command");
   auto& disturbance = rt.input<CmgDisturbance>("disturbance");
   auto& state = rt.output<CmgState>("state");
@@ -114,20 +109,18 @@ void configure(cosim::ParticipantRuntime& rt) {
   const std::string command_source = rt.self().find_input("command")->signal();
   // Outputs of step k: x(t_k) and the limits that were active over step k-1 (none at step 0).
   rt.on_outputs([plant, &state, &saturation](const cosim::StepContext& ctx) {
-    state.publish(ctx, plant->x, plant->lagged);
+    state.publish(ctx, plant->x, plant->lagged.parts());
     saturation.publish(ctx, to_flags(plant->saturation));
   });
   rt.on_update([plant, &rt, &command, &disturbance, command_source](const cosim::StepContext& ctx) {
     const auto& parts = command.parts_at(ctx.step);
-    std::vector<cosim::SimTimeNs> switches;
-    for (const auto& part : parts) {
+    for (const auto& part : parts)
       cosim::require_finite(part.value, "command " + command_source, ctx.step);
-      if (part.header.part > 0) switches.push_back(part.header.offset_ns);
-    }
     const CmgDisturbance d = disturbance.wired() ? disturbance.at(ctx.step) : CmgDisturbance{};
     cosim::require_finite(d, "disturbance", ctx.step);
     plant->saturation = {};
-    for (const auto& seg : cosim::split_step(ctx.step_ns, switches, plant->lags)) {
+    for (const auto& seg :
+         cosim::split_step(ctx.step_ns, cosim::switch_offsets(parts), plant->lagged.lags())) {
       const CmgCommand& u = parts[seg.input].value;
       const double h = cosim::to_seconds(seg.end_ns - seg.begin_ns);
       CmgCommand applied = u;
@@ -138,9 +131,7 @@ void configure(cosim::ParticipantRuntime& rt) {
       }
       plant->x =
           plant->stepper.step(plant->x, applied, d, cosim::to_seconds(ctx.t_ns + seg.begin_ns), h);
-      if (seg.sample >= 0)  // lags ascending, `lagged` largest lag first
-        plant->lagged[plant->lags.size() - 1 - static_cast<std::size_t>(seg.sample)].value =
-            plant->x;
+      plant->lagged.record(seg.sample, plant->x);
     }
     if (plant->limits_on) log_first_activations(*plant, ctx, rt);
     cosim::require_finite(plant->x, "plant state at the end", ctx.step);

@@ -11,3 +11,6 @@ cosim_add_test(NAME cmg_plant_models_test LABEL unit
 cosim_add_test(NAME cmg_model_fidelity_reference_test LABEL reference
   SOURCES cmg_model_fidelity_reference_test.cpp
   LIBS cosim_cmg_model cosim_cmg_time_optimal_law)
+cosim_add_test(NAME step_segments_test LABEL unit
+  SOURCES step_segments_test.cpp
+  LIBS cosim_cmg_model)

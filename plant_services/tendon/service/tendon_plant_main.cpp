@@ -58,8 +58,8 @@ struct Plant {
   cosim::TendonState x;
   cosim::TendonOutputs outputs;
   long long violation_steps = 0;
-  std::vector<cosim::SimTimeNs> lags;                       // sampling lags of `state`
-  std::vector<cosim::OffsetValue<TendonArmState>> lagged;  // x(t_k - lag), largest lag first
+  // x(t_k - lag) for the consumers of `state`
+  cosim::LaggedStates<TendonArmState> lagged{{}, {}};
 };
 
 void configure(cosim::ParticipantRuntime& rt) {
@@ -70,36 +70,28 @@ void configure(cosim::ParticipantRuntime& rt) {
       *plant->model, cosim::tendon_cvode_from(s), cosim::tendon_policy_from(s));
   plant->x = cosim::tendon_initial_state_from(s);
   plant->outputs = plant->model->outputs(plant->x, cosim::TendonCommand{});
-  plant->lags = rt.sample_lags("state");
-  // Before t = 0 the state is x(0) (a sensor with a delay reports x(0) while t_k < delay).
-  for (auto it = plant->lags.rbegin(); it != plant->lags.rend(); ++it)
-    plant->lagged.push_back({-*it, to_wire(plant->x)});
+  plant->lagged = cosim::LaggedStates<TendonArmState>(rt.sample_lags("state"), to_wire(plant->x));
   auto& command = rt.input<TendonArmCommand>("command");
   auto& state = rt.output<TendonArmState>("state");
   auto& outputs = rt.output<TendonArmOutputs>("outputs");
   const std::string source = rt.self().find_input("command")->signal();
   rt.on_outputs([plant, &state, &outputs](const cosim::StepContext& ctx) {
-    state.publish(ctx, to_wire(plant->x), plant->lagged);
+    state.publish(ctx, to_wire(plant->x), plant->lagged.parts());
     outputs.publish(ctx, to_wire(plant->outputs));
   });
   rt.on_update([plant, &rt, &command, source](const cosim::StepContext& ctx) {
     const auto& parts = command.parts_at(ctx.step);
-    std::vector<cosim::SimTimeNs> switches;
-    for (const auto& part : parts) {
-      cosim::require_finite(part.value, "command " + source, ctx.step);
-      if (part.header.part > 0) switches.push_back(part.header.offset_ns);
-    }
+    for (const auto& part : parts) cosim::require_finite(part.value, "command " + source, ctx.step);
     cosim::TendonStepResult r;
     r.state = plant->x;
     std::optional<cosim::TendonDomainViolation> violation;
-    for (const auto& seg : cosim::split_step(ctx.step_ns, switches, plant->lags)) {
+    for (const auto& seg :
+         cosim::split_step(ctx.step_ns, cosim::switch_offsets(parts), plant->lagged.lags())) {
       r = plant->stepper->step(r.state, from_wire(parts[seg.input].value),
                                cosim::to_seconds(ctx.t_ns + seg.begin_ns),
                                cosim::to_seconds(seg.end_ns - seg.begin_ns));
       if (r.violation && !violation) violation = r.violation;
-      if (seg.sample >= 0)  // lags ascending, `lagged` largest lag first
-        plant->lagged[plant->lags.size() - 1 - static_cast<std::size_t>(seg.sample)].value =
-            to_wire(r.state);
+      plant->lagged.record(seg.sample, to_wire(r.state));
     }
     r.violation = violation;
     plant->x = r.state;

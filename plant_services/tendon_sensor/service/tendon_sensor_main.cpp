@@ -32,8 +32,12 @@ void configure(cosim::ParticipantRuntime& rt) {
     };
   }
   cosim::configure_channel<cosim::TendonArmState, cosim::TendonArmState>(
-      rt, {cosim::ChannelKind::sensor, "state", "measurement", {"theta", "phi", "psi"},
-           [](const cosim::TendonArmState& x) { return x; }, finish});
+      rt, {cosim::ChannelKind::sensor,
+           "state",
+           "measurement",
+           {"theta", "phi", "psi"},
+           [](const cosim::TendonArmState& x) { return x; },
+           finish});
 }
 
 }  // namespace

@@ -35,10 +35,10 @@ enum class OnLoss { hold, zero };
 // Extra delay per sample, in seconds.
 struct JitterSpec {
   JitterKind kind = JitterKind::none;
-  double min = 0, max = 0;     // uniform
-  double mean = 0, std = 0;    // normal (before truncation at 0); exponential: mean
-  double offset = 0;           // exponential: added to every draw
-  std::vector<double> values;  // empirical: the measured delays (s)
+  double min = 0, max = 0;      // uniform
+  double mean = 0, std = 0;     // normal (before truncation at 0); exponential: mean
+  double offset = 0;            // exponential: added to every draw
+  std::vector<double> values;   // empirical: the measured delays (s)
   std::vector<double> weights;  // empirical: a count per value (a histogram), or empty
   std::string file;             // empirical: where the values came from
   // The largest draw possible (s), or a negative number when unbounded.
@@ -48,7 +48,7 @@ struct JitterSpec {
 
 struct LossSpec {
   LossKind kind = LossKind::none;
-  double p = 0;  // bernoulli
+  double p = 0;                                                              // bernoulli
   double p_good_to_bad = 0, p_bad_to_good = 1, loss_good = 0, loss_bad = 1;  // gilbert_elliott
 };
 
@@ -64,7 +64,7 @@ struct ChannelSettings {
   JitterSpec jitter;
   LossSpec loss;
   OnLoss on_loss = OnLoss::hold;
-  std::string replay_file;            // non-empty: jitter and losses come from this draws log
+  std::string replay_file;             // non-empty: jitter and losses come from this draws log
   std::vector<ReplayedDraw> replayed;  // its rows, step 0 first
   // Value shaping, one entry per field of the channel's value type (0 / none where unset).
   std::vector<double> bias, noise_std, lsb;
@@ -81,7 +81,7 @@ struct ChannelSettings {
 enum class ChannelKind { sensor, actuator };
 
 struct ChannelFields {
-  std::vector<std::string> names;        // the value type's fields, in order
+  std::vector<std::string> names;         // the value type's fields, in order
   std::vector<std::string> noise_fields;  // which fields a scalar noise_std applies to
 };
 

@@ -165,9 +165,9 @@ class Output final : public OutputPortBase {
     last_.resize(parts);
     last_[0] = Stamped<T>{SampleHeader{ctx.step, *name_, !*active_, 0, 0, parts}, value};
     for (std::uint16_t i = 1; i < parts; ++i)
-      last_[i] = Stamped<T>{
-          SampleHeader{ctx.step, *name_, !*active_, extra[i - 1].offset_ns, i, parts},
-          extra[i - 1].value};
+      last_[i] =
+          Stamped<T>{SampleHeader{ctx.step, *name_, !*active_, extra[i - 1].offset_ns, i, parts},
+                     extra[i - 1].value};
     if (*active_ || *shadow_)
       for (const auto& s : last_) writer_.write(s);
   }

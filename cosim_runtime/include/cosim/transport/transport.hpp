@@ -52,10 +52,10 @@ enum class TypeId : std::uint8_t {
 template <class T>
 struct TypeIdOf;
 
-#define COSIM_TYPE_ID(Plain, id)                    \
-  template <>                                       \
-  struct TypeIdOf<Plain> {                          \
-    static constexpr TypeId value = TypeId::id;     \
+#define COSIM_TYPE_ID(Plain, id)                \
+  template <>                                   \
+  struct TypeIdOf<Plain> {                      \
+    static constexpr TypeId value = TypeId::id; \
   };
 COSIM_TYPE_ID(RunConfig, run_config)
 COSIM_TYPE_ID(Announcement, announcement)
