@@ -38,6 +38,19 @@ TendonRunMetrics compute_tendon_metrics(const CsvTable& state, const CsvTable* c
     if (std::sqrt(ei[0] * ei[0] + ei[1] * ei[1] + ei[2] * ei[2]) > o.settle_radius)
       last_outside = i;
   }
+  // Stability: the error envelope of the last quarter against the second quarter's.
+  const std::size_t n = state.rows.size();
+  double second = 0, last = 0, peak = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto ei = error(state.rows[i]);
+    const double norm = std::sqrt(ei[0] * ei[0] + ei[1] * ei[1] + ei[2] * ei[2]);
+    if (i >= n / 4 && i < n / 2) second = std::max(second, norm);
+    if (i >= n - n / 4) last = std::max(last, norm);
+    peak = std::max(peak, norm);
+  }
+  if (second > 0) m.envelope_ratio = last / second;
+  m.diverged = peak > o.diverge_bound ||
+               (o.steps_planned > 0 && static_cast<std::int64_t>(n) < o.steps_planned);
   if (!last_outside)
     m.settle_time_s = state.rows.front()[ct];
   else if (*last_outside + 1 < state.rows.size())
@@ -81,6 +94,8 @@ nlohmann::json TendonRunMetrics::to_json() const {
   j["final_error_psi"] = final_error_psi;
   for (std::size_t i = 0; i < 4; ++i) j["peak_current_I" + std::to_string(i + 1)] = peak_current[i];
   j["saturation_time_s"] = opt(saturation_time_s);
+  j["envelope_ratio"] = opt(envelope_ratio);
+  j["diverged"] = diverged;
   return j;
 }
 
@@ -95,12 +110,19 @@ std::optional<nlohmann::json> tendon_metrics_for_run(const Scenario& sc,
     try {
       const InputWire* w = p.find_input("command");
       const ParticipantSpec* c = w ? sc.find(w->source) : nullptr;
+      // Through actuator channels (tendon_actuator) to the controller that has the target.
+      for (int hops = 0; c && !c->settings.has("target") && hops < 16; ++hops) {
+        const InputWire* up = c->find_input("command");
+        c = up ? sc.find(up->source) : nullptr;
+      }
       // A move has a target: without one (constant currents, Table 2-1) there is nothing to
       // measure against.
       if (!c || !c->settings.has("target")) return std::nullopt;
       TendonMetricsOptions mo;
       mo.settle_radius = sc.metrics.get_double("settle_radius", mo.settle_radius);
       mo.u_max = c->settings.get_double("u_max", mo.u_max);
+      mo.diverge_bound = sc.metrics.get_double("diverge_bound", mo.diverge_bound);
+      mo.steps_planned = sc.steps;
       for (const auto& e : events)
         if (e.value("kind", "") == "phase" && e.value("participant", "") == c->name &&
             e.contains("step")) {

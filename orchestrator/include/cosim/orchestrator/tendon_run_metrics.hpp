@@ -11,7 +11,13 @@
 //                       event; the whole run for a controller without one), command held per
 //                       step (phase 1's bang-bang control sits on its bounds by design,
 //                       eqs. 3.24/3.25, and is not counted)
+//   envelope_ratio      peak error norm over the last quarter of the run over its peak over
+//                       the second quarter: > 1 means the error grows (an unstable loop)
+//   diverged            the run stopped before its last step (a domain violation: the arm left
+//                       its working space) or the error norm passed metrics.diverge_bound
+//                       (default 1 rad)
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -27,6 +33,8 @@ struct TendonMetricsOptions {
   double u_max = 4.4;                   // A, the controller's clamp
   double bound_tolerance = 1e-9;        // A, a current this close to a bound is on it
   std::optional<double> switch_time_s;  // start of phase 2 (the controller's `phase` event)
+  double diverge_bound = 1.0;           // rad
+  std::int64_t steps_planned = 0;       // the run's steps; fewer rows recorded = stopped early
 };
 
 struct TendonRunMetrics {
@@ -35,6 +43,8 @@ struct TendonRunMetrics {
   std::optional<double> settle_time_s;
   std::array<double, 4> peak_current{};  // A; only with a command table
   std::optional<double> saturation_time_s;
+  std::optional<double> envelope_ratio;  // null when the second quarter's peak is 0
+  bool diverged = false;
   nlohmann::json to_json() const;
 };
 
@@ -45,7 +55,7 @@ TendonRunMetrics compute_tendon_metrics(const CsvTable& state, const CsvTable* c
                                         const TendonMetricsOptions& options);
 
 // The run's tendon metrics: the first tendon_plant participant, the target and u_max of the
-// participant driving its command, the controller's `phase` event from `events` (the manifest's
+// participant driving its command (through any actuator channels in between), the controller's `phase` event from `events` (the manifest's
 // list). Returns nullopt when the run has no tendon plant with a recorded state or its command
 // comes from a participant without a `target`; a JSON object with "error" when the metrics
 // cannot be computed (bad target, bad CSV).
