@@ -8,6 +8,8 @@ add_library(cosim_orchestrator
   src/study_runner.cpp
   src/shell_command.cpp
   src/swap_command.cpp
+  src/sweep_plan.cpp
+  src/sweep_command.cpp
   studies/cmg_table1_study.cpp
   studies/cmg_table2_study.cpp
   studies/cmg_delay_study.cpp

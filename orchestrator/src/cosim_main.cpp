@@ -14,6 +14,7 @@
 #include "cosim/orchestrator/cmg_studies.hpp"
 #include "cosim/orchestrator/run_session.hpp"
 #include "cosim/orchestrator/swap_command.hpp"
+#include "cosim/orchestrator/sweep_command.hpp"
 #include "cosim/orchestrator/tendon_studies.hpp"
 
 namespace {
@@ -92,6 +93,32 @@ int main(int argc, char** argv) {
   swap->add_option("--timeout", swap_cmd.timeout_s, "seconds to wait for the answer")
       ->capture_default_str();
 
+  cosim::SweepRequest sweep_rq;
+  auto* sweep = app.add_subcommand(
+      "sweep",
+      "run a scenario over a grid of values and seeds (or bisect a boundary), each point a "
+      "co-simulation of its own; results.csv, a summary, a plot");
+  sweep->add_option("scenario", sweep_rq.scenario_path, "scenario file (YAML)")->required();
+  sweep->add_option("--grid", sweep_rq.grids,
+                    "KEY=V1,V2,... (repeatable: the grids are crossed), e.g. "
+                    "--grid actuator.delay=10ms,12.5ms,15ms");
+  sweep->add_option("--seeds", sweep_rq.seeds, "run every point with seeds 1..N");
+  sweep->add_option("--seed-list", sweep_rq.seed_list, "or with these seeds, e.g. 1,5,9");
+  sweep->add_option("--set", sweep_rq.sets, "override KEY=VALUE in every run (repeatable)");
+  sweep->add_option("--jobs", sweep_rq.jobs, "runs at a time (default: the machine's cores)");
+  sweep->add_option("--dds", sweep_rq.dds, "DDS vendor of the runs: fast | cyclone | mixed")
+      ->check(CLI::IsMember({"fast", "cyclone", "mixed"}))
+      ->capture_default_str();
+  sweep->add_option("--out", sweep_rq.out_dir, "sweep directory (results.csv, runs/)")->required();
+  sweep->add_option("--plot", sweep_rq.plot,
+                    "METRIC[:KEY]: PNG of a results.csv column against a grid key");
+  sweep->add_option("--bisect", sweep_rq.bisect,
+                    "KEY=LO:HI: the smallest KEY in [LO, HI] at which --until holds");
+  sweep->add_option("--tol", sweep_rq.tol, "bisection tolerance, in KEY's units (e.g. 0.5ms)");
+  sweep->add_option("--until", sweep_rq.until,
+                    "'METRIC OP VALUE', e.g. 'metrics.envelope_ratio > 1' (OP: > >= < <=)");
+  sweep->add_flag("--quiet", sweep_rq.quiet, "no progress lines");
+
   cosim::StudyOptions study_opts;
   std::string study_name;
   auto* study = app.add_subcommand(
@@ -152,6 +179,7 @@ int main(int argc, char** argv) {
     }
     if (*bench) return cosim::run_bench(bench_rq);
     if (*swap) return cosim::run_swap_command(swap_cmd);
+    if (*sweep) return cosim::run_sweep(sweep_rq);
     if (*study) {
       if (study_name == "table1") return cosim::cmg_table1_study(study_opts);
       if (study_name == "table2") return cosim::cmg_table2_study(study_opts);

@@ -23,3 +23,5 @@ cosim_add_test(NAME channel_delay_integration_test LABEL integration TIMEOUT 900
   LIBS cosim_core cosim_tendon_lqr nlohmann_json::nlohmann_json)
 cosim_add_test(NAME channel_jitter_integration_test LABEL integration TIMEOUT 900
   SOURCES channel_jitter_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+cosim_add_test(NAME sweep_integration_test LABEL integration TIMEOUT 900
+  SOURCES sweep_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)

@@ -55,10 +55,10 @@ TendonRunMetrics compute_tendon_metrics(const CsvTable& state, const CsvTable* c
                                         const TendonMetricsOptions& options);
 
 // The run's tendon metrics: the first tendon_plant participant, the target and u_max of the
-// participant driving its command (through any actuator channels in between), the controller's `phase` event from `events` (the manifest's
-// list). Returns nullopt when the run has no tendon plant with a recorded state or its command
-// comes from a participant without a `target`; a JSON object with "error" when the metrics
-// cannot be computed (bad target, bad CSV).
+// participant driving its command (through any actuator channels in between), the controller's
+// `phase` event from `events` (the manifest's list). Returns nullopt when the run has no tendon
+// plant with a recorded state or its command comes from a participant without a `target`; a JSON
+// object with "error" when the metrics cannot be computed (bad target, bad CSV).
 std::optional<nlohmann::json> tendon_metrics_for_run(const Scenario& sc,
                                                      const std::filesystem::path& dir,
                                                      const nlohmann::json& events);

@@ -1,0 +1,407 @@
+#include "cosim/orchestrator/sweep_command.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "cosim/core/duration.hpp"
+#include "cosim/core/scenario.hpp"
+#include "cosim/core/step_graph.hpp"
+#include "cosim/orchestrator/shell_command.hpp"
+#include "cosim/orchestrator/sweep_plan.hpp"
+
+namespace fs = std::filesystem;
+
+namespace cosim {
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::optional<nlohmann::json> read_json(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return std::nullopt;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// Checks a point's scenario as `cosim run` would, before anything runs.
+void validate_point(const SweepRequest& rq, const std::vector<std::string>& point_sets) {
+  std::vector<Override> ov;
+  for (const auto& s : rq.sets) ov.push_back(parse_override(s));
+  for (const auto& s : point_sets) ov.push_back(parse_override(s));
+  StepGraph::build(load_scenario_file(rq.scenario_path, ov));
+}
+
+// Runs points, `jobs` at a time, skipping those completed in an earlier sweep of the same DIR.
+class SweepExecutor {
+ public:
+  SweepExecutor(const SweepRequest& rq, std::vector<std::string> grid_keys)
+      : rq_(rq), grid_keys_(std::move(grid_keys)), bin_(executable_dir()) {}
+
+  // The results rows of `points`, in their order.
+  std::vector<nlohmann::json> run(const std::vector<SweepPoint>& points) {
+    rows_.assign(points.size(), nlohmann::json());
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const auto m = read_json(run_dir(points[i]) / "manifest.json");
+      if (m && m->value("status", "") == "completed") {
+        rows_[i] = result_row(points[i], m, "");
+        ++skipped_;
+      } else {
+        todo.push_back(i);
+      }
+    }
+    total_ += points.size();
+    done_ += points.size() - todo.size();
+    const int jobs = std::max(1, rq_.jobs);
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> workers;
+    for (int w = 0; w < std::min<int>(jobs, static_cast<int>(todo.size())); ++w)
+      workers.emplace_back([&] {
+        for (std::size_t t; (t = next++) < todo.size();) {
+          const std::size_t i = todo[t];
+          nlohmann::json row = run_one(points[i]);
+          std::lock_guard<std::mutex> lock(mu_);
+          rows_[i] = std::move(row);
+          ++done_;
+          if (rows_[i]["status"] != "completed") ++failed_;
+          write_results_locked();
+          progress_locked();
+        }
+      });
+    for (auto& w : workers) w.join();
+    write_results_locked();
+    history_.insert(history_.end(), rows_.begin(), rows_.end());
+    return rows_;
+  }
+
+  int failed() const { return failed_; }
+  int skipped() const { return skipped_; }
+
+ private:
+  fs::path run_dir(const SweepPoint& p) const { return fs::path(rq_.out_dir) / "runs" / p.name; }
+
+  nlohmann::json run_one(const SweepPoint& p) const {
+    const fs::path dir = run_dir(p);
+    fs::create_directories(dir.parent_path());
+    std::string cmd = quoted(bin_ + "/cosim") + " run " + quoted(rq_.scenario_path) +
+                      " --quiet --dds " + rq_.dds + " --out " + quoted(dir.string());
+    for (const auto& s : rq_.sets) cmd += " --set " + quoted(s);
+    for (const auto& s : p.overrides()) cmd += " --set " + quoted(s);
+    const ShellResult r = run_shell(cmd + " > " + quoted(dir.string() + ".out") + " 2>&1");
+    std::string failure;
+    if (r.exit_code != 0) {
+      std::ifstream in(dir.string() + ".out");
+      std::string line, last;
+      while (std::getline(in, line))
+        if (line.rfind("error: ", 0) == 0) last = line.substr(7);
+      failure = "exit " + std::to_string(r.exit_code) + (last.empty() ? "" : ": " + last);
+    }
+    return result_row(p, read_json(dir / "manifest.json"), failure);
+  }
+
+  // Every row known so far: earlier batches (a bisection's steps), then this batch's in point
+  // order; rewritten after each run, so an interrupted sweep leaves its completed rows.
+  void write_results_locked() const {
+    std::vector<nlohmann::json> rows = history_;
+    for (const auto& r : rows_)
+      if (!r.is_null()) rows.push_back(r);
+    std::ofstream(fs::path(rq_.out_dir) / "results.csv") << results_csv(grid_keys_, rows);
+  }
+
+  void progress_locked() const {
+    if (rq_.quiet) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const std::size_t ran = done_ - static_cast<std::size_t>(skipped_);
+    const double eta =
+        ran ? elapsed / static_cast<double>(ran) * static_cast<double>(total_ - done_) : 0.0;
+    std::fprintf(stderr, "[sweep] %zu/%zu runs done, %d failed, elapsed %.0f s, ETA %.0f s\n",
+                 done_, total_, failed_, elapsed, eta);
+  }
+
+  const SweepRequest& rq_;
+  std::vector<std::string> grid_keys_;
+  std::string bin_;
+  std::vector<nlohmann::json> rows_;
+  std::vector<nlohmann::json> history_;  // rows of earlier batches
+  std::mutex mu_;
+  std::size_t done_ = 0, total_ = 0;
+  int failed_ = 0, skipped_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+double mean_of(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? NAN : s / static_cast<double>(v.size());
+}
+double sd_of(const std::vector<double>& v) {
+  if (v.size() < 2) return 0;
+  const double m = mean_of(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+// A grid value as an x coordinate: a duration in seconds, a number as is; NAN otherwise.
+double as_x(const std::string& v) {
+  try {
+    return static_cast<double>(parse_duration(v)) * 1e-9;
+  } catch (const std::invalid_argument&) {
+  }
+  try {
+    std::size_t used = 0;
+    const double d = std::stod(v, &used);
+    if (used == v.size()) return d;
+  } catch (const std::exception&) {
+  }
+  return NAN;
+}
+
+// The summary table (mean and spread of `metric` over seeds per grid point) and, with --plot,
+// a PNG of the metric against one key, one curve per value of the other keys.
+void summarize(const SweepRequest& rq, const std::vector<GridAxis>& axes,
+               const std::vector<SweepPoint>& points, const std::vector<nlohmann::json>& rows,
+               const std::string& metric, const std::string& plot_key) {
+  struct Cell {
+    std::vector<double> values;
+    int runs = 0, completed = 0;
+  };
+  std::map<std::vector<std::string>, Cell> cells;  // grid values -> cell, in grid order
+  std::vector<std::vector<std::string>> order;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::vector<std::string> key;
+    for (const auto& kv : points[i].values) key.push_back(kv.second);
+    if (!cells.count(key)) order.push_back(key);
+    Cell& c = cells[key];
+    ++c.runs;
+    if (rows[i].value("status", "") == "completed") ++c.completed;
+    if (const auto v = Predicate::lookup(rows[i], metric)) c.values.push_back(*v);
+  }
+  std::printf("\n");
+  for (const auto& a : axes) std::printf("%-18s ", a.key.c_str());
+  std::printf("%5s %9s %14s %12s\n", "runs", "completed", (metric + " mean").c_str(), "sd");
+  for (const auto& key : order) {
+    const Cell& c = cells[key];
+    for (const auto& v : key) std::printf("%-18s ", v.c_str());
+    std::printf("%5d %9d %14.6g %12.3g\n", c.runs, c.completed, mean_of(c.values), sd_of(c.values));
+  }
+  if (rq.plot.empty() || axes.empty()) return;
+  std::size_t xi = 0;
+  for (std::size_t i = 0; i < axes.size(); ++i)
+    if (axes[i].key == plot_key) xi = i;
+  // One data block per combination of the other keys.
+  std::map<std::vector<std::string>, std::vector<std::vector<std::string>>> curves;
+  for (const auto& key : order) {
+    std::vector<std::string> other = key;
+    other.erase(other.begin() + static_cast<std::ptrdiff_t>(xi));
+    curves[other].push_back(key);
+  }
+  std::string dat, plot;
+  int block = 0;
+  for (const auto& [other, keys] : curves) {
+    std::string title;
+    for (std::size_t i = 0, j = 0; i < axes.size(); ++i)
+      if (i != xi) title += (title.empty() ? "" : ", ") + axes[i].key + "=" + other[j++];
+    dat += "# " + (title.empty() ? metric : title) + "\n";
+    std::size_t n = 0;
+    for (const auto& key : keys) {
+      const Cell& c = cells[key];
+      double x = as_x(key[xi]);
+      if (std::isnan(x)) x = static_cast<double>(n);
+      ++n;
+      char line[160];
+      std::snprintf(line, sizeof(line), "%.10g %.10g %.10g\n", x, mean_of(c.values),
+                    sd_of(c.values));
+      dat += line;
+    }
+    dat += "\n\n";
+    plot += std::string(block ? ", " : "") + "'" + (fs::path(rq.out_dir) / "plot.dat").string() +
+            "' index " + std::to_string(block) + " using 1:2:3 with yerrorlines title '" +
+            (title.empty() ? metric : title) + "'";
+    ++block;
+  }
+  std::ofstream(fs::path(rq.out_dir) / "plot.dat") << dat;
+  const fs::path png = fs::path(rq.out_dir) / (metric + "_vs_" + axes[xi].key + ".png");
+  const std::string script = "set terminal pngcairo size 900,600 noenhanced\nset output '" +
+                             png.string() + "'\nset title '" + metric + " against " + axes[xi].key +
+                             " (mean and sd over seeds)'\nset xlabel '" + axes[xi].key +
+                             "'\nset ylabel '" + metric +
+                             "'\nset grid\nset key outside right\nplot " + plot + "\n";
+  const fs::path gp = fs::path(rq.out_dir) / "plot.gp";
+  std::ofstream(gp) << script;
+  const ShellResult r = run_shell("gnuplot " + quoted(gp.string()));
+  if (r.exit_code != 0) throw std::runtime_error("gnuplot failed: " + r.output);
+  std::printf("plot: %s\n", png.c_str());
+}
+
+std::vector<std::uint64_t> seeds_of(const SweepRequest& rq) {
+  if (!rq.seed_list.empty()) return parse_seed_list(rq.seed_list);
+  if (rq.seeds > 0) {
+    std::vector<std::uint64_t> s;
+    for (int i = 1; i <= rq.seeds; ++i) s.push_back(static_cast<std::uint64_t>(i));
+    return s;
+  }
+  std::vector<Override> ov;
+  for (const auto& s : rq.sets) ov.push_back(parse_override(s));
+  return {load_scenario_file(rq.scenario_path, ov).seed};
+}
+
+int grid_sweep(const SweepRequest& rq) {
+  std::vector<GridAxis> axes;
+  std::set<std::string> keys;
+  for (const auto& g : rq.grids) {
+    axes.push_back(parse_grid(g));
+    if (!keys.insert(axes.back().key).second)
+      throw std::invalid_argument("--grid " + axes.back().key + " is given twice");
+  }
+  const auto seeds = seeds_of(rq);
+  const auto points = expand_grid(axes, seeds);
+  // Every point, before anything runs (the error names the point's --set that caused it).
+  for (const auto& p : points) validate_point(rq, p.overrides());
+  std::string metric, plot_key = axes.empty() ? "" : axes.front().key;
+  if (!rq.plot.empty()) {
+    const auto colon = rq.plot.find(':');
+    metric = rq.plot.substr(0, colon);
+    if (colon != std::string::npos) plot_key = rq.plot.substr(colon + 1);
+    if (!keys.count(plot_key))
+      throw std::invalid_argument("--plot " + rq.plot + ": '" + plot_key + "' is not a --grid key");
+  }
+  std::vector<std::string> grid_keys;
+  for (const auto& a : axes) grid_keys.push_back(a.key);
+  if (!rq.quiet)
+    std::fprintf(stderr, "[sweep] %zu runs (%zu grid points x %zu seeds), %d at a time, into %s\n",
+                 points.size(), points.size() / seeds.size(), seeds.size(), rq.jobs,
+                 rq.out_dir.c_str());
+  SweepExecutor ex(rq, grid_keys);
+  const auto rows = ex.run(points);
+  if (!metric.empty()) {
+    bool reported = false;
+    for (const auto& r : rows) reported |= Predicate::lookup(r, metric).has_value();
+    if (!reported)
+      throw std::invalid_argument("--plot: no run reports '" + metric +
+                                  "' (see the columns of results.csv)");
+  }
+  summarize(rq, axes, points, rows, metric.empty() ? "steps_per_s" : metric, plot_key);
+  std::printf("%zu runs: %zu completed, %d not (%d already done before this sweep); results: %s\n",
+              rows.size(), rows.size() - static_cast<std::size_t>(ex.failed()), ex.failed(),
+              ex.skipped(), (fs::path(rq.out_dir) / "results.csv").c_str());
+  return ex.failed() ? 1 : 0;
+}
+
+int bisect_sweep(const SweepRequest& rq) {
+  const BisectRange range = parse_bisect(rq.bisect);
+  if (rq.tol.empty()) throw std::invalid_argument("--bisect needs --tol");
+  if (rq.until.empty()) throw std::invalid_argument("--bisect needs --until 'METRIC OP VALUE'");
+  const BisectValue tol = parse_tolerance(rq.tol, range);
+  const Predicate pred = parse_predicate(rq.until);
+  const std::uint64_t seed = seeds_of(rq).front();
+  auto point = [&](const BisectValue& v) {
+    SweepPoint p{{{range.key, v.text()}}, seed, ""};
+    p.name = point_name(p.values, seed);
+    return p;
+  };
+  validate_point(rq, point(range.lo).overrides());
+  validate_point(rq, point(range.hi).overrides());
+  SweepExecutor ex(rq, {range.key});
+  nlohmann::json tried = nlohmann::json::array();
+  auto holds_at = [&](const std::vector<BisectValue>& values) {
+    std::vector<SweepPoint> pts;
+    for (const auto& v : values) pts.push_back(point(v));
+    const auto rows = ex.run(pts);
+    std::vector<bool> out;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const auto x = Predicate::lookup(rows[i], pred.metric);
+      if (!x)
+        throw std::invalid_argument("--until: run " + pts[i].name + " reports no '" + pred.metric +
+                                    "' (status " + rows[i].value("status", "?") +
+                                    "; see the columns of results.csv)");
+      out.push_back(pred.holds(*x));
+      tried.push_back({{"value", values[i].text()},
+                       {"seconds_or_number", values[i].as_double()},
+                       {"run", pts[i].name},
+                       {"status", rows[i]["status"]},
+                       {"metric", *x},
+                       {"holds", out.back()}});
+      if (!rq.quiet)
+        std::fprintf(stderr, "[bisect] %s = %s: %s = %.6g -> %s\n", range.key.c_str(),
+                     values[i].text().c_str(), pred.metric.c_str(), *x,
+                     out.back() ? "holds" : "does not hold");
+    }
+    return out;
+  };
+  const auto ends = holds_at({range.lo, range.hi});
+  if (ends[0] || !ends[1]) {
+    std::fprintf(stderr,
+                 "error: --bisect %s: '%s' %s at LO = %s and %s at HI = %s; the boundary is "
+                 "not inside the range\n",
+                 rq.bisect.c_str(), pred.text().c_str(), ends[0] ? "holds" : "does not hold",
+                 range.lo.text().c_str(), ends[1] ? "holds" : "does not hold",
+                 range.hi.text().c_str());
+    return 1;
+  }
+  BisectValue below = range.lo, above = range.hi;
+  while (!within(below, above, tol)) {
+    const BisectValue mid = midpoint(below, above);
+    (holds_at({mid})[0] ? above : below) = mid;
+  }
+  nlohmann::json out = {{"key", range.key},
+                        {"until", pred.text()},
+                        {"below", below.text()},
+                        {"above", above.text()},
+                        {"below_value", below.as_double()},
+                        {"above_value", above.as_double()},
+                        {"tol", tol.text()},
+                        {"runs", tried}};
+  std::ofstream(fs::path(rq.out_dir) / "bisect.json") << out.dump(2) << "\n";
+  auto shown = [](const BisectValue& v) {
+    return v.duration ? format_seconds(v.ns) + " s" : v.text();
+  };
+  std::printf("%s: '%s' holds from %s on, not at %s (%zu runs); %s\n", range.key.c_str(),
+              pred.text().c_str(), shown(above).c_str(), shown(below).c_str(), tried.size(),
+              (fs::path(rq.out_dir) / "bisect.json").c_str());
+  return 0;
+}
+
+}  // namespace
+
+int run_sweep(const SweepRequest& rq_in) {
+  SweepRequest rq = rq_in;
+  if (rq.jobs <= 0) rq.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  try {
+    if (rq.out_dir.empty()) throw std::invalid_argument("--out DIR is required");
+    if (rq.bisect.empty() && rq.grids.empty())
+      throw std::invalid_argument("give --grid KEY=V1,V2,... (a sweep) or --bisect KEY=LO:HI");
+    if (!rq.bisect.empty() && !rq.grids.empty())
+      throw std::invalid_argument("--bisect and --grid cannot be combined");
+    if (rq.seeds > 0 && !rq.seed_list.empty())
+      throw std::invalid_argument("give --seeds or --seed-list, not both");
+    fs::create_directories(rq.out_dir);
+    return rq.bisect.empty() ? grid_sweep(rq) : bisect_sweep(rq);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace cosim

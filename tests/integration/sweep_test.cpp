@@ -1,0 +1,145 @@
+// cosim sweep through real, concurrent co-simulations: a grid crossed with seeds, each point an
+// isolated run (its own run id); results.csv with the contract columns; resumable; a failed
+// run is a row, not the end of the sweep; bad input refused before anything runs; --plot; and
+// --bisect on the tendon arm's delay boundary.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "run_helpers.hpp"
+
+using namespace cosim::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+// results.csv as text rows of cells (it holds names and statuses, not only numbers).
+std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& line : lines_of(read_file(path))) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+int column(const std::vector<std::string>& header, const std::string& name) {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+CommandResult sweep(const std::vector<std::string>& args) {
+  std::vector<std::string> a = {"sweep"};
+  a.insert(a.end(), args.begin(), args.end());
+  return run_cosim(a, 600);
+}
+
+}  // namespace
+
+TEST(Sweep, AGridTimesSeedsIsOneIsolatedRunEachResumableWithAPlot) {
+  const std::string dir = scratch_dir("sweep_grid");
+  const std::vector<std::string> args = {scenario("cmg_jitter"),
+                                         "--grid",
+                                         "sensor.jitter.mean=2ms,6ms",
+                                         "--seeds",
+                                         "2",
+                                         "--set",
+                                         "duration=1s",
+                                         "--jobs",
+                                         "2",
+                                         "--out",
+                                         dir,
+                                         "--plot",
+                                         "metrics.settle_time_s:sensor.jitter.mean"};
+  const auto r = sweep(args);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("[sweep] 4/4 runs done, 0 failed"), std::string::npos) << r.output;
+  const auto t = csv_rows(dir + "/results.csv");
+  ASSERT_EQ(t.size(), 5u);
+  for (const char* c : {"run", "status", "sensor.jitter.mean", "seed", "metrics.settle_time_s",
+                        "steps_per_s", "wall_s"})
+    EXPECT_GE(column(t[0], c), 0) << c;
+  std::set<std::string> run_ids, draws;
+  for (const auto& entry : fs::directory_iterator(dir + "/runs")) {
+    if (!entry.is_directory()) continue;
+    const auto m = read_manifest(entry.path().string());
+    EXPECT_EQ(m["status"], "completed") << entry.path();
+    run_ids.insert(m["run_id"].get<std::string>());
+    draws.insert(read_file(entry.path().string() + "/sensor.draws.csv"));
+  }
+  EXPECT_EQ(run_ids.size(), 4u);  // four runs, four partitions
+  EXPECT_EQ(draws.size(), 4u);    // every (mean, seed) its own realisation
+  EXPECT_TRUE(fs::exists(dir + "/metrics.settle_time_s_vs_sensor.jitter.mean.png"));
+  // The same command again runs nothing; a run whose manifest is gone runs again.
+  const std::string before = read_file(dir + "/results.csv");
+  const auto again = sweep(args);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("4 already done before this sweep"), std::string::npos);
+  EXPECT_EQ(read_file(dir + "/results.csv"), before);
+  fs::remove(dir + "/runs/sensor.jitter.mean=6ms__seed=2/manifest.json");
+  const auto third = sweep(args);
+  EXPECT_NE(third.output.find("3 already done before this sweep"), std::string::npos)
+      << third.output;
+}
+
+TEST(Sweep, AFailedRunIsARowWithItsFailureAndTheSweepGoesOn) {
+  const std::string dir = scratch_dir("sweep_failed");
+  // phi = 1.6 rad is past the tendon arm's singular angle: the plant stops at step 0.
+  const auto r = sweep({scenario("tendon_delay"), "--grid", "plant.initial_state.phi=0.0,1.6",
+                        "--set", "duration=0.2s", "--out", dir, "--quiet"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  ASSERT_EQ(csv_rows(dir + "/results.csv").size(), 3u);
+  const std::string csv = read_file(dir + "/results.csv");
+  EXPECT_NE(csv.find(",completed,0.0,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",aborted,1.6,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("outside its domain"), std::string::npos) << csv;
+}
+
+TEST(Sweep, BadInputIsOneLineAndNothingRuns) {
+  const std::string dir = scratch_dir("sweep_bad");
+  struct Case {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {{"--grid", "sensor.dleay=1ms,2ms"}, "'dleay' is not a setting of service cmg_sensor"},
+      {{"--grid", "sensor.delay="}, "--grid sensor.delay: no values"},
+      {{"--grid", "sensor.delay=1ms,-2ms"}, "a duration cannot be negative"},
+      {{"--bisect", "sensor.delay=5ms:1ms", "--tol", "1ms", "--until", "wall_s > 1"},
+       "LO must be smaller than HI"},
+      {{"--bisect", "sensor.delay=1ms:5ms", "--tol", "1ms", "--until", "wall_s ~ 1"},
+       "OP must be one of"},
+      {{}, "give --grid"}};
+  for (const auto& c : cases) {
+    std::vector<std::string> a = {scenario("cmg_jitter"), "--out", dir};
+    a.insert(a.end(), c.args.begin(), c.args.end());
+    const auto r = sweep(a);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(c.says), std::string::npos) << r.output;
+    EXPECT_EQ(lines_of(r.output).size(), 1u) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/runs"));
+}
+
+TEST(Sweep, BisectFindsTheTendonArmsDelayBoundary) {
+  const std::string dir = scratch_dir("sweep_bisect");
+  const auto r =
+      sweep({scenario("tendon_delay"), "--bisect", "actuator.delay=20ms:50ms", "--tol", "1ms",
+             "--until", "metrics.envelope_ratio > 1", "--set", "duration=6s", "--out", dir});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto b = nlohmann::json::parse(read_file(dir + "/bisect.json"));
+  const double below = b["below_value"], above = b["above_value"];
+  EXPECT_LE(above - below, 0.001 + 1e-12);
+  // The linearised sampled-data loop loses stability at 34.9 ms (channel_delay_test); the
+  // clamped, nonlinear arm within a few ms of it.
+  EXPECT_GT(below, 0.028);
+  EXPECT_LT(above, 0.038);
+  EXPECT_EQ(b["key"], "actuator.delay");
+  EXPECT_GE(b["runs"].size(), 6u);
+  std::printf("bisected boundary: between %.4f and %.4f s\n", below, above);
+}
