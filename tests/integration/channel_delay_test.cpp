@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cosim/core/csv_signal_file.hpp"
+#include "delay_margin.hpp"
 #include "full_tendon_model.hpp"
 #include "run_helpers.hpp"
 #include "sampled_delay_loop.hpp"
@@ -132,34 +133,32 @@ TEST(TendonDelay, AFractionalSensorDelayIsFractionalAndMatchesTheSampledDataLoop
   expect_matches_the_linear_loop("sensor", DelayPlace::sensor);
 }
 
-// The linear loop's stability boundary in tau, by bisection on growth over 20 s.
-double linear_boundary(DelayPlace place) {
-  auto unstable = [&](double tau) {
-    const auto xs = linear_trajectory(tau, place, 4000);
-    double late = 0;
-    for (std::size_t i = xs.size() - 400; i < xs.size(); ++i)
-      late = std::max(late, xs[i].head<3>().norm());
-    return late > kTheta0;
-  };
-  double lo = 0.0, hi = 0.5;
-  if (!unstable(hi)) return -1;
-  while (hi - lo > 1e-5) {
-    const double mid = 0.5 * (lo + hi);
-    (unstable(mid) ? hi : lo) = mid;
-  }
-  return 0.5 * (lo + hi);
+// Growth of the linear loop's error envelope: the peak of |(theta, phi, psi)| over the last
+// quarter of 20 s over its peak over the second quarter (> 1: unstable).
+double linear_envelope_ratio(double tau, DelayPlace place) {
+  const auto xs = linear_trajectory(tau, place, 4000);
+  double second = 0, last = 0;
+  for (std::size_t i = 1000; i < 2000; ++i) second = std::max(second, xs[i].head<3>().norm());
+  for (std::size_t i = 3000; i < xs.size(); ++i) last = std::max(last, xs[i].head<3>().norm());
+  return last / second;
 }
 
 TEST(TendonDelay, SensorAndActuatorPlacementsShareTheStabilityBoundary) {
-  const double tau_s = linear_boundary(DelayPlace::sensor);
-  const double tau_a = linear_boundary(DelayPlace::actuator);
-  std::printf("linear stability boundary: sensor %.4f s, actuator %.4f s\n", tau_s, tau_a);
-  ASSERT_GT(tau_s, 0);
-  EXPECT_NEAR(tau_s, tau_a, 2e-4);
-  // Through the co-simulation, each placement is stable 15 % below the boundary and not 15 %
-  // above it (the late error of the run is compared with the initial one).
+  // The boundary from the spectral radius of the exactly discretised loop (delay_margin.hpp),
+  // checked against the trajectories of the independent computation above, for both places.
+  const auto& d = upright_design();
+  const double tau_c =
+      cosim::sampled_critical_delay(d.linear.A, d.linear.B, d.G, kH).critical_delay_s;
+  std::printf("sampled-data critical delay at h = 5 ms: %.5f s\n", tau_c);
+  for (DelayPlace place : {DelayPlace::sensor, DelayPlace::actuator}) {
+    EXPECT_LT(linear_envelope_ratio(0.97 * tau_c, place), 1.0);
+    EXPECT_GT(linear_envelope_ratio(1.03 * tau_c, place), 1.0);
+  }
+  const double tau_s = tau_c;
+  // Through the co-simulation (nonlinear arm, currents clamped to 0..4.4 A), each placement is
+  // stable 10 % below the boundary and not 10 % above it.
   for (const char* place : {"sensor", "actuator"})
-    for (double factor : {0.85, 1.15}) {
+    for (double factor : {0.9, 1.1}) {
       std::ostringstream set;
       set << place << ".delay=" << std::llround(tau_s * factor * 1e6) << "us";
       const std::string dir =

@@ -135,8 +135,8 @@ TEST(Sweep, BisectFindsTheTendonArmsDelayBoundary) {
   const auto b = nlohmann::json::parse(read_file(dir + "/bisect.json"));
   const double below = b["below_value"], above = b["above_value"];
   EXPECT_LE(above - below, 0.001 + 1e-12);
-  // The linearised sampled-data loop loses stability at 34.9 ms (channel_delay_test); the
-  // clamped, nonlinear arm within a few ms of it.
+  // The exactly discretised linear loop loses stability at 32.6 ms (tendon_design margin --h
+  // 0.005); the clamped, nonlinear arm within a few ms of it.
   EXPECT_GT(below, 0.028);
   EXPECT_LT(above, 0.038);
   EXPECT_EQ(b["key"], "actuator.delay");

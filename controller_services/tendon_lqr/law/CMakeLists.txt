@@ -6,7 +6,7 @@
 add_library(cosim_tendon_lqr
   tendon_setpoint.cpp tendon_steady_state.cpp tendon_linearization.cpp continuous_lyapunov.cpp
   care_solver.cpp tendon_lqr_design.cpp tendon_lqr_feedback.cpp workspace_partition.cpp
-  gain_table.cpp)
+  gain_table.cpp delay_margin.cpp)
 target_include_directories(cosim_tendon_lqr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cosim_tendon_lqr PUBLIC cosim_tendon_model Eigen3::Eigen nlohmann_json::nlohmann_json
                                        PRIVATE cosim_warnings)

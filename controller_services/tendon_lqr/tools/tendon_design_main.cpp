@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gains_command.hpp"
+#include "margin_command.hpp"
 #include "plan_command.hpp"
 #include "table_command.hpp"
 
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   cosim::register_gains_command(app, &exit_code);
+  cosim::register_margin_command(app, &exit_code);
   cosim::register_plan_command(app, &exit_code);
   cosim::register_table_command(app, &exit_code);
   CLI11_PARSE(app, argc, argv);
