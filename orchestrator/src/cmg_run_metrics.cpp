@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace cosim {
 
@@ -26,11 +27,28 @@ CmgRunMetrics compute_cmg_metrics(const CsvTable& state, const CsvTable* command
       m.max_abs_theta_x = std::max(m.max_abs_theta_x, std::abs(r[cx]));
       m.max_abs_theta_y = std::max(m.max_abs_theta_y, std::abs(r[cy]));
       m.max_abs_theta_z = std::max(m.max_abs_theta_z, std::abs(r[cz]));
+      m.limit_cycle_radius = std::max(m.limit_cycle_radius, std::hypot(r[cx], r[cy]));
     }
     m.peak_abs_theta1 = std::max(m.peak_abs_theta1, std::abs(r[c1]));
     m.peak_abs_theta2 = std::max(m.peak_abs_theta2, std::abs(r[c2]));
     m.peak_abs_theta3 = std::max(m.peak_abs_theta3, std::abs(r[c3]));
   }
+  // Upward zero crossings of theta_x after after_s, with hysteresis (see the header).
+  const double band = 0.05 * m.max_abs_theta_x;
+  std::vector<double> crossings;
+  bool armed = false;  // theta_x has been below -band since the last crossing
+  for (std::size_t i = 1; i < state.rows.size(); ++i) {
+    const auto& r = state.rows[i];
+    if (r[ct] < o.after_s || band == 0) continue;
+    if (r[cx] < -band) armed = true;
+    if (armed && r[cx] > band) {
+      crossings.push_back(r[ct]);
+      armed = false;
+    }
+  }
+  if (crossings.size() >= 2)
+    m.limit_cycle_period_s =
+        (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   if (!last_outside) {
     m.settle_time_s = state.rows.front()[ct];
   } else if (*last_outside + 1 < state.rows.size()) {
@@ -87,6 +105,10 @@ nlohmann::json CmgRunMetrics::to_json() const {
   j["max_abs_theta_x"] = max_abs_theta_x;
   j["max_abs_theta_y"] = max_abs_theta_y;
   j["max_abs_theta_z"] = max_abs_theta_z;
+  j["limit_cycle_amplitude"] = max_abs_theta_x;
+  j["limit_cycle_radius"] = limit_cycle_radius;
+  j["limit_cycle_period_s"] =
+      limit_cycle_period_s ? nlohmann::json(*limit_cycle_period_s) : nlohmann::json(nullptr);
   j["peak_abs_theta1"] = peak_abs_theta1;
   j["peak_abs_theta2"] = peak_abs_theta2;
   j["peak_abs_theta3"] = peak_abs_theta3;

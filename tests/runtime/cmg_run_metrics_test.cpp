@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace {
 
 cosim::CsvTable state_table(const std::vector<std::pair<double, double>>& theta_xy) {
@@ -57,7 +59,10 @@ TEST(CmgRunMetrics, EnergyIsEq25WithHeldCommands) {
 TEST(CmgRunMetrics, SaturationEventsCountRisingEdges) {
   cosim::CsvTable sat;
   sat.header = {"step", "t", "u1", "u2", "u3", "theta3_dot"};
-  sat.rows = {{0, 0, 0, 0, 0, 0}, {1, 1, 1, 0, 1, 0}, {2, 2, 1, 0, 0, 0}, {3, 3, 0, 0, 1, 0},
+  sat.rows = {{0, 0, 0, 0, 0, 0},
+              {1, 1, 1, 0, 1, 0},
+              {2, 2, 1, 0, 0, 0},
+              {3, 3, 0, 0, 1, 0},
               {4, 4, 1, 0, 1, 0}};
   const auto m = cosim::compute_cmg_metrics(state_table({{0, 0}}), nullptr, {}, &sat);
   ASSERT_TRUE(m.saturation_events.has_value());
@@ -65,4 +70,25 @@ TEST(CmgRunMetrics, SaturationEventsCountRisingEdges) {
   EXPECT_EQ((*m.saturation_events)["u3"], 2);
   EXPECT_EQ((*m.saturation_events)["u2"], 0);
   EXPECT_EQ((*m.saturation_events)["total"], 4);
+}
+
+TEST(CmgRunMetrics, LimitCyclePeriodCountsUpwardCrossingsWithHysteresis) {
+  // A sine of period 2 s sampled every 0.1 s, with chatter around zero that must not count.
+  std::vector<std::pair<double, double>> xy;
+  for (int k = 0; k <= 100; ++k) {
+    double x = 1e-4 * std::sin(M_PI * 0.1 * k + 0.3);
+    if (k == 41) x = 1e-7;  // a blip through zero inside a half period
+    xy.push_back({x, 3e-5});
+  }
+  cosim::CmgMetricsOptions o;
+  o.after_s = 1.0;
+  const auto m = cosim::compute_cmg_metrics(state_table(xy), nullptr, o);
+  ASSERT_TRUE(m.limit_cycle_period_s.has_value());
+  EXPECT_NEAR(*m.limit_cycle_period_s, 2.0, 1e-9);
+  EXPECT_NEAR(m.limit_cycle_radius, std::hypot(1e-4, 3e-5), 1e-6);
+  EXPECT_EQ(m.to_json()["limit_cycle_amplitude"], m.max_abs_theta_x);
+  // No oscillation: no period.
+  EXPECT_FALSE(
+      cosim::compute_cmg_metrics(state_table({{1e-4, 0}, {5e-5, 0}, {1e-5, 0}}), nullptr, {})
+          .limit_cycle_period_s.has_value());
 }

@@ -3,6 +3,11 @@
 // disk): final deviations, time to enter and stay in a circle of `settle_radius` in the
 // (theta_x, theta_y) plane, maxima after `after_s`, peak gimbal angles and rates, and the cost
 // of eq. (25), J = integral of (2 |H u1 u2| + |I x10 u3| + k) dt, with the command held per step.
+// Limit cycles (the time-optimal law with a delay, section IV-F's concern), over t >= after_s:
+// limit_cycle_amplitude = max |theta_x|, limit_cycle_radius = max |(theta_x, theta_y)|, and
+// limit_cycle_period_s = the mean spacing of upward zero crossings of theta_x, counted with a
+// hysteresis of 5 % of the amplitude (theta_x must go below -5 % and then above +5 %), so chatter
+// around zero does not count; null with fewer than two crossings.
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -22,6 +27,8 @@ struct CmgRunMetrics {
   double final_theta_x = 0, final_theta_y = 0, final_theta_z = 0;
   std::optional<double> settle_time_s;  // none if the run never entered and stayed
   double max_abs_theta_x = 0, max_abs_theta_y = 0, max_abs_theta_z = 0;
+  double limit_cycle_radius = 0;
+  std::optional<double> limit_cycle_period_s;
   double peak_abs_theta1 = 0, peak_abs_theta2 = 0, peak_abs_theta3 = 0;
   double peak_abs_u1 = 0, peak_abs_u2 = 0, peak_abs_u3 = 0;  // only with a command table
   std::optional<double> energy_eq25;                         // only with a command table
