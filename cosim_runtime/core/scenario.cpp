@@ -1,13 +1,161 @@
 #include "cosim/core/scenario.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "cosim/core/duration.hpp"
 
 namespace cosim {
 namespace {
+
+// yaml-cpp would read UTF-16 (it converts after a byte order mark), but the scenario text then
+// travels to the participants as a string and stops at the first NUL byte. Only UTF-8 is taken.
+void check_utf8(const std::string& text, const std::string& origin) {
+  const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  if (n >= 2 && ((b[0] == 0xFF && b[1] == 0xFE) || (b[0] == 0xFE && b[1] == 0xFF)))
+    throw ScenarioError(SourceLocation{origin, 1, 1},
+                        "not UTF-8: the file starts with a UTF-16 byte order mark (convert it, "
+                        "e.g. iconv -f UTF-16 -t UTF-8)");
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = b[i];
+    std::size_t len = c < 0x80                 ? 1
+                      : c >= 0xC2 && c <= 0xDF ? 2
+                      : c >= 0xE0 && c <= 0xEF ? 3
+                      : c >= 0xF0 && c <= 0xF4 ? 4
+                                               : 0;
+    // The second byte's range excludes overlong forms, surrogates and code points past U+10FFFF.
+    const unsigned char lo = c == 0xE0 ? 0xA0 : c == 0xF0 ? 0x90 : 0x80;
+    const unsigned char hi = c == 0xED ? 0x9F : c == 0xF4 ? 0x8F : 0xBF;
+    for (std::size_t k = 1; k < len; ++k)
+      if (i + k >= n || b[i + k] < (k == 1 ? lo : 0x80) || b[i + k] > (k == 1 ? hi : 0xBF)) len = 0;
+    if (c == 0 || len == 0) {
+      char byte[8];
+      std::snprintf(byte, sizeof(byte), "0x%02X", c);
+      throw ScenarioError(SourceLocation{origin, line, column},
+                          c == 0 ? "not UTF-8: a NUL byte (a UTF-16 or binary file?)"
+                                 : std::string("not UTF-8: byte ") + byte +
+                                       " does not start a valid UTF-8 character");
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += len;
+  }
+}
+
+// yaml-cpp's node API keeps the first of two equal keys, ignores every document after the
+// first, and throws a bad conversion without a place for a key that is not a scalar. Its parser
+// events show all three: one linear pass (aliases are not expanded) refuses them with the place.
+class StructureCheck : public YAML::EventHandler {
+ public:
+  // `origin` is a file (places get line:column) or "--set KEY" (they do not).
+  StructureCheck(std::string origin, bool has_lines)
+      : origin_(std::move(origin)), has_lines_(has_lines) {}
+
+  void run(const std::string& text) {
+    std::stringstream in(text);
+    try {
+      YAML::Parser parser(in);
+      while (parser.HandleNextDocument(*this)) {
+      }
+    } catch (const YAML::ParserException& e) {
+      throw ScenarioError(at(e.mark), "YAML syntax error: " + e.msg);
+    }
+  }
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1)
+      throw ScenarioError(at(mark),
+                          "a second YAML document: a scenario is one document (remove the '---' "
+                          "and what follows, or merge it into the first)");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, "null"); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, "an alias"); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string& value) override {
+    node(mark, nullptr, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark, "a list");
+    frames_.emplace_back(false);
+  }
+  void OnSequenceEnd() override { frames_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark, "a mapping");
+    frames_.emplace_back(true);
+  }
+  void OnMapEnd() override { frames_.pop_back(); }
+
+ private:
+  struct Frame {
+    explicit Frame(bool is_map) : map(is_map) {}
+    bool map;
+    bool at_key = true;                         // maps: the next node is a key
+    std::unordered_map<std::string, int> keys;  // key -> its line
+  };
+
+  SourceLocation at(const YAML::Mark& mark) const {
+    return has_lines_ ? SourceLocation{origin_, mark.line + 1, mark.column + 1}
+                      : SourceLocation{origin_, 0, 0};
+  }
+
+  // Every node starts here: `kind` names a non-scalar, `scalar` is a scalar's text.
+  void node(const YAML::Mark& mark, const char* kind, const std::string* scalar = nullptr) {
+    if (frames_.empty() || !frames_.back().map) return;
+    Frame& f = frames_.back();
+    f.at_key = !f.at_key;
+    if (f.at_key) return;  // this node was a value
+    if (!scalar)
+      throw ScenarioError(at(mark), std::string("a mapping key must be a name, not ") + kind);
+    const auto [it, fresh] = f.keys.emplace(*scalar, mark.line + 1);
+    if (!fresh)
+      throw ScenarioError(
+          at(mark),
+          "duplicate key '" + *scalar + "'" +
+              (has_lines_ ? " (first at line " + std::to_string(it->second) + ")" : std::string()) +
+              ": YAML would keep only one of them");
+  }
+
+  std::string origin_;
+  bool has_lines_;
+  int documents_ = 0;
+  std::vector<Frame> frames_;
+};
+
+// Names make up run ids, topic names and roster entries, which travel in bounded IDL strings.
+void check_plain_name(const SourceLocation& where, const std::string& prefix,
+                      const std::string& what, const std::string& value, std::size_t max_length,
+                      const std::string& why = "") {
+  const auto bad =
+      value.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_");
+  std::string problem;
+  if (value.empty())
+    problem = "is empty";
+  else if (bad != std::string::npos)
+    problem = static_cast<unsigned char>(value[bad]) < 0x80
+                  ? "contains '" + value.substr(bad, 1) + "'"
+                  : "contains a non-ASCII character";
+  else if (value.size() > max_length)
+    problem = "has " + std::to_string(value.size()) + " characters";
+  else
+    return;
+  throw ScenarioError(where, prefix + what + " '" + value + "' " + problem + ": a " + what +
+                                 " is 1-" + std::to_string(max_length) + " letters, digits or '_'" +
+                                 why);
+}
 
 const std::set<std::string> kTopLevelKeys = {"name",     "description", "step",
                                              "duration", "seed",        "participants",
@@ -32,6 +180,7 @@ void apply_override(YAML::Node& root, const Override& ov) {
   } catch (const YAML::Exception& e) {
     throw ScenarioError(where, "value '" + ov.value + "' is not valid YAML: " + e.msg);
   }
+  StructureCheck(where.origin, false).run(ov.value);
   std::vector<std::string> path;
   if (kTopLevelKeys.count(parts[0])) {
     path = parts;
@@ -225,6 +374,15 @@ std::string Scenario::to_yaml() const {
   return std::string(out.c_str()) + "\n";
 }
 
+void check_participant_count(const Scenario& sc) {
+  if (sc.participants.size() <= kMaxParticipants) return;
+  throw ScenarioError(sc.participants[kMaxParticipants].where,
+                      "participant '" + sc.participants[kMaxParticipants].name + "' is number " +
+                          std::to_string(kMaxParticipants + 1) + " of " +
+                          std::to_string(sc.participants.size()) + ": a run has at most " +
+                          std::to_string(kMaxParticipants) + " participants (the roster's bound)");
+}
+
 Override parse_override(const std::string& kv) {
   const auto eq = kv.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -237,13 +395,9 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
                         const std::vector<Override>& overrides) {
   Scenario sc;
   sc.origin = origin;
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(SourceLocation{origin, e.mark.line + 1, e.mark.column + 1},
-                        "YAML syntax error: " + e.msg);
-  }
+  check_utf8(text, origin);
+  StructureCheck(origin, true).run(text);
+  YAML::Node root = YAML::Load(text);
   if (!root.IsMap())
     throw ScenarioError(SourceLocation{origin, 1, 1},
                         "a scenario must be a YAML mapping with step, duration and participants");
@@ -258,8 +412,21 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
   for (const auto& ov : overrides) apply_override(root, ov);
   sc.root = root;
 
-  sc.name = root["name"].IsDefined() ? root["name"].as<std::string>() : "unnamed";
-  if (root["description"].IsDefined()) sc.description = root["description"].as<std::string>();
+  if (const YAML::Node n = root["name"]; n.IsDefined()) {
+    const SourceLocation where = location_of(n, origin);
+    if (!n.IsScalar()) throw ScenarioError(where, "name: must be a plain name such as cmg_step");
+    sc.name = n.Scalar();
+    check_plain_name(where, "", "scenario name", sc.name, kMaxScenarioNameLength,
+                     " (it starts the run id NAME_PID_RANDOM, which must fit in " +
+                         std::to_string(kRunIdBound) + " characters)");
+  } else {
+    sc.name = "unnamed";
+  }
+  if (const YAML::Node n = root["description"]; n.IsDefined() && !n.IsNull()) {
+    if (!n.IsScalar())
+      throw ScenarioError(location_of(n, origin), "description: must be text (a scalar)");
+    sc.description = n.Scalar();
+  }
   sc.step_ns = read_duration(root, "step", origin, true);
   if (sc.step_ns <= 0)
     throw ScenarioError(location_of(root["step"], origin), "step: must be positive");
@@ -280,7 +447,17 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
                           "seed: must be a non-negative integer");
     }
   }
-  sc.metrics = Settings(root["metrics"], origin, "metrics");
+  // The run reads these once it is over: a bad one would only show up as a metrics error.
+  const YAML::Node metrics = root["metrics"];
+  if (metrics.IsDefined() && !metrics.IsNull() && !metrics.IsMap())
+    throw ScenarioError(location_of(metrics, origin),
+                        "metrics: expected a mapping such as {settle_radius: 1e-5}");
+  sc.metrics = Settings(metrics, origin, "metrics");
+  for (const auto& key : sc.metrics.keys()) {
+    if (key != "settle_radius" && key != "after" && key != "k")
+      sc.metrics.fail(key, "is not a metrics setting (known: settle_radius, after, k)");
+    sc.metrics.get_double(key, 0);
+  }
 
   YAML::Node parts = root["participants"];
   if (!parts.IsDefined() || !parts.IsMap() || parts.size() == 0)
@@ -291,10 +468,7 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
     p.name = kv.first.as<std::string>();
     p.where = location_of(kv.first, origin);
     const std::string owner = "participant '" + p.name + "'";
-    if (p.name.empty() || p.name.size() > 63 ||
-        p.name.find_first_not_of(
-            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != std::string::npos)
-      throw ScenarioError(p.where, owner + ": a name is 1-63 letters, digits or '_'");
+    check_plain_name(p.where, owner + ": ", "name", p.name, kMaxNameLength);
     const YAML::Node body = kv.second;
     if (!body.IsMap())
       throw ScenarioError(location_of(body, origin), owner + ": expected a mapping with 'service'");
@@ -302,6 +476,8 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
     if (!body["service"].IsDefined()) throw ScenarioError(p.where, owner + ": missing 'service'");
     p.service = p.settings.get_string("service", "");
     p.role = p.settings.get_string("role", p.name);
+    if (p.settings.has("role"))
+      check_plain_name(p.settings.where("role"), owner + ": ", "role", p.role, kMaxNameLength);
     p.dds = p.settings.get_string("dds", "");
     p.standby = p.settings.get_bool("standby", false);
     p.shadow = p.settings.get_bool("shadow", true);
@@ -324,9 +500,9 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
       for (const auto& in : inputs)
         p.inputs.push_back(parse_wire(in.first.as<std::string>(), in.second, origin, owner));
     }
-    if (sc.find(p.name)) throw ScenarioError(p.where, owner + ": defined twice");
     sc.participants.push_back(std::move(p));
   }
+  check_participant_count(sc);
   check_roles(sc);
   parse_faults(sc, root["faults"], origin);
   parse_swaps(sc, root["swaps"], origin);

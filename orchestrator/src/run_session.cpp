@@ -33,6 +33,8 @@ std::string timestamp() {
   return buf;
 }
 
+// NAME_PID_RANDOM. The suffix is at most kRunIdSuffixMax characters and parse_scenario keeps
+// NAME within kMaxScenarioNameLength, so the id always fits the IDL's kRunIdBound.
 std::string make_run_id(const std::string& name) {
   std::random_device rd;
   char buf[16];

@@ -1,9 +1,10 @@
 #pragma once
 // A scenario file: the run's clock, seed and participants (service, role, settings, wiring).
-// Parsing checks only the structure; validate_scenario (scenario_validation.hpp) checks services,
+// Parsing checks only the structure; StepGraph::build (step_graph.hpp) checks services,
 // ports, types and algebraic loops against the service catalog.
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -13,6 +14,17 @@
 #include "cosim/sim_time.hpp"
 
 namespace cosim {
+
+// What a run can carry (idl/cosim_protocol.idl): names and roles travel in string<64> fields,
+// the roster is a sequence<RosterEntry, 256>. parse_scenario refuses anything beyond these, so
+// that `cosim validate` refuses whatever `cosim run` would.
+inline constexpr std::size_t kMaxParticipants = 256;
+inline constexpr std::size_t kMaxNameLength = 63;  // participant names and roles
+// A generated run id is NAME_PID_RANDOM (orchestrator/src/run_session.cpp): '_', a pid of at
+// most 7 digits (Linux caps pid_max at 2^22), '_', 8 hex digits. It travels in string<64>.
+inline constexpr std::size_t kRunIdBound = 64;
+inline constexpr std::size_t kRunIdSuffixMax = 17;
+inline constexpr std::size_t kMaxScenarioNameLength = kRunIdBound - kRunIdSuffixMax;  // 47
 
 // `inputs: {command: controller.command}` -> {input "command", source "controller", port "command"}
 struct InputWire {
@@ -73,7 +85,7 @@ struct Scenario {
   Settings metrics;  // the optional `metrics:` mapping
   std::vector<ScheduledSwap> swaps;
   FaultSettings faults;
-  YAML::Node root;   // the resolved document (overrides applied)
+  YAML::Node root;  // the resolved document (overrides applied)
 
   const ParticipantSpec* find(const std::string& name) const;
   // The instances of a role, in scenario order (the active one and its standbys).
@@ -87,6 +99,9 @@ struct Scenario {
   std::string to_yaml() const;  // the resolved scenario, re-parseable
 };
 
+// Throws ScenarioError at the first participant beyond kMaxParticipants.
+void check_participant_count(const Scenario& scenario);
+
 // A `--set KEY=VALUE` override. VALUE is read as YAML (so `[]`, `4`, `5ms`, `[0, 4, 0, 4]`).
 struct Override {
   std::string key;
@@ -94,6 +109,8 @@ struct Override {
 };
 Override parse_override(const std::string& key_equals_value);  // throws ScenarioError
 
+// Refuses (ScenarioError, one line naming file:line:col) text that is not UTF-8, YAML syntax
+// errors, a second document, duplicate or non-scalar mapping keys, and every structural problem.
 Scenario parse_scenario(const std::string& text, const std::string& origin,
                         const std::vector<Override>& overrides = {});
 Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides = {});
