@@ -1,9 +1,9 @@
 #include "cosim/core/step_graph.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 namespace cosim {
 namespace {
@@ -69,8 +69,18 @@ std::vector<std::string> recorded_signals(const Scenario& sc, const ParticipantS
 
 StepGraph StepGraph::build(const Scenario& sc) {
   StepGraph g;
+  // The limits first: past them the lookups below (linear in the participants) add up.
+  check_participant_count(sc);
   // Services first, so an unknown service is reported as such, not as a missing port.
   for (const auto& p : sc.participants) service_of(p);
+  auto check_links = [&](const ParticipantSpec& p) {
+    if (g.edges_.size() > kMaxLinks)
+      throw ScenarioError(p.where, "participant '" + p.name + "': its links take the scenario to " +
+                                       std::to_string(g.edges_.size()) +
+                                       " links (wired inputs and recorded signals); a scenario "
+                                       "has at most " +
+                                       std::to_string(kMaxLinks));
+  };
   for (const auto& p : sc.participants) {
     const ServiceSpec& svc = service_of(p);
     check_setting_keys(p, svc);
@@ -83,6 +93,7 @@ StepGraph StepGraph::build(const Scenario& sc) {
         const auto dot = sig.find('.');
         g.edges_.push_back({sig.substr(0, dot), sig.substr(dot + 1), p.name, sig, false});
       }
+      check_links(p);
       continue;
     }
     for (const auto& w : p.inputs) {
@@ -112,6 +123,7 @@ StepGraph StepGraph::build(const Scenario& sc) {
                                          " is " + type_name(out->type));
       g.edges_.push_back({w.source, w.port, p.name, w.input, svc.feedthrough(p.settings, w.input)});
     }
+    check_links(p);
     for (const auto& i : svc.inputs)
       if (i.required && !p.find_input(i.name))
         throw ScenarioError(p.where, "participant '" + p.name + "': required input '" + i.name +
@@ -120,37 +132,73 @@ StepGraph StepGraph::build(const Scenario& sc) {
                                          ": PARTICIPANT.PORT}");
   }
 
-  // Topological sort over feedthrough edges; a leftover cycle is an algebraic loop.
-  std::map<std::string, std::vector<std::string>> next;
-  std::map<std::string, int> state;  // 0 new, 1 on stack, 2 done
+  // Order over feedthrough edges; a cycle is an algebraic loop.
+  std::unordered_map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < sc.participants.size(); ++i) index[sc.participants[i].name] = i;
+  std::vector<std::pair<std::size_t, std::size_t>> feedthrough;
   for (const auto& e : g.edges_)
-    if (e.feedthrough) next[e.source].push_back(e.consumer);
-  std::vector<std::string> stack, post;
-  std::function<void(const std::string&)> visit = [&](const std::string& n) {
-    state[n] = 1;
-    stack.push_back(n);
-    for (const auto& m : next[n]) {
-      if (state[m] == 1) {
-        auto from = std::find(stack.begin(), stack.end(), m);
-        std::string cycle;
-        for (auto it = from; it != stack.end(); ++it) cycle += *it + " -> ";
-        cycle += m;
-        throw ScenarioError(sc.find(m)->where,
-                            "algebraic loop: " + cycle +
-                                " (each passes its input to its output within the same step; "
-                                "break the loop with a participant that has no direct feedthrough, "
-                                "such as a plant)");
-      }
-      if (state[m] == 0) visit(m);
-    }
-    stack.pop_back();
-    state[n] = 2;
-    post.push_back(n);
-  };
-  for (const auto& p : sc.participants)
-    if (state[p.name] == 0) visit(p.name);
-  g.order_.assign(post.rbegin(), post.rend());
+    if (e.feedthrough) feedthrough.emplace_back(index.at(e.source), index.at(e.consumer));
+  const FeedthroughOrder found = feedthrough_order(sc.participants.size(), feedthrough);
+  if (!found.cycle.empty()) {
+    std::string cycle;
+    for (const std::size_t n : found.cycle)
+      cycle += (cycle.empty() ? "" : " -> ") + sc.participants[n].name;
+    throw ScenarioError(sc.participants[found.cycle.front()].where,
+                        "algebraic loop: " + cycle +
+                            " (each passes its input to its output within the same step; "
+                            "break the loop with a participant that has no direct feedthrough, "
+                            "such as a plant)");
+  }
+  for (const std::size_t n : found.order) g.order_.push_back(sc.participants[n].name);
   return g;
+}
+
+FeedthroughOrder feedthrough_order(std::size_t nodes,
+                                   const std::vector<std::pair<std::size_t, std::size_t>>& edges) {
+  // The consumers of node n are next[first[n]] .. next[first[n + 1] - 1], in edge order.
+  std::vector<std::size_t> first(nodes + 1, 0), next(edges.size());
+  for (const auto& e : edges) ++first[e.first + 1];
+  for (std::size_t n = 0; n < nodes; ++n) first[n + 1] += first[n];
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+  for (const auto& e : edges) next[fill[e.first]++] = e.second;
+
+  // An explicit path instead of recursion: a chain as long as the scenario must not overflow
+  // the stack. Each node is entered once and each edge followed once.
+  enum : unsigned char { kNew, kOnPath, kDone };
+  std::vector<unsigned char> state(nodes, kNew);
+  std::vector<std::size_t> depth(nodes);  // a node's position on the path while on it
+  std::vector<std::size_t> path, cursor;  // the path and, per path node, its next edge
+  std::vector<std::size_t> finished;      // post-order
+  FeedthroughOrder out;
+  auto enter = [&](std::size_t n) {
+    state[n] = kOnPath;
+    depth[n] = path.size();
+    path.push_back(n);
+    cursor.push_back(first[n]);
+  };
+  for (std::size_t root = 0; root < nodes; ++root) {
+    if (state[root] != kNew) continue;
+    enter(root);
+    while (!path.empty()) {
+      const std::size_t n = path.back();
+      if (cursor.back() == first[n + 1]) {
+        state[n] = kDone;
+        finished.push_back(n);
+        path.pop_back();
+        cursor.pop_back();
+        continue;
+      }
+      const std::size_t m = next[cursor.back()++];
+      if (state[m] == kOnPath) {
+        out.cycle.assign(path.begin() + static_cast<std::ptrdiff_t>(depth[m]), path.end());
+        out.cycle.push_back(m);
+        return out;
+      }
+      if (state[m] == kNew) enter(m);
+    }
+  }
+  out.order.assign(finished.rbegin(), finished.rend());
+  return out;
 }
 
 int StepGraph::readers_of(const std::string& signal) const {

@@ -3,7 +3,7 @@ cosim_add_test(NAME runtime_unit_test LABEL unit
     roster_scenario_test.cpp channel_settings_test.cpp
   LIBS cosim_core)
 cosim_add_test(NAME scenario_input_unit_test LABEL unit
-  SOURCES scenario_input_test.cpp
+  SOURCES scenario_input_test.cpp step_graph_scale_test.cpp
   LIBS cosim_core)
 cosim_add_test(NAME orchestrator_unit_test LABEL unit
   SOURCES cmg_run_metrics_test.cpp sweep_plan_test.cpp LIBS cosim_orchestrator)

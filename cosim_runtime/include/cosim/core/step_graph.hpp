@@ -4,8 +4,10 @@
 // input; it is a *feedthrough* edge when the consumer needs that input before it can publish its
 // own outputs of the same step. A cycle of feedthrough edges is an algebraic loop: no
 // participant on it could ever start the step.
+#include <cstddef>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cosim/core/scenario.hpp"
@@ -21,8 +23,24 @@ struct StepEdge {
   bool feedthrough = false;
 };
 
+// The most links (wired inputs plus recorded signals) a scenario may have: every link is a DDS
+// reader and a sample per step, 16 per participant at kMaxParticipants. Beyond it StepGraph::build
+// refuses the scenario at the participant whose link crosses the limit.
+inline constexpr std::size_t kMaxLinks = 4096;
+
+// An order of nodes 0..n-1 in which the source of every edge (from, to) comes before its
+// consumer: depth first from each node in turn, iterative and O(n + edges). On a cycle, `order`
+// is empty and `cycle` holds one, its first node repeated at the end.
+struct FeedthroughOrder {
+  std::vector<std::size_t> order;
+  std::vector<std::size_t> cycle;
+};
+FeedthroughOrder feedthrough_order(std::size_t nodes,
+                                   const std::vector<std::pair<std::size_t, std::size_t>>& edges);
+
 // A validated scenario: every service known, every setting key known, every input wired to an
-// existing output of the right type, the recorder's signals exist, no algebraic loop.
+// existing output of the right type, the recorder's signals exist, no algebraic loop, at most
+// kMaxParticipants participants and kMaxLinks links.
 class StepGraph {
  public:
   // Throws ScenarioError naming the place and the problem.
