@@ -6,7 +6,9 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
+#include "cosim/core/command_line.hpp"
 #include "cosim/core/signal_flag.hpp"
 
 namespace cosim {
@@ -31,10 +33,15 @@ int service_main(int argc, char** argv, const std::string& service, const std::s
       ->capture_default_str();
   app.add_flag("--die-with-parent", die_with_parent,
                "exit when the launching process dies (set by cosim run)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto stop = parse_command_line(app, argc, argv, kExitBadConfig)) return *stop;
+  try {
+    opts.vendor = parse_vendor(vendor);  // $COSIM_DDS is not checked by CLI11
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "error: --dds / $COSIM_DDS: %s\n", e.what());
+    return kExitBadConfig;
+  }
   if (die_with_parent) prctl(PR_SET_PDEATHSIG, SIGTERM);
   signal_flag().install();
-  opts.vendor = parse_vendor(vendor);
   opts.config_timeout = std::chrono::seconds(config_timeout_s);
   try {
     ParticipantRuntime rt(opts);

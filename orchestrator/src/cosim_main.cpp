@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "cosim/core/command_line.hpp"
 #include "cosim/core/scenario.hpp"
 #include "cosim/core/service_catalog.hpp"
 #include "cosim/core/step_graph.hpp"
@@ -138,7 +139,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"fast", "cyclone", "mixed"}))
       ->capture_default_str();
 
-  CLI11_PARSE(app, argc, argv);
+  if (const auto stop = cosim::parse_command_line(app, argc, argv, cosim::kRunBadInput))
+    return *stop;
 
   auto overrides = [](const std::vector<std::string>& sets) {
     std::vector<cosim::Override> out;
