@@ -1,8 +1,7 @@
 // Real multi-process runs over DDS: `cosim run` launches every participant as its own process.
 // No test sleeps to wait for DDS: each waits for a process to exit, under a hard timeout.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +10,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <thread>
 
 #include "cosim/core/csv_signal_file.hpp"
@@ -21,8 +21,9 @@ using namespace cosim::testing;
 
 namespace {
 
-const std::vector<std::string> kDemoSignals = {"plant.state", "plant.saturation", "sensor.measurement",
-                                               "controller.command", "disturbance.torque"};
+const std::vector<std::string> kDemoSignals = {"plant.state", "plant.saturation",
+                                               "sensor.measurement", "controller.command",
+                                               "disturbance.torque"};
 
 std::string run_demo(const std::string& name, const std::string& dds,
                      std::vector<std::string> extra = {}) {
@@ -186,6 +187,239 @@ INSTANTIATE_TEST_SUITE_P(
                      "algebraic loop: act_a -> act_b -> act_a"}),
     [](const auto& test_info) { return test_info.param.name; });
 
+// Whatever `cosim run` refuses, `cosim validate` refuses first, with the same one line and exit
+// 2, and the run starts nothing (issue 17, defects 6 and 7). FILE in `expected` stands for the
+// scenario file's path.
+struct RefusedCase {
+  std::string name;
+  std::string base;                              // a shipped scenario
+  std::function<std::string(std::string)> edit;  // of its text; nullptr: the file as is
+  std::vector<std::string> sets;
+  std::function<std::string(const std::string&)> expected;  // of the (edited) text
+};
+
+void PrintTo(const RefusedCase& c, std::ostream* os) { *os << c.name; }
+
+class CosimValidateRefusesFirst : public ::testing::TestWithParam<RefusedCase> {};
+
+TEST_P(CosimValidateRefusesFirst, WithTheSameOneLineAsRun) {
+  const auto& c = GetParam();
+  const std::string dir = scratch_dir("refused_" + c.name);
+  std::string file = scenario(c.base);
+  std::string text = read_file(file);
+  if (c.edit) {
+    text = c.edit(text);
+    file = dir + ".yaml";
+    std::ofstream(file, std::ios::binary) << text;
+  }
+  std::string expected = "error: " + c.expected(text);
+  for (auto at = expected.find("FILE"); at != std::string::npos; at = expected.find("FILE"))
+    expected.replace(at, 4, file);
+  std::vector<std::string> validate = {"validate", file};
+  std::vector<std::string> run = {"run", file, "--out", dir, "--quiet"};
+  for (const auto& s : c.sets) {
+    for (auto* args : {&validate, &run}) {
+      args->push_back("--set");
+      args->push_back(s);
+    }
+  }
+  for (const auto& args : {validate, run}) {
+    const auto r = run_cosim(args, 60);
+    EXPECT_EQ(r.exit_code, 2) << args[0] << ": " << r.output;
+    EXPECT_EQ(r.output, expected + "\n") << args[0];
+  }
+  EXPECT_FALSE(fs::exists(dir)) << "the refused run created its directory";
+}
+
+std::string utf16le_with_bom(const std::string& text) {
+  std::string out = "\xFF\xFE";
+  for (const char c : text) out += std::string{c, '\0'};
+  return out;
+}
+
+std::string with_disturbances(const std::string& text, int count) {
+  std::string out = text;
+  const std::string at = "participants:\n";
+  std::string extra;
+  for (int i = 0; i < count; ++i)
+    extra += "  d" + std::to_string(i) + ": {service: cmg_disturbance, preset: step25}\n";
+  return out.insert(out.find(at) + at.size(), extra);
+}
+
+int line_count(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CosimValidateRefusesFirst,
+    ::testing::Values(
+        RefusedCase{"name_too_long_for_the_run_id",
+                    "cmg_step",
+                    nullptr,
+                    {"name=" + std::string(50, 'n')},
+                    [](const std::string&) {
+                      return "--set name: scenario name '" + std::string(50, 'n') +
+                             "' has 50 characters: a scenario name is 1-47 letters, digits or "
+                             "'_' (it starts the run id NAME_PID_RANDOM, which must fit in 64 "
+                             "characters)";
+                    }},
+        RefusedCase{"wildcard_name",
+                    "cmg_step",
+                    [](std::string text) {
+                      return text.replace(text.find("name: cmg_step"), 14, "name: '*'");
+                    },
+                    {},
+                    [](const std::string&) {
+                      return std::string(
+                          "FILE:5:7: scenario name '*' contains '*': a scenario "
+                          "name is 1-47 letters, digits or '_' (it starts the run "
+                          "id NAME_PID_RANDOM, which must fit in 64 characters)");
+                    }},
+        RefusedCase{"role_over_the_idl_bound",
+                    "cmg_step",
+                    nullptr,
+                    {"controller.role=" + std::string(64, 'r')},
+                    [](const std::string&) {
+                      return "--set controller.role: participant 'controller': role '" +
+                             std::string(64, 'r') +
+                             "' has 64 characters: a role is 1-63 letters, digits or '_'";
+                    }},
+        RefusedCase{"more_participants_than_the_roster",
+                    "cmg_step",
+                    [](const std::string& text) { return with_disturbances(text, 252); },
+                    {},
+                    [](const std::string&) {
+                      // cmg_step's 5 after d0..d251: the 257th is its recorder, line 26 + 252.
+                      return std::string(
+                          "FILE:278:3: participant 'recorder' is number 257 of "
+                          "257: a run has at most 256 participants (the roster's "
+                          "bound)");
+                    }},
+        RefusedCase{"utf16",
+                    "cmg_step",
+                    utf16le_with_bom,
+                    {},
+                    [](const std::string&) {
+                      return std::string(
+                          "FILE:1:1: not UTF-8: the file starts with a UTF-16 "
+                          "byte order mark (convert it, e.g. iconv -f UTF-16 -t "
+                          "UTF-8)");
+                    }},
+        RefusedCase{"non_scalar_name_set",
+                    "cmg_swap",
+                    nullptr,
+                    {"name=[a]"},
+                    [](const std::string&) {
+                      return std::string("--set name: name: must be a plain name such as cmg_step");
+                    }},
+        RefusedCase{"non_scalar_key",
+                    "cmg_step",
+                    [](const std::string& text) { return "[a]: 1\n" + text; },
+                    {},
+                    [](const std::string&) {
+                      return std::string("FILE:1:1: a mapping key must be a name, not a list");
+                    }},
+        RefusedCase{"duplicate_key",
+                    "cmg_step",
+                    [](const std::string& text) { return "step: 1ms\n" + text; },
+                    {},
+                    [](const std::string&) {
+                      return std::string(
+                          "FILE:8:1: duplicate key 'step' (first at line 1): YAML "
+                          "would keep only one of them");
+                    }},
+        RefusedCase{"second_document",
+                    "cmg_step",
+                    [](const std::string& text) { return text + "---\nname: other\n"; },
+                    {},
+                    [](const std::string& text) {
+                      return "FILE:" + std::to_string(line_count(text) - 1) +
+                             ":1: a second YAML document: a scenario is one document (remove the "
+                             "'---' and what follows, or merge it into the first)";
+                    }}),
+    [](const auto& test_info) { return test_info.param.name; });
+
+TEST(CosimRun, LongestScenarioNameRunsAndItsRunIdFitsTheIdlBound) {
+  // Before: a 50-character name validated, then `run` exited 1 without a manifest.
+  const std::string name(47, 'n');
+  const auto v = run_cosim({"validate", scenario("cmg_initial_state"), "--set", "name=" + name});
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_EQ(v.output.rfind(name + ": ok:", 0), 0u) << v.output;
+  const std::string dir = scratch_dir("longest_name");
+  const auto r = run_cosim({"run", scenario("cmg_initial_state"), "--out", dir, "--quiet", "--set",
+                            "name=" + name, "--set", "duration=0.1s"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = read_manifest(dir);
+  EXPECT_EQ(m["status"], "completed");
+  const std::string run_id = m["run_id"];
+  EXPECT_EQ(run_id.rfind(name + "_", 0), 0u) << run_id;
+  EXPECT_LE(run_id.size(), 64u) << run_id;
+}
+
+// Command-line errors of `cosim` and of every service executable: exit 2 and one line (CLI11
+// alone exits 104-109 with two lines); --help still exits 0 (issue 17, defect 10).
+struct CommandLineCase {
+  std::string name;
+  std::string command;   // BIN/ is the build's bin directory
+  std::string expected;  // the whole output, one line
+};
+
+void PrintTo(const CommandLineCase& c, std::ostream* os) { *os << c.name; }
+
+class CommandLineError : public ::testing::TestWithParam<CommandLineCase> {};
+
+TEST_P(CommandLineError, ExitsTwoWithOneLine) {
+  std::string command = GetParam().command;
+  for (auto at = command.find("BIN/"); at != std::string::npos; at = command.find("BIN/"))
+    command.replace(at, 4, bin_dir() + "/");
+  for (auto at = command.find("SCENARIO"); at != std::string::npos; at = command.find("SCENARIO"))
+    command.replace(at, 8, scenario("cmg_step"));
+  const auto r = run_command(command, 60);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(r.output, GetParam().expected + "\n");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CommandLineError,
+    ::testing::Values(
+        CommandLineCase{"cosim_without_subcommand", "BIN/cosim",
+                        "error: A subcommand is required (see cosim --help)"},
+        CommandLineCase{"cosim_unknown_subcommand", "BIN/cosim frobnicate",
+                        "error: 'frobnicate' is not a command (commands: run orchestrate validate "
+                        "services bench swap study) (see cosim --help)"},
+        CommandLineCase{"run_without_scenario", "BIN/cosim run",
+                        "error: scenario is required (see cosim run --help)"},
+        CommandLineCase{"run_unknown_option", "BIN/cosim run SCENARIO --bogus",
+                        "error: The following argument was not expected: --bogus (see cosim run "
+                        "--help)"},
+        CommandLineCase{"run_bad_vendor", "BIN/cosim run SCENARIO --dds warp",
+                        "error: --dds: warp not in {fast,cyclone,mixed} (see cosim run --help)"},
+        CommandLineCase{"bench_steps_not_a_number", "BIN/cosim bench --steps many",
+                        "error: Could not convert: --steps = many (see cosim bench --help)"},
+        CommandLineCase{"swap_without_to", "BIN/cosim swap runs/x",
+                        "error: --to is required (see cosim swap --help)"},
+        CommandLineCase{"service_unknown_option", "BIN/cmg_plant --name plant --run r --bogus",
+                        "error: The following argument was not expected: --bogus (see cmg_plant "
+                        "--help)"},
+        CommandLineCase{"service_without_name", "BIN/cmg_time_optimal --run r",
+                        "error: --name is required (see cmg_time_optimal --help)"},
+        CommandLineCase{"service_bad_vendor", "BIN/cosim_recorder --name r --run r --dds warp",
+                        "error: --dds: warp not in {fast,cyclone} (see cosim_recorder --help)"},
+        CommandLineCase{"service_bad_vendor_from_environment",
+                        "env COSIM_DDS=warp BIN/cmg_sensor --name s --run r",
+                        "error: --dds / $COSIM_DDS: unknown DDS vendor 'warp' (expected fast or "
+                        "cyclone)"}),
+    [](const auto& test_info) { return test_info.param.name; });
+
+TEST(CommandLine, HelpStillExitsZero) {
+  for (const std::string command : {"cosim --help", "cosim run --help", "cosim validate --help",
+                                    "cmg_plant --help", "cosim_recorder --help"}) {
+    const auto r = run_command(bin_dir() + "/" + command, 60);
+    EXPECT_EQ(r.exit_code, 0) << command << ": " << r.output;
+    EXPECT_NE(r.output.find("Usage:"), std::string::npos) << command << ": " << r.output;
+  }
+}
+
 TEST(CosimRun, ParticipantThatFailsAtStartAbortsTheRunNamingIt) {
   const std::string dir = scratch_dir("plant_fails");
   const auto r = run_cosim(
@@ -225,8 +459,8 @@ TEST(CosimOrchestrate, ParticipantsStartedByHandRunTheScenario) {
 TEST(CosimRun, StepThatFailsInsideAParticipantAbortsWithTheReasonAndKeepsTheRecording) {
   // One CVODE step per 5 ms step is far too few: the plant's integrator fails in step 0.
   const std::string dir = scratch_dir("cvode_fails");
-  const auto r = run_cosim({"run", scenario("cmg_step"), "--out", dir, "--quiet", "--set",
-                            "plant.cvode.max_steps=1"});
+  const auto r = run_cosim(
+      {"run", scenario("cmg_step"), "--out", dir, "--quiet", "--set", "plant.cvode.max_steps=1"});
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("participant 'plant' failed at step 0"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.output;
@@ -273,8 +507,8 @@ TEST(CosimRun, ParticipantKilledMidRunEndsTheRunAbortedKeepingEveryCompletedStep
     const int fd = ::open(out_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(fd, 1);
     dup2(fd, 2);
-    execl(cosim.c_str(), cosim.c_str(), "run", sc.c_str(), "--out", dir.c_str(), "--quiet",
-          "--set", "duration=600s", static_cast<char*>(nullptr));
+    execl(cosim.c_str(), cosim.c_str(), "run", sc.c_str(), "--out", dir.c_str(), "--quiet", "--set",
+          "duration=600s", static_cast<char*>(nullptr));
     _exit(127);
   }
   // Wait (on a condition, with a deadline) until the run has recorded a few hundred steps.
@@ -283,8 +517,8 @@ TEST(CosimRun, ParticipantKilledMidRunEndsTheRunAbortedKeepingEveryCompletedStep
   while (std::chrono::steady_clock::now() < deadline) {
     controller = children_running(pid, bin_dir() + "/cmg_time_optimal");
     std::ifstream csv(dir + "/plant.state.csv");
-    const auto rows = std::count(std::istreambuf_iterator<char>(csv),
-                                 std::istreambuf_iterator<char>(), '\n');
+    const auto rows =
+        std::count(std::istreambuf_iterator<char>(csv), std::istreambuf_iterator<char>(), '\n');
     if (!controller.empty() && rows > 300) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -307,9 +541,10 @@ TEST(CosimRun, ParticipantKilledMidRunEndsTheRunAbortedKeepingEveryCompletedStep
 TEST(CosimOrchestrate, MissingParticipantsAreNamedWhenTheJoinTimesOut) {
   // Nobody is started by hand: after the join timeout the orchestrator names who is missing.
   const std::string dir = scratch_dir("join_timeout");
-  const auto r = run_cosim({"orchestrate", scenario("cmg_initial_state"), "--out", dir, "--quiet",
-                            "--join-timeout", "2", "--run", "it_nobody_" + std::to_string(::getpid())},
-                           60);
+  const auto r =
+      run_cosim({"orchestrate", scenario("cmg_initial_state"), "--out", dir, "--quiet",
+                 "--join-timeout", "2", "--run", "it_nobody_" + std::to_string(::getpid())},
+                60);
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("plant (never joined)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("controller (never joined)"), std::string::npos) << r.output;
