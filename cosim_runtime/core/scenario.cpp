@@ -25,17 +25,20 @@ void check_utf8(const std::string& text, const std::string& origin) {
   int line = 1, column = 1;
   for (std::size_t i = 0; i < n;) {
     const unsigned char c = b[i];
-    std::size_t len = c < 0x80                 ? 1
-                      : c >= 0xC2 && c <= 0xDF ? 2
-                      : c >= 0xE0 && c <= 0xEF ? 3
-                      : c >= 0xF0 && c <= 0xF4 ? 4
-                                               : 0;
+    const std::size_t len = c < 0x80                 ? 1
+                            : c >= 0xC2 && c <= 0xDF ? 2
+                            : c >= 0xE0 && c <= 0xEF ? 3
+                            : c >= 0xF0 && c <= 0xF4 ? 4
+                                                     : 0;
     // The second byte's range excludes overlong forms, surrogates and code points past U+10FFFF.
     const unsigned char lo = c == 0xE0 ? 0xA0 : c == 0xF0 ? 0x90 : 0x80;
     const unsigned char hi = c == 0xED ? 0x9F : c == 0xF4 ? 0x8F : 0xBF;
-    for (std::size_t k = 1; k < len; ++k)
-      if (i + k >= n || b[i + k] < (k == 1 ? lo : 0x80) || b[i + k] > (k == 1 ? hi : 0xBF)) len = 0;
-    if (c == 0 || len == 0) {
+    bool valid = c != 0 && len > 0;
+    for (std::size_t k = 1; valid && k < len; ++k) {
+      const unsigned char next = i + k < n ? b[i + k] : 0;
+      valid = next >= (k == 1 ? lo : 0x80) && next <= (k == 1 ? hi : 0xBF);
+    }
+    if (!valid) {
       char byte[8];
       std::snprintf(byte, sizeof(byte), "0x%02X", c);
       throw ScenarioError(SourceLocation{origin, line, column},

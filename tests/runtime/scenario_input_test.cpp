@@ -126,7 +126,9 @@ TEST(ScenarioInput, Utf16IsRefusedAsNotUtf8) {
   EXPECT_EQ(error_of(utf8 + "description: caf\xE9\n"),
             "s.yaml:11:17: not UTF-8: byte 0xE9 does not start a valid UTF-8 character");
   EXPECT_NE(error_of(utf8 + "description: \xED\xA0\x80\n").find("not UTF-8: byte 0xED"),
-            std::string::npos);  // a UTF-16 surrogate encoded as UTF-8
+            std::string::npos);                       // a UTF-16 surrogate encoded as UTF-8
+  EXPECT_EQ(error_of(utf8 + "description: caf\xC3"),  // cut off inside a character
+            "s.yaml:11:17: not UTF-8: byte 0xC3 does not start a valid UTF-8 character");
   // UTF-8, with or without its byte order mark, is taken.
   EXPECT_EQ(
       parse_scenario("\xEF\xBB\xBF" + utf8 + "description: caf\xC3\xA9 \xE2\x9C\x93\n", "s.yaml")
