@@ -273,6 +273,9 @@ void check_roles(const Scenario& sc) {
 
 void parse_faults(Scenario& sc, const YAML::Node& n, const std::string& origin) {
   if (!n.IsDefined() || n.IsNull()) return;
+  if (!n.IsMap())
+    throw ScenarioError(location_of(n, origin),
+                        "faults: expected a mapping such as {lease: 1s, policy: failover}");
   const Settings f(n, origin, "faults");
   for (const auto& key : f.keys())
     if (key != "lease" && key != "step_deadline" && key != "policy" && key != "pause_timeout")

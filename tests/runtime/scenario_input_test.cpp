@@ -190,3 +190,11 @@ TEST(ScenarioInput, MetricsKeysAndValuesAreCheckedBeforeTheRun) {
                        .metrics.get_double("settle_radius", 0),
                    2e-5);
 }
+
+TEST(ScenarioInput, FaultsMustBeAMapping) {
+  // A list used to be ignored silently, leaving every fault setting at its default.
+  EXPECT_EQ(error_of(named("ok") + "faults: [1s]\n"),
+            "s.yaml:11:9: faults: expected a mapping such as {lease: 1s, policy: failover}");
+  EXPECT_EQ(error_of(named("ok"), {{"faults", "2s"}}),
+            "--set faults: faults: expected a mapping such as {lease: 1s, policy: failover}");
+}
