@@ -7,6 +7,7 @@ add_library(cosim_core
   sample_lags.cpp
   channel_settings.cpp
   csv_signal_file.cpp
+  run_id.cpp
   signal_flag.cpp
   state_blob.cpp
 )

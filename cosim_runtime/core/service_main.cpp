@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "cosim/core/run_id.hpp"
 #include "cosim/core/signal_flag.hpp"
 
 namespace cosim {
@@ -36,6 +37,7 @@ int service_main(int argc, char** argv, const std::string& service, const std::s
   signal_flag().install();
   opts.vendor = parse_vendor(vendor);
   opts.config_timeout = std::chrono::seconds(config_timeout_s);
+  if (!check_run_id(opts.run_id)) return kExitBadConfig;
   try {
     ParticipantRuntime rt(opts);
     if (rt.self().service != service) {

@@ -15,6 +15,7 @@
 
 #include "cosim/core/duration.hpp"
 #include "cosim/core/protocol_topics.hpp"
+#include "cosim/core/run_id.hpp"
 
 namespace fs = std::filesystem;
 
@@ -44,6 +45,8 @@ int run_swap_command(const SwapCommand& cmd) {
       return 2;
     }
   }
+  // A run id is a DDS partition, where `*` would match every run: ask exactly one.
+  if (!check_run_id(run_id)) return 2;
   if (cmd.to.empty()) {
     std::fprintf(stderr, "error: --to NAME is required\n");
     return 2;
@@ -96,6 +99,13 @@ int run_swap_command(const SwapCommand& cmd) {
       return 3;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (writer.matched_readers() > 1) {
+    // Only one orchestrator drives a run id (a second one refuses to start), so this is
+    // something else on the partition: do not let one request act on two runs.
+    std::fprintf(stderr, "error: %d orchestrators listen for swaps of run '%s'; not asking any\n",
+                 writer.matched_readers(), run_id.c_str());
+    return 1;
   }
   const auto t_matched = std::chrono::steady_clock::now();
   writer.write(rq);

@@ -6,3 +6,5 @@ cosim_add_test(NAME orchestrator_unit_test LABEL unit
   SOURCES cmg_run_metrics_test.cpp sweep_plan_test.cpp LIBS cosim_orchestrator)
 cosim_add_test(NAME tendon_run_metrics_test LABEL unit
   SOURCES tendon_run_metrics_test.cpp LIBS cosim_orchestrator cosim_tendon_lqr)
+cosim_add_test(NAME run_id_unit_test LABEL unit
+  SOURCES run_id_test.cpp LIBS cosim_core cosim_transport_internal)

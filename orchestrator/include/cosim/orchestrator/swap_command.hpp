@@ -18,8 +18,9 @@ struct SwapCommand {
   int timeout_s = 30;
 };
 
-// Prints the outcome; returns 0 when the swap was applied, 1 when refused, 2 for bad input,
-// 3 when no orchestrator answered.
+// Prints the outcome; returns 0 when the swap was applied, 1 when refused (by the orchestrator,
+// or because more than one listens on the run's partition), 2 for bad input (a run id that is
+// not one, e.g. a pattern), 3 when no orchestrator answered.
 int run_swap_command(const SwapCommand& cmd);
 
 }  // namespace cosim
