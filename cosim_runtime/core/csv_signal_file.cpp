@@ -1,10 +1,14 @@
 #include "cosim/core/csv_signal_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 
 #include "cosim/core/duration.hpp"
 
@@ -12,29 +16,75 @@ namespace cosim {
 
 CsvSignalFile::CsvSignalFile(const std::string& path, const std::vector<std::string>& fields)
     : path_(path), columns_(fields.size()) {
-  f_ = std::fopen(path.c_str(), "w");
-  if (!f_) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-  std::string header = "step,t";
-  for (const auto& name : fields) header += "," + name;
-  std::fprintf(f_, "%s\n", header.c_str());
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw CsvWriteError("cannot write " + path + ": " + std::strerror(errno));
+  pending_ = "step,t";
+  for (const auto& name : fields) pending_ += "," + name;
+  pending_ += '\n';
 }
 
 CsvSignalFile::~CsvSignalFile() {
-  if (f_) std::fclose(f_);
+  try {
+    flush();
+  } catch (const CsvWriteError&) {
+    // Already reported by the flush or sync that failed first; the file ends with a whole row.
+  }
+  ::close(fd_);
 }
 
 void CsvSignalFile::write_row(StepIndex step, SimTimeNs t_ns, const std::vector<double>& values) {
   if (values.size() != columns_)
     throw std::logic_error(path_ + ": row with " + std::to_string(values.size()) +
                            " values, header has " + std::to_string(columns_));
-  std::fprintf(f_, "%lld,%s", static_cast<long long>(step), format_seconds(t_ns).c_str());
-  for (double v : values) std::fprintf(f_, ",%.17g", v);
-  std::fputc('\n', f_);
+  char num[32];
+  pending_ += std::to_string(step);
+  pending_ += ',';
+  pending_ += format_seconds(t_ns);
+  for (double v : values) {
+    std::snprintf(num, sizeof(num), ",%.17g", v);
+    pending_ += num;
+  }
+  pending_ += '\n';
+  ++rows_pending_;
+}
+
+void CsvSignalFile::fail(const std::string& what) {
+  error_ = "cannot write " + path_ + ": " + what + " (the file keeps its first " +
+           std::to_string(rows_on_disk_) + " rows, each whole)";
+  throw CsvWriteError(error_);
 }
 
 void CsvSignalFile::flush() {
-  if (std::fflush(f_) != 0)
-    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+  if (!error_.empty()) throw CsvWriteError(error_);
+  std::size_t written = 0;
+  while (written < pending_.size()) {
+    const ssize_t n = ::pwrite(fd_, pending_.data() + written, pending_.size() - written,
+                               committed_ + static_cast<std::int64_t>(written));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = n < 0 ? std::strerror(errno) : "nothing written";
+      // Keep the rows that made it whole; cut the torn one after the last newline written.
+      const std::size_t nl = written > 0 ? pending_.rfind('\n', written - 1) : std::string::npos;
+      const std::size_t keep = nl == std::string::npos ? 0 : nl + 1;
+      const auto lines = std::count(pending_.begin(), pending_.begin() + keep, '\n');
+      const bool header_here = committed_ == 0 && keep > 0;  // the first line is the header
+      if (::ftruncate(fd_, committed_ + static_cast<std::int64_t>(keep)) != 0)
+        fail(why + "; cutting back to the last complete row failed too: " + std::strerror(errno));
+      committed_ += static_cast<std::int64_t>(keep);
+      rows_on_disk_ += lines - (header_here ? 1 : 0);
+      fail(why);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  committed_ += static_cast<std::int64_t>(pending_.size());
+  rows_on_disk_ += rows_pending_;
+  rows_pending_ = 0;
+  pending_.clear();
+}
+
+void CsvSignalFile::sync() {
+  flush();
+  if (::fsync(fd_) != 0) fail(std::strerror(errno));
 }
 
 int CsvTable::column(const std::string& name) const {

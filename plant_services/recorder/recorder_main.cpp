@@ -2,12 +2,19 @@
 // <out_dir>/SOURCE.PORT.csv, one row per step, flushed every `flush_every` steps (default 1), so
 // that a run that ends early keeps every completed step on disk.
 //
+// A write that fails (a full disk) fails the step: the recorder puts a `write_failed` event in
+// the run's record and reports the step failed, so the orchestrator can neither complete the
+// run nor exit 0 (see CsvSignalFile for why no row is ever torn). On the last step every file is
+// flushed and fsynced before the recorder reports it done, so an error that a file system
+// reports only at fsync or close still fails the run instead of vanishing at exit.
+//
 // A signal of a role with standbys (controller and controller_b sharing role `controller`) is
 // recorded per instance, with a last column `shadow` (1 = published as a standby, not
 // consumed); a step where that instance published nothing (a silent standby, or lost) has no
 // row.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "cosim/core/csv_signal_file.hpp"
@@ -58,14 +65,31 @@ void configure(cosim::ParticipantRuntime& rt) {
       rec->signals.push_back(std::move(s));
     });
   }
-  rt.on_update([rec](const cosim::StepContext& ctx) {
-    for (auto& s : rec->signals)
-      if (s.due(ctx.step)) s.file->write_row(ctx.step, ctx.t_ns, s.values(ctx.step));
-    if ((ctx.step + 1) % rec->flush_every == 0)
-      for (auto& s : rec->signals) s.file->flush();
+  const cosim::StepIndex last_step = rt.config().steps - 1;
+  rt.on_update([rec, &rt, last_step](const cosim::StepContext& ctx) {
+    try {
+      for (auto& s : rec->signals)
+        if (s.due(ctx.step)) s.file->write_row(ctx.step, ctx.t_ns, s.values(ctx.step));
+      if (ctx.step == last_step)
+        for (auto& s : rec->signals) s.file->sync();
+      else if ((ctx.step + 1) % rec->flush_every == 0)
+        for (auto& s : rec->signals) s.file->flush();
+    } catch (const cosim::CsvWriteError& e) {
+      rt.report_event(ctx.step, "write_failed", e.what());
+      throw;
+    }
   });
   rt.on_finish([rec] {
-    for (auto& s : rec->signals) s.file->flush();
+    // Every file gets its chance to be written out; the first error is the one reported.
+    std::optional<cosim::CsvWriteError> first;
+    for (auto& s : rec->signals) {
+      try {
+        s.file->sync();
+      } catch (const cosim::CsvWriteError& e) {
+        if (!first) first = e;
+      }
+    }
+    if (first) throw *first;
   });
 }
 
