@@ -1,10 +1,13 @@
 #include "cosim/orchestrator/process_launcher.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
+#include <cerrno>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -14,7 +17,29 @@
 
 namespace cosim {
 
-ProcessLauncher::~ProcessLauncher() { stop_all(std::chrono::milliseconds(2000)); }
+namespace {
+
+// Writes all of `data` to `fd`; false (errno set) on the first failing write.
+bool write_all(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;
+      return false;
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+}  // namespace
+
+ProcessLauncher::~ProcessLauncher() {
+  stop_all(std::chrono::milliseconds(2000));
+  stop_pump();
+}
 
 const ChildProcess& ProcessLauncher::start(const std::string& name, const std::string& executable,
                                            const std::vector<std::string>& args,
@@ -26,12 +51,25 @@ const ChildProcess& ProcessLauncher::start(const std::string& name, const std::s
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot create " + log_path + ": " + std::strerror(errno));
+  if (!pump_thread_.joinable()) {
+    if (pipe2(wake_, O_CLOEXEC) != 0)
+      throw std::runtime_error("pipe failed: " + std::string(std::strerror(errno)));
+    pump_thread_ = std::thread([this] { pump(); });
+  }
+  const int log_fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (log_fd < 0)
+    throw std::runtime_error("cannot create " + log_path + ": " + std::strerror(errno));
+  int out[2];
+  if (pipe2(out, O_CLOEXEC) != 0) {
+    close(log_fd);
+    throw std::runtime_error("pipe failed: " + std::string(std::strerror(errno)));
+  }
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
-    close(fd);
+    close(log_fd);
+    close(out[0]);
+    close(out[1]);
     throw std::runtime_error("fork failed: " + std::string(std::strerror(errno)));
   }
   if (pid == 0) {
@@ -39,15 +77,93 @@ const ChildProcess& ProcessLauncher::start(const std::string& name, const std::s
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(127);
     setpgid(0, 0);
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
+    dup2(out[1], STDOUT_FILENO);  // dup2 clears O_CLOEXEC on the copies
+    dup2(out[1], STDERR_FILENO);
     signal(SIGINT, SIG_IGN);  // Ctrl-C goes to the orchestrator, which ends the run in order
     execv(executable.c_str(), argv.data());
     _exit(127);
   }
-  close(fd);
+  close(out[1]);
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    logs_.push_back(LogStream{out[0], log_fd, log_path, ""});
+  }
+  const char wake = 1;
+  (void)!::write(wake_[1], &wake, 1);
   children_.push_back(ChildProcess{name, pid, log_path, false, 0});
   return children_.back();
+}
+
+void ProcessLauncher::pump() {
+  std::array<char, 65536> buf;
+  while (true) {
+    std::vector<pollfd> fds{{wake_[0], POLLIN, 0}};
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (quit_) return;
+      for (const auto& l : logs_)
+        if (l.pipe_fd >= 0) fds.push_back({l.pipe_fd, POLLIN, 0});
+    }
+    if (::poll(fds.data(), fds.size(), -1) < 0 && errno != EINTR) return;
+    if (fds[0].revents) (void)!::read(wake_[0], buf.data(), buf.size());
+    for (std::size_t i = 1; i < fds.size(); ++i) {
+      if (!fds[i].revents) continue;
+      const ssize_t n = ::read(fds[i].fd, buf.data(), buf.size());
+      if (n < 0 && errno == EINTR) continue;
+      std::lock_guard<std::mutex> lock(mu_);
+      for (auto& l : logs_) {
+        if (l.pipe_fd != fds[i].fd) continue;
+        if (n > 0) {
+          // After a failed write the rest is read and dropped: the child must not block.
+          if (l.error.empty() && !write_all(l.log_fd, buf.data(), static_cast<std::size_t>(n)))
+            l.error = "cannot write " + l.path + ": " + std::strerror(errno);
+          break;
+        }
+        // End of the child's output (it exited): the log is complete once it is closed.
+        if (::close(l.log_fd) != 0 && l.error.empty())
+          l.error = "cannot write " + l.path + ": " + std::strerror(errno);
+        ::close(l.pipe_fd);
+        l.pipe_fd = l.log_fd = -1;
+        log_closed_.notify_all();
+        break;
+      }
+    }
+  }
+}
+
+void ProcessLauncher::wait_log_complete(const std::string& path, std::chrono::milliseconds limit) {
+  std::unique_lock<std::mutex> lock(mu_);
+  log_closed_.wait_for(lock, limit, [&] {
+    for (const auto& l : logs_)
+      if (l.path == path && l.pipe_fd >= 0) return false;
+    return true;
+  });
+}
+
+void ProcessLauncher::stop_pump() {
+  if (!pump_thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    quit_ = true;
+  }
+  const char wake = 1;
+  (void)!::write(wake_[1], &wake, 1);
+  pump_thread_.join();
+  for (auto& l : logs_)
+    if (l.pipe_fd >= 0) {
+      ::close(l.pipe_fd);
+      ::close(l.log_fd);
+    }
+  ::close(wake_[0]);
+  ::close(wake_[1]);
+}
+
+std::vector<std::string> ProcessLauncher::write_errors() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  std::vector<std::string> out;
+  for (const auto& l : logs_)
+    if (!l.error.empty()) out.push_back(l.error);
+  return out;
 }
 
 std::vector<ChildProcess> ProcessLauncher::poll() {
@@ -59,6 +175,8 @@ std::vector<ChildProcess> ProcessLauncher::poll() {
     if (r == c.pid) {
       c.exited = true;
       c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      // Its last lines may still be in the pipe; callers quote the log's tail.
+      wait_log_complete(c.log_path, std::chrono::milliseconds(2000));
       out.push_back(c);
     }
   }

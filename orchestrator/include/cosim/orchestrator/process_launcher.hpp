@@ -1,11 +1,19 @@
 #pragma once
-// Starts participant processes, watches them, and ends them. Each child's stdout and stderr go
-// to its own log file; children get PR_SET_PDEATHSIG so none outlives a killed orchestrator.
+// Starts participant processes, watches them, and ends them; children get PR_SET_PDEATHSIG so
+// none outlives a killed orchestrator.
+//
+// Each child's stdout and stderr go through a pipe that a thread of the launcher copies to the
+// child's log file, so that every write of a log is checked here (a child writing its stderr
+// into a full disk would lose lines without anyone knowing): write_errors() says which logs are
+// incomplete. After a write fails the pipe is still drained, so the child never blocks on it.
 #include <sys/types.h>
 
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace cosim {
@@ -25,10 +33,11 @@ class ProcessLauncher {
   ProcessLauncher(const ProcessLauncher&) = delete;
   ProcessLauncher& operator=(const ProcessLauncher&) = delete;
 
-  // Throws std::runtime_error if the executable does not exist or fork fails.
+  // Throws std::runtime_error if the executable does not exist, or fork or the log fails.
   const ChildProcess& start(const std::string& name, const std::string& executable,
                             const std::vector<std::string>& args, const std::string& log_path);
-  // Reaps exited children; returns the ones that exited since the last call.
+  // Reaps exited children; returns the ones that exited since the last call, each with its log
+  // complete (copied up to the child's last write).
   std::vector<ChildProcess> poll();
   // Waits up to `grace` for all to exit, then SIGTERM, then SIGKILL after another grace.
   void stop_all(std::chrono::milliseconds grace);
@@ -37,9 +46,27 @@ class ProcessLauncher {
   void kill_child(const std::string& name);
   const std::vector<ChildProcess>& children() const { return children_; }
   bool all_exited() const;
+  // One line per log that lost output: "cannot write PATH: REASON".
+  std::vector<std::string> write_errors() const;
 
  private:
+  struct LogStream {
+    int pipe_fd = -1;  // read end; -1 once the child closed it and the log is complete
+    int log_fd = -1;
+    std::string path;
+    std::string error;  // the first failed write
+  };
+  void pump();  // the copying thread
+  void wait_log_complete(const std::string& path, std::chrono::milliseconds limit);
+  void stop_pump();
+
   std::vector<ChildProcess> children_;
+  mutable std::mutex mu_;
+  std::condition_variable log_closed_;
+  std::vector<LogStream> logs_;
+  int wake_[2] = {-1, -1};  // a byte written here makes the pump look at logs_ again
+  bool quit_ = false;
+  std::thread pump_thread_;
 };
 
 // The last non-empty line of a file (for error messages quoting a child's log).
