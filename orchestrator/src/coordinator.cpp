@@ -1,5 +1,7 @@
 #include "cosim/orchestrator/coordinator.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 
 #include "cosim/core/signal_flag.hpp"
@@ -26,6 +28,20 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
   topts.partition = topics::partition(config.run_id);
   topts.domain = domain;
   transport_ = make_transport(vendor, topts);
+  if (options_.run_id_check.count() > 0) refuse_if_run_id_in_use(options_.run_id_check);
+  {
+    Announcement self;
+    self.run_id = config.run_id;
+    self.name = "orchestrator";
+    self.service = "cosim";
+    self.pid = static_cast<std::int32_t>(getpid());
+    char host[256] = {0};
+    self.host = gethostname(host, sizeof(host) - 1) == 0 ? host : "unknown";
+    self.vendor = to_string(vendor);
+    orchestrator_writer_ =
+        make_writer<Announcement>(*transport_, topics::kOrchestrator, topics::orchestrator_qos());
+    orchestrator_writer_.write(self);
+  }
   config_writer_ = make_writer<RunConfig>(*transport_, topics::kRunConfig, topics::config_qos());
   roster_writer_ = make_writer<Roster>(*transport_, topics::kRoster, topics::roster_qos());
   for (const auto& e : expected_)
@@ -81,6 +97,45 @@ Coordinator::~Coordinator() {
   event_reader_ = {};
   done_reader_ = {};
   announce_reader_ = {};
+}
+
+// Listens, before this orchestrator publishes anything, for another one on the run id's
+// partition: its announcement (or, from an orchestrator that has not announced yet, its
+// RunConfig) is transient-local, so a live one's reaches us once discovery has matched us.
+// DDS cannot say "nobody is there", so the negative answer takes the whole `listen` time.
+void Coordinator::refuse_if_run_id_in_use(std::chrono::milliseconds listen) {
+  std::mutex mu;
+  std::condition_variable cv;
+  std::optional<Announcement> other;
+  bool configured = false;
+  auto announced = make_reader<Announcement>(
+      *transport_, topics::kOrchestrator, topics::orchestrator_qos(), [&](const Announcement& a) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!other) other = a;
+        cv.notify_all();
+      });
+  auto config = make_reader<RunConfig>(*transport_, topics::kRunConfig, topics::config_qos(),
+                                       [&](const RunConfig&) {
+                                         std::lock_guard<std::mutex> lock(mu);
+                                         configured = true;
+                                         cv.notify_all();
+                                       });
+  {
+    std::unique_lock<std::mutex> lock(mu);
+    cv.wait_for(lock, listen, [&] { return other.has_value(); });
+  }
+  // Not under `mu`: the vendor holds its reader's lock while it calls the callbacks above.
+  const bool config_writer = config.matched_writers() > 0;
+  // The readers go before the state their callbacks use.
+  announced = {};
+  config = {};
+  const std::string in_use =
+      "run id '" + config_.run_id + "' is already in use by a live orchestrator";
+  if (other)
+    throw RunIdInUse(in_use + " (pid " + std::to_string(other->pid) + " on host " + other->host +
+                     ", " + other->vendor + ")");
+  if (configured || config_writer)
+    throw RunIdInUse(in_use + " (its pid and host unknown: it did not announce itself)");
 }
 
 void Coordinator::event_locked(nlohmann::json e) { run_events_.push_back(std::move(e)); }

@@ -7,6 +7,9 @@
 namespace cosim::topics {
 
 inline const std::string kRunConfig = "cosim/run_config";
+// Each orchestrator announces itself here (pid, host) before it publishes anything else, so a
+// second orchestrator for the same run id finds it and refuses to start.
+inline const std::string kOrchestrator = "cosim/orchestrator";
 inline const std::string kAnnouncement = "cosim/announcement";
 // Grants go to each participant on its own topic, so the orchestrator can leave out the ones
 // whose grants are implied by their inputs (see StepRole in step_graph.hpp).
@@ -33,6 +36,7 @@ inline constexpr std::chrono::milliseconds kLease{1000};
 
 // Late joiners get the configuration, announcements, roster and shutdown (transient-local).
 inline TopicQos config_qos() { return {true, 1, kLease}; }
+inline TopicQos orchestrator_qos() { return {true, 1, kLease}; }
 inline TopicQos announcement_qos() { return {true, 64, kLease}; }
 // Deep enough that a participant never misses a version it is granted under (a swap and a
 // failover can follow each other within a step).

@@ -29,6 +29,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,9 @@ struct ScheduledSwapRequest {
 };
 
 struct CoordinatorOptions {
+  // How long to listen for another orchestrator of the same run id before publishing anything
+  // (0: no check, for generated ids that cannot collide). See README, "The run directory".
+  std::chrono::milliseconds run_id_check{0};
   std::chrono::milliseconds lease{1000};           // participants' liveliness lease
   std::chrono::milliseconds step_deadline{10000};  // a step not done by then is a fault
   std::chrono::milliseconds pause_timeout{60000};  // `pause`: wait this long for a replacement
@@ -78,8 +82,16 @@ struct DriveOutcome {
   std::string failed_participant;
 };
 
+// Another orchestrator is live on the run id's partition: what() names it (pid, host).
+class RunIdInUse : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class Coordinator {
  public:
+  // Throws RunIdInUse (before publishing anything) when options.run_id_check finds another
+  // orchestrator of config.run_id.
   Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t domain,
               std::vector<ExpectedParticipant> expected, CoordinatorOptions options = {});
   ~Coordinator();
@@ -123,6 +135,7 @@ class Coordinator {
     std::string request_id;
   };
 
+  void refuse_if_run_id_in_use(std::chrono::milliseconds listen);
   void on_done(const StepDone& d);
   void on_announcement(const Announcement& a);
   void on_swap_request(const SwapRequest& r);
@@ -151,6 +164,7 @@ class Coordinator {
   CoordinatorOptions options_;
   std::map<std::string, std::size_t> index_;
   std::unique_ptr<Transport> transport_;
+  Writer<Announcement> orchestrator_writer_;  // who drives this run id (see refuse_if_...)
   Writer<RunConfig> config_writer_;
   Writer<Roster> roster_writer_;
   std::vector<Writer<StepGrant>> grant_writers_;  // one per expected participant
