@@ -3,6 +3,7 @@ add_library(cosim_orchestrator
   src/coordinator.cpp
   src/cmg_run_metrics.cpp
   src/tendon_run_metrics.cpp
+  src/run_directory.cpp
   src/run_session.cpp
   src/bench.cpp
   src/study_runner.cpp

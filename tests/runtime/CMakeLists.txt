@@ -3,7 +3,8 @@ cosim_add_test(NAME runtime_unit_test LABEL unit
     roster_scenario_test.cpp channel_settings_test.cpp
   LIBS cosim_core)
 cosim_add_test(NAME orchestrator_unit_test LABEL unit
-  SOURCES cmg_run_metrics_test.cpp sweep_plan_test.cpp LIBS cosim_orchestrator)
+  SOURCES cmg_run_metrics_test.cpp sweep_plan_test.cpp run_directory_test.cpp
+  LIBS cosim_orchestrator)
 cosim_add_test(NAME tendon_run_metrics_test LABEL unit
   SOURCES tendon_run_metrics_test.cpp LIBS cosim_orchestrator cosim_tendon_lqr)
 cosim_add_test(NAME run_id_unit_test LABEL unit
