@@ -7,17 +7,18 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 
 #include "cosim/core/duration.hpp"
+#include "cosim/core/run_id.hpp"
 #include "cosim/core/signal_flag.hpp"
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/cmg_run_metrics.hpp"
 #include "cosim/orchestrator/coordinator.hpp"
 #include "cosim/orchestrator/process_launcher.hpp"
+#include "cosim/orchestrator/run_directory.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 #include "cosim/orchestrator/tendon_run_metrics.hpp"
 
@@ -25,6 +26,12 @@ namespace fs = std::filesystem;
 
 namespace cosim {
 namespace {
+
+// How long a `cosim orchestrate --run ID` listens for a live orchestrator of ID before it
+// publishes anything (README, "The run directory"). Finding one took up to 3.3 s here, Fast DDS
+// to Fast DDS (its participants re-announce every 3 s, so a missed first announcement costs up
+// to that), so 5 s; a run started by hand waits far longer for its participants anyway.
+constexpr std::chrono::milliseconds kRunIdCheck{5000};
 
 std::string timestamp() {
   const std::time_t now = std::time(nullptr);
@@ -54,15 +61,6 @@ std::vector<std::string> assign_vendors(const Scenario& sc, const std::string& d
       v.push_back(dds);
   }
   return v;
-}
-
-void write_manifest(const fs::path& dir, const nlohmann::json& manifest) {
-  const fs::path tmp = dir / "manifest.json.tmp";
-  {
-    std::ofstream out(tmp);
-    out << manifest.dump(2) << "\n";
-  }
-  fs::rename(tmp, dir / "manifest.json");
 }
 
 void print_summary(const nlohmann::json& m, const fs::path& dir) {
@@ -116,19 +114,26 @@ int execute_run(const RunRequest& rq) {
     std::fprintf(stderr, "error: --dds must be fast, cyclone or mixed, got '%s'\n", rq.dds.c_str());
     return kRunBadInput;
   }
-  const fs::path dir =
-      rq.out_dir.empty() ? fs::path("runs") / (sc.name + "-" + timestamp()) : fs::path(rq.out_dir);
-  std::error_code ec;
-  fs::create_directories(dir / "logs", ec);
-  if (ec) {
-    std::fprintf(stderr, "error: cannot create run directory %s: %s\n", dir.c_str(),
-                 ec.message().c_str());
-    return kRunBadInput;
-  }
-  { std::ofstream(dir / "scenario.yaml") << sc.to_yaml(); }
-
   RunConfig cfg;
   cfg.run_id = rq.run_id.empty() ? make_run_id(sc.name) : rq.run_id;
+  // The id names the DDS partition: a pattern would reach other runs (a generated id carries
+  // the scenario name).
+  if (!check_run_id(cfg.run_id)) return kRunBadInput;
+  // Ours alone until the end (the lock), cleared of a previous run's files, manifest space
+  // reserved; every write below is checked and a failed one ends the run as data lost.
+  std::unique_ptr<RunDirectory> rundir;
+  try {
+    rundir = std::make_unique<RunDirectory>(
+        rq.out_dir, fs::path("runs") / (sc.name + "-" + timestamp()), cfg.run_id);
+    rundir->write_file("scenario.yaml", sc.to_yaml());
+  } catch (const RunDirectoryRefused& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kRunBadInput;
+  } catch (const RunDirectoryWriteError& e) {
+    std::fprintf(stderr, "error: %s: nothing was run\n", e.what());
+    return kRunDataLost;
+  }
+  const fs::path dir = rundir->path();
   cfg.scenario_name = sc.name;
   cfg.scenario_yaml = scenario_text;
   cfg.scenario_origin = rq.scenario_path;
@@ -164,6 +169,8 @@ int execute_run(const RunRequest& rq) {
   copts.step_deadline = std::chrono::milliseconds(sc.faults.step_deadline_ns / 1'000'000);
   copts.pause_timeout = std::chrono::milliseconds(sc.faults.pause_timeout_ns / 1'000'000);
   for (const auto& w : sc.swaps) copts.swaps.push_back({w.at_step, w.role, w.to, w.strict});
+  // A given id may be a live run's (a generated one has this process's pid and 32 random bits).
+  if (!rq.run_id.empty()) copts.run_id_check = kRunIdCheck;
   const Vendor own_vendor = rq.dds == "fast" || rq.dds == "mixed" ? Vendor::fast : Vendor::cyclone;
 
   nlohmann::json manifest;
@@ -181,21 +188,36 @@ int execute_run(const RunRequest& rq) {
   std::unique_ptr<Coordinator> coord;
   try {
     coord = std::make_unique<Coordinator>(own_vendor, cfg, rq.domain, expected, copts);
+  } catch (const RunIdInUse& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kRunBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: cannot start DDS (%s): %s\n", to_string(own_vendor), e.what());
     return kRunAborted;
   }
 
-  // Where `cosim swap RUN_DIR` finds the running orchestrator (run id, DDS domain and vendor).
-  {
-    nlohmann::json live = {{"run_id", cfg.run_id},         {"domain", rq.domain},
-                           {"dds", to_string(own_vendor)}, {"pid", getpid()},
-                           {"scenario", sc.name},          {"step_ns", sc.step_ns}};
-    std::ofstream(dir / "run.json") << live.dump(2) << "\n";
+  // What went wrong writing the run directory, first failure first: the run is then
+  // `aborted` with exit code kRunDataLost, whatever else happened.
+  std::vector<std::string> write_failures;
+  // Where `cosim swap RUN_DIR` finds the running orchestrator (run id, DDS domain and vendor),
+  // and the files this run writes, which the next run in this directory clears.
+  try {
+    nlohmann::json live = {{"run_id", cfg.run_id},
+                           {"domain", rq.domain},
+                           {"dds", to_string(own_vendor)},
+                           {"pid", getpid()},
+                           {"scenario", sc.name},
+                           {"step_ns", sc.step_ns},
+                           {"files", run_files(sc, rq.launch)}};
+    rundir->write_file("run.json", live.dump(2) + "\n");
+  } catch (const RunDirectoryWriteError& e) {
+    write_failures.push_back(e.what());
   }
 
   ProcessLauncher launcher;
-  if (rq.launch) {
+  if (!write_failures.empty()) {
+    // Nothing is started into a directory that cannot be written.
+  } else if (rq.launch) {
     const std::string bin = executable_dir();
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
       const auto& p = sc.participants[i];
@@ -255,16 +277,30 @@ int execute_run(const RunRequest& rq) {
       if (!r.present) launcher.kill_child(r.name);
     if (status == "completed") coord->wait_finished(std::chrono::seconds(10));
     launcher.stop_all(std::chrono::milliseconds(status == "completed" ? 10000 : 3000));
-    manifest["status"] = status;
+    // Lost data outranks the run's own outcome: a completed run that lost a log line or a
+    // row is not complete on disk. The recorder reports its failed writes as events.
+    for (const auto& e : launcher.write_errors()) write_failures.push_back(e);
+    bool data_lost = !write_failures.empty();
+    for (const auto& e : coord->events()) data_lost = data_lost || e.kind == "write_failed";
+    std::string first_cause = failure;
+    if (data_lost && first_cause.empty())
+      first_cause = write_failures.empty() ? "a participant could not write its output"
+                                           : write_failures.front();
+    if (data_lost && code != kRunInterrupted) code = kRunDataLost;
+    manifest["status"] = data_lost ? "aborted" : status;
     manifest["steps"] = steps;
     manifest["wall_s"] = wall_s;
     manifest["steps_per_s"] = wall_s > 0 ? static_cast<double>(steps) / wall_s : 0.0;
     manifest["total_wall_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-    if (!failure.empty()) {
-      manifest["failure"] = failure;
-      manifest["events"].push_back({{"step", steps}, {"kind", "fault"}, {"detail", failure}});
+    if (!first_cause.empty()) {
+      manifest["failure"] = first_cause;
+      if (!failure.empty())
+        manifest["events"].push_back({{"step", steps}, {"kind", "fault"}, {"detail", failure}});
     }
+    for (const auto& w : write_failures)
+      manifest["events"].push_back(
+          {{"kind", "write_failed"}, {"participant", "orchestrator"}, {"detail", w}});
     auto ann = coord->announcements();
     const Roster roster = coord->roster();
     manifest["participants"] = nlohmann::json::array();
@@ -335,11 +371,23 @@ int execute_run(const RunRequest& rq) {
     // A tendon arm move (AI Memo 617 chapter 6): the same, from the tendon plant's CSVs.
     if (auto tendon = tendon_metrics_for_run(sc, dir, manifest["events"])) metrics = *tendon;
     manifest["metrics"] = metrics;
-    write_manifest(dir, manifest);
+    try {
+      rundir->write_manifest(manifest.dump(2) + "\n");
+    } catch (const RunDirectoryWriteError& e) {
+      // The one place the outcome is still told: stderr.
+      const std::string why = first_cause.empty() ? "" : " (" + first_cause + ")";
+      std::fprintf(stderr, "error: %s: the run ended %s%s\n", e.what(),
+                   manifest["status"].get<std::string>().c_str(), why.c_str());
+      code = code == kRunInterrupted ? code : kRunDataLost;
+    }
     print_summary(manifest, dir);
     return code;
   };
 
+  if (!write_failures.empty()) {
+    std::fprintf(stderr, "error: %s\n", write_failures.front().c_str());
+    return finish("aborted", 0, 0.0, "", kRunDataLost);
+  }
   if (auto err = coord->wait_ready(std::chrono::seconds(rq.join_timeout_s), abort_check)) {
     std::fprintf(stderr, "error: %s\n", err->c_str());
     const bool interrupted = signal_flag().raised();

@@ -26,6 +26,7 @@ enum RunExit : int {
   kRunAborted = 1,
   kRunBadInput = 2,
   kRunJoinFailed = 3,
+  kRunDataLost = 5,  // a write to the run directory failed (disk full, ...): status `aborted`
   kRunInterrupted = 130,
 };
 
