@@ -25,3 +25,6 @@ cosim_add_test(NAME channel_jitter_integration_test LABEL integration TIMEOUT 90
   SOURCES channel_jitter_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
 cosim_add_test(NAME sweep_integration_test LABEL integration TIMEOUT 900
   SOURCES sweep_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# Run ids, a second orchestrator, shared run directories, a full disk (issue 17, defects 1-3).
+cosim_add_test(NAME run_isolation_integration_test LABEL integration TIMEOUT 600
+  SOURCES run_isolation_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)

@@ -1,5 +1,7 @@
 #pragma once
 // Helpers for tests that launch real `cosim` processes (no DDS in the test process itself).
+#include <sys/types.h>
+
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -24,5 +26,17 @@ nlohmann::json read_manifest(const std::string& run_dir);
 // PIDs of live processes whose command line contains `needle` (e.g. a run id).
 std::vector<int> processes_matching(const std::string& needle);
 std::vector<std::string> lines_of(const std::string& text);
+
+// Background processes (for tests that act on a run while it goes on). swap_failover_test.cpp
+// has its own copies of these from before they were here.
+// `exe args...` started in the background, stdout and stderr to `log`, optionally in `cwd`.
+pid_t start_background(const std::string& exe, const std::vector<std::string>& args,
+                       const std::string& log, const std::string& cwd = "");
+// Waits for `pid` to exit (a test's hard timeout bounds it); its exit code, 128 + signal.
+int wait_exit(pid_t pid);
+// Waits, with a generous deadline, until `csv` has more than `lines` lines; false on timeout.
+bool wait_for_lines(const std::string& csv, std::size_t lines, int timeout_s = 60);
+// The run id in DIR/run.json once the orchestrator has written it ("" after 30 s).
+std::string wait_for_run_id(const std::string& dir);
 
 }  // namespace cosim::testing
