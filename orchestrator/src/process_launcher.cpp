@@ -80,6 +80,9 @@ const ChildProcess& ProcessLauncher::start(const std::string& name, const std::s
     dup2(out[1], STDOUT_FILENO);  // dup2 clears O_CLOEXEC on the copies
     dup2(out[1], STDERR_FILENO);
     signal(SIGINT, SIG_IGN);  // Ctrl-C goes to the orchestrator, which ends the run in order
+    // A child still finishing when the orchestrator (and the log's reader) is gone gets EPIPE
+    // on its output, not a signal that would cut its own last writes short.
+    signal(SIGPIPE, SIG_IGN);
     execv(executable.c_str(), argv.data());
     _exit(127);
   }

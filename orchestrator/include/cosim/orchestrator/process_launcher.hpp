@@ -6,6 +6,7 @@
 // child's log file, so that every write of a log is checked here (a child writing its stderr
 // into a full disk would lose lines without anyone knowing): write_errors() says which logs are
 // incomplete. After a write fails the pipe is still drained, so the child never blocks on it.
+// What a child writes after the orchestrator died is lost (it is being stopped by then).
 #include <sys/types.h>
 
 #include <chrono>
