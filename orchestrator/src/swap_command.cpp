@@ -45,6 +45,10 @@ int run_swap_command(const SwapCommand& cmd) {
       return 2;
     }
   }
+  if (run_id == cmd.run && cmd.run.find('/') != std::string::npos) {
+    std::fprintf(stderr, "error: %s: no such run directory\n", cmd.run.c_str());
+    return 2;
+  }
   // A run id is a DDS partition, where `*` would match every run: ask exactly one.
   if (!check_run_id(run_id)) return 2;
   if (cmd.to.empty()) {
