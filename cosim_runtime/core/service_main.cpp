@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "cosim/core/command_line.hpp"
+#include "cosim/core/run_id.hpp"
 #include "cosim/core/signal_flag.hpp"
 
 namespace cosim {
@@ -43,6 +44,7 @@ int service_main(int argc, char** argv, const std::string& service, const std::s
   if (die_with_parent) prctl(PR_SET_PDEATHSIG, SIGTERM);
   signal_flag().install();
   opts.config_timeout = std::chrono::seconds(config_timeout_s);
+  if (!check_run_id(opts.run_id)) return kExitBadConfig;
   try {
     ParticipantRuntime rt(opts);
     if (rt.self().service != service) {
