@@ -7,9 +7,9 @@ namespace cosim {
 std::optional<std::string> run_id_problem(const std::string& id) {
   const std::string quoted = "run id '" + id + "'";
   if (id.empty()) return std::string("run id is empty");
-  if (id.size() > kRunIdMaxLength)
+  if (id.size() > kRunIdBound)
     return quoted + " has " + std::to_string(id.size()) + " characters (at most " +
-           std::to_string(kRunIdMaxLength) + ")";
+           std::to_string(kRunIdBound) + ")";
   for (const char c : id) {
     const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
                     c == '_' || c == '-' || c == '.';

@@ -16,12 +16,12 @@ constexpr std::size_t wire_run_id_bound() {
 #undef COSIM_RUN_ID_BOUND
   return bound;
 }
-static_assert(wire_run_id_bound() == cosim::kRunIdMaxLength);
+static_assert(wire_run_id_bound() == cosim::kRunIdBound);
 
 TEST(RunId, AcceptsLettersDigitsUnderscoreDashDotUpToTheIdlBound) {
   EXPECT_EQ(cosim::run_id_problem("cmg_step_4242_0a1b2c3d"), std::nullopt);
   EXPECT_EQ(cosim::run_id_problem("my-run.2"), std::nullopt);
-  EXPECT_EQ(cosim::run_id_problem(std::string(cosim::kRunIdMaxLength, 'a')), std::nullopt);
+  EXPECT_EQ(cosim::run_id_problem(std::string(cosim::kRunIdBound, 'a')), std::nullopt);
 }
 
 TEST(RunId, RefusesPartitionPatternsAndOtherCharactersNamingTheCharacter) {
@@ -35,7 +35,7 @@ TEST(RunId, RefusesPartitionPatternsAndOtherCharactersNamingTheCharacter) {
 
 TEST(RunId, RefusesEmptyTooLongAndALeadingDash) {
   EXPECT_EQ(cosim::run_id_problem(""), "run id is empty");
-  const auto long_id = cosim::run_id_problem(std::string(cosim::kRunIdMaxLength + 1, 'a'));
+  const auto long_id = cosim::run_id_problem(std::string(cosim::kRunIdBound + 1, 'a'));
   ASSERT_TRUE(long_id.has_value());
   EXPECT_NE(long_id->find("has 65 characters (at most 64)"), std::string::npos) << *long_id;
   EXPECT_TRUE(cosim::run_id_problem("-x").has_value());

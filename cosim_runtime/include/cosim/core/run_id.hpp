@@ -3,18 +3,16 @@
 // patterns by both vendors (`*`, `?`, `[...]`, `\`), so an id used verbatim could reach other
 // runs: every place an id enters (cosim orchestrate --run, a service's --run, cosim swap, the
 // generated id) checks it here first.
-#include <cstddef>
 #include <optional>
 #include <string>
 
+#include "cosim/core/scenario.hpp"  // kRunIdBound, the IDL bound of run_id
+
 namespace cosim {
 
-// The IDL bound of RunConfig.run_id and Announcement.run_id (string<64> in
-// idl/cosim_protocol.idl; tests/runtime/run_id_test.cpp compares it with wire_fields.hpp).
-inline constexpr std::size_t kRunIdMaxLength = 64;
-
-// Why `id` is not a valid run id, or nullopt if it is: 1-64 letters, digits, `_`, `-`, `.`,
-// not starting with `-` (it would read as an option in the printed command lines).
+// Why `id` is not a valid run id, or nullopt if it is: 1-kRunIdBound (64) letters, digits, `_`,
+// `-`, `.`, not starting with `-` (it would read as an option in the printed command lines).
+// tests/runtime/run_id_test.cpp checks kRunIdBound against the wire's bound (wire_fields.hpp).
 std::optional<std::string> run_id_problem(const std::string& id);
 
 // For the command lines: prints `error: <problem>` (one line, stderr) and returns false when `id`
