@@ -3,12 +3,35 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <string_view>
 
+#include "cosim/core/run_id.hpp"
 #include "cosim/core/scenario.hpp"
+#include "wire_fields.hpp"
 
 using cosim::Override;
 using cosim::parse_scenario;
 using cosim::ScenarioError;
+
+// The limits are the wire's: read its bounds from the transport's field lists (which the
+// backends static_assert against the generated types), not from second literals.
+#define COSIM_STRING_BOUND(field, kind, b) \
+  if (std::string_view(#field) == wanted) bound = b;
+constexpr std::size_t roster_entry_bound(std::string_view wanted) {
+  std::size_t bound = 0;
+  COSIM_WIRE_ROSTER_ENTRY_FIELDS(COSIM_STRING_BOUND)
+  return bound;
+}
+constexpr std::size_t run_config_bound(std::string_view wanted) {
+  std::size_t bound = 0;
+  COSIM_WIRE_RUN_CONFIG_FIELDS(COSIM_STRING_BOUND)
+  return bound;
+}
+#undef COSIM_STRING_BOUND
+static_assert(cosim::kMaxParticipants == cosim::wire_fields::kRosterEntriesBound);
+static_assert(cosim::kMaxNameLength <= roster_entry_bound("name"));
+static_assert(cosim::kMaxNameLength <= roster_entry_bound("role"));
+static_assert(cosim::kMaxScenarioNameLength <= run_config_bound("scenario_name"));
 
 namespace {
 
@@ -49,6 +72,7 @@ TEST(ScenarioInput, GeneratedRunIdOfTheLongestNameFitsTheIdlBound) {
   const std::string longest_id = std::string(cosim::kMaxScenarioNameLength, 'n') + "_" +
                                  std::to_string((1 << 22) - 1) + "_" + "ffffffff";
   EXPECT_LE(longest_id.size(), cosim::kRunIdBound);
+  EXPECT_EQ(cosim::run_id_problem(longest_id), std::nullopt);  // what run_session checks
   EXPECT_EQ(parse_scenario(named(std::string(47, 'n')), "s.yaml").name, std::string(47, 'n'));
 }
 
