@@ -27,8 +27,7 @@ nlohmann::json read_manifest(const std::string& run_dir);
 std::vector<int> processes_matching(const std::string& needle);
 std::vector<std::string> lines_of(const std::string& text);
 
-// Background processes (for tests that act on a run while it goes on). swap_failover_test.cpp
-// has its own copies of these from before they were here.
+// Background processes (for tests that act on a run while it goes on).
 // `exe args...` started in the background, stdout and stderr to `log`, optionally in `cwd`.
 pid_t start_background(const std::string& exe, const std::vector<std::string>& args,
                        const std::string& log, const std::string& cwd = "");

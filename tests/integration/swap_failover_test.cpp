@@ -19,62 +19,14 @@ using namespace cosim::testing;
 
 namespace {
 
-// `EXE ARGS...` in the background, output to `log`.
-pid_t start_process(const std::string& exe, const std::vector<std::string>& args,
-                    const std::string& log) {
-  pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv{const_cast<char*>(exe.c_str())};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 pid_t start_cosim(const std::vector<std::string>& args, const std::string& log) {
-  return start_process(bin_dir() + "/cosim", args, log);
-}
-
-int wait_exit_code(pid_t pid) {
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return start_background(bin_dir() + "/cosim", args, log);
 }
 
 std::size_t rows_of(const std::string& csv) {
   std::ifstream in(csv);
   return static_cast<std::size_t>(
       std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
-}
-
-// Waits (on a condition, with a generous deadline) until `csv` has more than `rows` lines.
-bool wait_rows(const std::string& csv, std::size_t rows, int timeout_s = 60) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (rows_of(csv) > rows) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
-}
-
-std::string run_id_of(const std::string& dir) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (std::chrono::steady_clock::now() < deadline) {
-    std::ifstream in(dir + "/run.json");
-    if (in) {
-      try {
-        return nlohmann::json::parse(in).at("run_id").get<std::string>();
-      } catch (const std::exception&) {
-      }
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return "";
 }
 
 int participant_pid(const std::string& run_id, const std::string& name) {
@@ -104,8 +56,8 @@ bool wait_gone(const std::string& run_id, std::chrono::milliseconds within) {
 // Once the run in `dir` has recorded more than `rows` plant rows, kill -9 its participant
 // `name`; returns the pid killed (-1 if not found).
 int kill_participant_after(const std::string& dir, std::size_t rows, const std::string& name) {
-  const std::string run_id = run_id_of(dir);
-  if (run_id.empty() || !wait_rows(dir + "/plant.state.csv", rows)) return -1;
+  const std::string run_id = wait_for_run_id(dir);
+  if (run_id.empty() || !wait_for_lines(dir + "/plant.state.csv", rows)) return -1;
   const int victim = participant_pid(run_id, name);
   if (victim > 0) ::kill(victim, SIGKILL);
   return victim;
@@ -231,7 +183,7 @@ TEST(LiveSwap, CosimSwapAsksTheRunningOrchestratorOverDds) {
   const pid_t pid = start_cosim(
       {"run", scenario("cmg_swap"), "--out", dir, "--quiet", "--set", sets[0], "--set", sets[1]},
       dir + ".log");
-  ASSERT_TRUE(wait_rows(dir + "/plant.state.csv", 50)) << read_file(dir + ".log");
+  ASSERT_TRUE(wait_for_lines(dir + "/plant.state.csv", 50)) << read_file(dir + ".log");
   // A step already behind the run is refused, with the reason; a step ahead is applied there.
   const auto late = run_command(bin_dir() + "/cosim swap '" + dir +
                                 "' --role controller --to controller_b --at-step 1");
@@ -245,7 +197,7 @@ TEST(LiveSwap, CosimSwapAsksTheRunningOrchestratorOverDds) {
                               "' --role controller --to controller_b --at-step 11000");
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_NE(ok.output.find("from step 11000"), std::string::npos) << ok.output;
-  EXPECT_EQ(wait_exit_code(pid), 0) << read_file(dir + ".log");
+  EXPECT_EQ(wait_exit(pid), 0) << read_file(dir + ".log");
   const auto m = read_manifest(dir);
   const auto swaps = events_of_kind(m, "swap");
   ASSERT_EQ(swaps.size(), 1u) << m["events"].dump(1);
@@ -263,7 +215,7 @@ TEST(Failover, Kill9OfTheActiveControllerAtARandomStepLeavesThePlantRecordingByt
   const pid_t pid = start_cosim(
       {"run", scenario("cmg_failover"), "--out", dir, "--quiet", "--set", sets[0]}, dir + ".log");
   ASSERT_GT(kill_participant_after(dir, kill_after, "controller"), 0) << read_file(dir + ".log");
-  EXPECT_EQ(wait_exit_code(pid), 0) << read_file(dir + ".log");
+  EXPECT_EQ(wait_exit(pid), 0) << read_file(dir + ".log");
   const auto m = read_manifest(dir);
   EXPECT_EQ(m["status"], "completed");
   const auto fo = events_of_kind(m, "failover");
@@ -285,12 +237,12 @@ TEST(Failover, AStalledControllerMissesTheStepDeadlineAndTheStandbyTakesOver) {
       start_cosim({"run", scenario("cmg_failover"), "--out", dir, "--quiet", "--set", sets[0],
                    "--set", "faults.lease=30s", "--set", "faults.step_deadline=2s"},
                   dir + ".log");
-  const std::string run_id = run_id_of(dir);
-  ASSERT_TRUE(wait_rows(dir + "/plant.state.csv", 400)) << read_file(dir + ".log");
+  const std::string run_id = wait_for_run_id(dir);
+  ASSERT_TRUE(wait_for_lines(dir + "/plant.state.csv", 400)) << read_file(dir + ".log");
   const int victim = participant_pid(run_id, "controller");
   ASSERT_GT(victim, 0);
   ::kill(victim, SIGSTOP);
-  EXPECT_EQ(wait_exit_code(pid), 0) << read_file(dir + ".log");
+  EXPECT_EQ(wait_exit(pid), 0) << read_file(dir + ".log");
   ::kill(victim, SIGKILL);
   const auto m = read_manifest(dir);
   const auto fo = events_of_kind(m, "failover");
@@ -309,7 +261,7 @@ TEST(Faults, PausePolicyWaitsForAReplacementUnderTheSameNameAndContinues) {
   const pid_t pid = start_cosim({"run", scenario("cmg_initial_state"), "--out", dir, "--quiet",
                                  "--set", sets[0], "--set", "controller.on_fault=pause"},
                                 dir + ".log");
-  const std::string run_id = run_id_of(dir);
+  const std::string run_id = wait_for_run_id(dir);
   ASSERT_GT(kill_participant_after(dir, 500, "controller"), 0) << read_file(dir + ".log");
   // The run waits: no step completes until a replacement joins (by hand, as an operator would).
   const auto m_rows = rows_of(dir + "/plant.state.csv");
@@ -318,7 +270,7 @@ TEST(Faults, PausePolicyWaitsForAReplacementUnderTheSameNameAndContinues) {
   const auto repl =
       run_command(bin_dir() + "/cmg_time_optimal --name controller --run " + run_id, 120);
   EXPECT_EQ(repl.exit_code, 0) << repl.output;
-  EXPECT_EQ(wait_exit_code(pid), 0) << read_file(dir + ".log");
+  EXPECT_EQ(wait_exit(pid), 0) << read_file(dir + ".log");
   const auto m = read_manifest(dir);
   ASSERT_EQ(events_of_kind(m, "paused").size(), 1u) << m["events"].dump(1);
   ASSERT_EQ(events_of_kind(m, "resumed").size(), 1u) << m["events"].dump(1);
@@ -332,10 +284,10 @@ TEST(Faults, Kill9OfThePlantAbortsNamingItKeepsEveryStepAndLeavesNoProcess) {
   const pid_t pid = start_cosim(
       {"run", scenario("cmg_failover"), "--out", dir, "--quiet", "--set", "duration=600s"},
       dir + ".log");
-  const std::string run_id = run_id_of(dir);
+  const std::string run_id = wait_for_run_id(dir);
   const int victim = kill_participant_after(dir, 300, "plant");
   ASSERT_GT(victim, 0) << read_file(dir + ".log");
-  EXPECT_NE(wait_exit_code(pid), 0) << read_file(dir + ".log");
+  EXPECT_NE(wait_exit(pid), 0) << read_file(dir + ".log");
   const auto m = read_manifest(dir);
   EXPECT_EQ(m["status"], "aborted");
   const std::string failure = m["failure"];
@@ -364,12 +316,12 @@ TEST(Faults, OrchestratorKilledMakesEveryHandStartedParticipantExitWithinItsLeas
                                                         {"sensor", "cmg_sensor"},
                                                         {"controller", "cmg_time_optimal"},
                                                         {"recorder", "cosim_recorder"}}) {
-    parts.push_back(start_process(bin_dir() + "/" + exe, {"--name", name, "--run", run_id},
-                                  dir + "." + name + ".log"));
+    parts.push_back(start_background(bin_dir() + "/" + exe, {"--name", name, "--run", run_id},
+                                     dir + "." + name + ".log"));
   }
-  ASSERT_TRUE(wait_rows(dir + "/plant.state.csv", 300)) << read_file(dir + ".log");
+  ASSERT_TRUE(wait_for_lines(dir + "/plant.state.csv", 300)) << read_file(dir + ".log");
   ::kill(orch, SIGKILL);
-  wait_exit_code(orch);
+  wait_exit(orch);
   // The orchestrator's lease is 1 s; the bound is the lease + 2 s.
   const auto killed = std::chrono::steady_clock::now();
   std::vector<int> codes;
@@ -394,10 +346,10 @@ TEST(Faults, CosimRunKilledTakesItsParticipantsWithIt) {
   const pid_t pid = start_cosim(
       {"run", scenario("cmg_initial_state"), "--out", dir, "--quiet", "--set", "duration=600s"},
       dir + ".log");
-  const std::string run_id = run_id_of(dir);
-  ASSERT_TRUE(wait_rows(dir + "/plant.state.csv", 300));
+  const std::string run_id = wait_for_run_id(dir);
+  ASSERT_TRUE(wait_for_lines(dir + "/plant.state.csv", 300));
   ::kill(pid, SIGKILL);
-  wait_exit_code(pid);
+  wait_exit(pid);
   EXPECT_TRUE(wait_gone(run_id, std::chrono::seconds(3)));
 }
 
@@ -419,8 +371,8 @@ TEST(Isolation, TwoConcurrentRunsWithDifferentSeedsEachEqualTheirRunAlone) {
   };
   const pid_t p1 = start_cosim(args(d1, "seed=1"), d1 + ".log");
   const pid_t p2 = start_cosim(args(d2, "seed=2"), d2 + ".log");
-  EXPECT_EQ(wait_exit_code(p1), 0) << read_file(d1 + ".log");
-  EXPECT_EQ(wait_exit_code(p2), 0) << read_file(d2 + ".log");
+  EXPECT_EQ(wait_exit(p1), 0) << read_file(d1 + ".log");
+  EXPECT_EQ(wait_exit(p2), 0) << read_file(d2 + ".log");
   for (const auto& f : {"plant.state.csv", "sensor.measurement.csv", "controller.command.csv"}) {
     EXPECT_EQ(read_file(d1 + "/" + f), read_file(alone1 + "/" + f)) << f;
     EXPECT_EQ(read_file(d2 + "/" + f), read_file(alone2 + "/" + f)) << f;
@@ -434,13 +386,13 @@ TEST(Isolation, AStrayWriterOnTheRunsTopicIsIgnoredAndReported) {
   const pid_t pid =
       start_cosim({"run", scenario("cmg_initial_state"), "--out", dir, "--quiet", "--set", sets[0]},
                   dir + ".log");
-  const std::string run_id = run_id_of(dir);
-  ASSERT_TRUE(wait_rows(dir + "/plant.state.csv", 20)) << read_file(dir + ".log");
+  const std::string run_id = wait_for_run_id(dir);
+  ASSERT_TRUE(wait_for_lines(dir + "/plant.state.csv", 20)) << read_file(dir + ".log");
   // It writes every step's command, as 'rogue', on the controller's own topic.
   const auto stray = run_command(bin_dir() + "/cosim_stray_writer --run " + run_id +
                                  " --owner controller --port command --as rogue --steps 4000");
   EXPECT_EQ(stray.exit_code, 0) << stray.output;
-  EXPECT_EQ(wait_exit_code(pid), 0) << read_file(dir + ".log");
+  EXPECT_EQ(wait_exit(pid), 0) << read_file(dir + ".log");
   EXPECT_EQ(read_file(dir + "/plant.state.csv"), read_file(ref + "/plant.state.csv"));
   EXPECT_EQ(read_file(dir + "/controller.command.csv"), read_file(ref + "/controller.command.csv"));
   const auto m = read_manifest(dir);
