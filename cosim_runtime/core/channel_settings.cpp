@@ -361,14 +361,14 @@ ChannelSettings parse_channel_settings(const Settings& s, const Scenario& sc,
                                        const ChannelFields& fields, ChannelKind kind) {
   ChannelSettings c;
   const SimTimeNs h = sc.step_ns > 0 ? sc.step_ns : 1;
-  if (s.has("buffer") && s.has("buffer_steps"))
+  if (set(s, "buffer") && set(s, "buffer_steps"))
     s.fail("buffer_steps", "and 'buffer' are both set: give one");
-  if (s.has("delay_steps")) {
+  if (set(s, "delay_steps")) {
     const std::int64_t d = s.get_int("delay_steps", 0);
     if (d < 0) s.fail("delay_steps", "must be >= 0, got " + std::to_string(d));
     c.delay_ns = d * h;
   }
-  if (s.has("delay")) {
+  if (set(s, "delay")) {
     const std::string text = s.get_string("delay", "");
     if (text.rfind("replay ", 0) == 0) {
       c.replay_file = resolve_scenario_path(sc, text.substr(7));
@@ -387,16 +387,17 @@ ChannelSettings parse_channel_settings(const Settings& s, const Scenario& sc,
       c.delay_ns = std::max(c.delay_ns, d);
     }
   }
-  if (s.has("buffer_steps")) {
+  if (set(s, "buffer_steps")) {
     const std::int64_t b = s.get_int("buffer_steps", kDefaultBufferSteps);
     if (b < 1) s.fail("buffer_steps", "must be >= 1, got " + std::to_string(b));
     c.buffer_ns = b * h;
   } else {
-    c.buffer_ns = s.get_duration("buffer", kDefaultBufferSteps * h);
+    const SimTimeNs fallback = kDefaultBufferSteps * h;
+    c.buffer_ns = set(s, "buffer") ? s.get_duration("buffer", fallback) : fallback;
     if (c.buffer_ns < h)
       s.fail("buffer", "must be at least one step (" + format_seconds(h) + " s)");
   }
-  const std::string delay_key = s.has("delay") ? "delay" : "delay_steps";
+  const std::string delay_key = set(s, "delay") ? "delay" : "delay_steps";
   if (c.delay_ns > c.buffer_ns)
     s.fail(delay_key, "= " + format_seconds(c.delay_ns) +
                           " s is longer than the channel's buffer of " +

@@ -13,6 +13,7 @@
 #include "cosim/orchestrator/bench.hpp"
 #include "cosim/orchestrator/channel_study.hpp"
 #include "cosim/orchestrator/cmg_studies.hpp"
+#include "cosim/orchestrator/delay_studies.hpp"
 #include "cosim/orchestrator/run_session.hpp"
 #include "cosim/orchestrator/swap_command.hpp"
 #include "cosim/orchestrator/sweep_command.hpp"
@@ -129,15 +130,21 @@ int main(int argc, char** argv) {
                    "table1 (CMG Table I), table2 (CMG Table II), delay (sensor delay study), "
                    "energy (time + energy k_bar sweep, PNG), polar (polar law trajectories, PNG), "
                    "tendon_move (two-phase tendon arm moves, figure 6-8, PNG), channels "
-                   "(fractional delays, jitter and loss in both reports' loops, PNG)")
+                   "(fractional delays, jitter and loss in both reports' loops, PNG), "
+                   "limit_cycle (CMG limit cycle vs sensor delay 0-50 ms, limits off/on, jitter, "
+                   "loss; a sweep preset, PNG), delay_margin (tendon LQR delay boundary by "
+                   "bisection vs the analytic margins, positions, jitter; PNG)")
       ->required()
-      ->check(CLI::IsMember(
-          {"table1", "table2", "delay", "energy", "polar", "tendon_move", "channels"}));
+      ->check(CLI::IsMember({"table1", "table2", "delay", "energy", "polar", "tendon_move",
+                             "channels", "limit_cycle", "delay_margin"}));
   study->add_option("--out", study_opts.out_dir, "directory for the runs and results")
       ->capture_default_str();
   study->add_option("--dds", study_opts.dds, "DDS vendor of the runs")
       ->check(CLI::IsMember({"fast", "cyclone", "mixed"}))
       ->capture_default_str();
+  study->add_option(
+      "--jobs", study_opts.jobs,
+      "runs at a time in limit_cycle and delay_margin (default: the machine's cores)");
 
   if (const auto stop = cosim::parse_command_line(app, argc, argv, cosim::kRunBadInput))
     return *stop;
@@ -190,6 +197,8 @@ int main(int argc, char** argv) {
       if (study_name == "polar") return cosim::cmg_polar_study(study_opts);
       if (study_name == "tendon_move") return cosim::tendon_move_study(study_opts);
       if (study_name == "channels") return cosim::channel_study(study_opts);
+      if (study_name == "limit_cycle") return cosim::cmg_limit_cycle_study(study_opts);
+      if (study_name == "delay_margin") return cosim::tendon_delay_margin_study(study_opts);
     }
   } catch (const cosim::ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -27,9 +27,8 @@ StudyRunner::StudyRunner(std::string out_dir, std::string dds)
 std::string StudyRunner::run(const std::string& run_name, const std::string& scenario,
                              const std::vector<std::string>& sets) const {
   const std::string dir = out_dir_ + "/" + run_name;
-  std::string cmd = quoted(bin_dir_ + "/cosim") + " run " +
-                    quoted(scenario_dir_ + "/" + scenario + ".yaml") + " --quiet --dds " + dds_ +
-                    " --out " + quoted(dir);
+  std::string cmd = quoted(bin_dir_ + "/cosim") + " run " + quoted(scenario_path(scenario)) +
+                    " --quiet --dds " + dds_ + " --out " + quoted(dir);
   for (const auto& s : sets) cmd += " --set " + quoted(s);
   std::fprintf(stderr, "[study] %s\n", run_name.c_str());
   const ShellResult r = run_shell(cmd);

@@ -264,7 +264,7 @@ std::vector<std::uint64_t> seeds_of(const SweepRequest& rq) {
   return {load_scenario_file(rq.scenario_path, ov).seed};
 }
 
-int grid_sweep(const SweepRequest& rq) {
+SweepOutcome grid_sweep(const SweepRequest& rq) {
   std::vector<GridAxis> axes;
   std::set<std::string> keys;
   for (const auto& g : rq.grids) {
@@ -303,10 +303,10 @@ int grid_sweep(const SweepRequest& rq) {
   std::printf("%zu runs: %zu completed, %d not (%d already done before this sweep); results: %s\n",
               rows.size(), rows.size() - static_cast<std::size_t>(ex.failed()), ex.failed(),
               ex.skipped(), (fs::path(rq.out_dir) / "results.csv").c_str());
-  return ex.failed() ? 1 : 0;
+  return {ex.failed() ? 1 : 0, rows, nullptr};
 }
 
-int bisect_sweep(const SweepRequest& rq) {
+SweepOutcome bisect_sweep(const SweepRequest& rq) {
   const BisectRange range = parse_bisect(rq.bisect);
   if (rq.tol.empty()) throw std::invalid_argument("--bisect needs --tol");
   if (rq.until.empty()) throw std::invalid_argument("--bisect needs --until 'METRIC OP VALUE'");
@@ -355,7 +355,7 @@ int bisect_sweep(const SweepRequest& rq) {
                  rq.bisect.c_str(), pred.text().c_str(), ends[0] ? "holds" : "does not hold",
                  range.lo.text().c_str(), ends[1] ? "holds" : "does not hold",
                  range.hi.text().c_str());
-    return 1;
+    return {1, {}, nullptr};
   }
   BisectValue below = range.lo, above = range.hi;
   while (!within(below, above, tol)) {
@@ -377,12 +377,12 @@ int bisect_sweep(const SweepRequest& rq) {
   std::printf("%s: '%s' holds from %s on, not at %s (%zu runs); %s\n", range.key.c_str(),
               pred.text().c_str(), shown(above).c_str(), shown(below).c_str(), tried.size(),
               (fs::path(rq.out_dir) / "bisect.json").c_str());
-  return 0;
+  return {0, {}, out};
 }
 
 }  // namespace
 
-int run_sweep(const SweepRequest& rq_in) {
+SweepOutcome sweep(const SweepRequest& rq_in) {
   SweepRequest rq = rq_in;
   if (rq.jobs <= 0) rq.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   try {
@@ -397,11 +397,13 @@ int run_sweep(const SweepRequest& rq_in) {
     return rq.bisect.empty() ? grid_sweep(rq) : bisect_sweep(rq);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
+    return {2, {}, nullptr};
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
+    return {2, {}, nullptr};
   }
 }
+
+int run_sweep(const SweepRequest& rq) { return sweep(rq).exit_code; }
 
 }  // namespace cosim

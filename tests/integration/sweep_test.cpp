@@ -143,3 +143,28 @@ TEST(Sweep, BisectFindsTheTendonArmsDelayBoundary) {
   EXPECT_GE(b["runs"].size(), 6u);
   std::printf("bisected boundary: between %.4f and %.4f s\n", below, above);
 }
+
+// Away from upright, with the delay in the sensor: the co-simulated boundary at (alpha, beta) =
+// (30, 45) deg (the target of Figure 4-1) against the sampled-data critical delay that
+// `tendon_design margin` computes for that set-point's linearisation (delay_margin.hpp). Where
+// the delay sits does not matter to the linear loop; the co-simulation measures it in the sensor.
+TEST(Sweep, BisectAwayFromUprightMatchesTheSampledDataMargin) {
+  const auto m = run_command(bin_dir() + "/tendon_design margin --alpha 30 --beta 45 --h 0.005");
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  const double critical = nlohmann::json::parse(m.output)["sampled_critical_delay_s"];
+  const std::string dir = scratch_dir("sweep_bisect_30_45");
+  const auto r = sweep({scenario("tendon_delay"), "--bisect", "sensor.delay=20ms:50ms", "--tol",
+                        "0.5ms", "--until", "metrics.envelope_ratio > 1", "--set", "duration=6s",
+                        "--set", "controller.target.alpha=30", "--set",
+                        "controller.target.beta=45", "--set", "plant.initial_state.theta=0.3814",
+                        "--set", "plant.initial_state.phi=0.3876", "--out", dir, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto b = nlohmann::json::parse(read_file(dir + "/bisect.json"));
+  const double below = b["below_value"], above = b["above_value"];
+  std::printf("(30, 45) deg: analytic %.4f s, co-simulated %.4f-%.4f s\n", critical, below,
+              above);
+  // The clamped, nonlinear arm 0.02 rad off its target, over 6 s, against the linear loop:
+  // within 1 ms (the upright study, cosim study delay_margin, finds them within 0.5 ms).
+  EXPECT_LT(below, critical + 1e-3);
+  EXPECT_GT(above, critical - 1e-3);
+}

@@ -76,6 +76,13 @@ TEST(ChannelSettings, DelayStepsIsAShorthandThatMayNotContradictDelay) {
   EXPECT_EQ(settings_of({"sensor.delay_steps=3"}).delay_ns, 15'000'000);
   EXPECT_EQ(settings_of({"sensor.delay_steps=0", "sensor.delay=2.5ms"}).delay_ns, 2'500'000);
   expect_error({"sensor.delay_steps=2", "sensor.delay=2.5ms"}, "contradicts delay_steps");
+  // null removes a delay as it removes any impairment: a scenario's delay_steps, replaced by a
+  // sweep's --grid sensor.delay=... (cosim study limit_cycle does this to cmg_delay.yaml).
+  EXPECT_EQ(settings_of({"sensor.delay_steps=2", "sensor.delay_steps=null", "sensor.delay=2.5ms"})
+                .delay_ns,
+            2'500'000);
+  EXPECT_EQ(settings_of({"sensor.delay=null"}).delay_ns, 0);
+  EXPECT_EQ(error_of({"sensor.buffer=null", "sensor.delay_steps=3"}), "");
 }
 
 TEST(ChannelSettings, EachBadImpairmentIsOneErrorNamingTheKey) {

@@ -9,6 +9,7 @@ namespace cosim {
 struct StudyOptions {
   std::string out_dir = "runs/study";
   std::string dds = "cyclone";
+  int jobs = 0;  // runs at a time in the studies that sweep (0: the machine's cores)
 };
 
 int cmg_table1_study(const StudyOptions& o);  // Table I: max theta_y from coupling, 5 cases

@@ -19,6 +19,12 @@ class StudyRunner {
   std::string run(const std::string& run_name, const std::string& scenario,
                   const std::vector<std::string>& sets) const;
 
+  // deploy/scenarios/<scenario>.yaml, for the studies that run `cosim sweep` (sweep_command.hpp).
+  std::string scenario_path(const std::string& scenario) const {
+    return scenario_dir_ + "/" + scenario + ".yaml";
+  }
+  const std::string& dds() const { return dds_; }
+
   static nlohmann::json manifest(const std::string& run_dir);
   static CsvTable signal(const std::string& run_dir, const std::string& name);
   const std::string& out_dir() const { return out_dir_; }

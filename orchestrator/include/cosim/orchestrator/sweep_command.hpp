@@ -2,6 +2,7 @@
 // `cosim sweep`: parameter and seed sweeps, and bisection on a stability boundary, as real,
 // isolated co-simulations (each point is a `cosim run` of its own, with its own run id and so its
 // own DDS partition), `jobs` of them at a time. See sweep_plan.hpp for what is run and read.
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,8 +25,16 @@ struct SweepRequest {
   bool quiet = false;
 };
 
-// Returns the exit code: 0 when every run completed (a bisection: when it found the boundary),
-// 1 when some run did not (its row says why), 2 for bad input (nothing run).
-int run_sweep(const SweepRequest& rq);
+// exit_code: 0 when every run completed (a bisection: when it found the boundary), 1 when some
+// run did not (its row says why), 2 for bad input (nothing run).
+struct SweepOutcome {
+  int exit_code = 0;
+  std::vector<nlohmann::json> rows;  // a grid sweep: results.csv's rows, in point order
+  nlohmann::json bisect;             // a bisection that found the boundary: bisect.json
+};
+
+// What `cosim sweep` does, for the studies that are presets over it (orchestrator/studies).
+SweepOutcome sweep(const SweepRequest& rq);
+int run_sweep(const SweepRequest& rq);  // sweep(rq).exit_code
 
 }  // namespace cosim
