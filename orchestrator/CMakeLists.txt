@@ -6,6 +6,7 @@ add_library(cosim_orchestrator
   src/run_directory.cpp
   src/run_session.cpp
   src/bench.cpp
+  src/sweep_bench.cpp
   src/study_runner.cpp
   src/shell_command.cpp
   src/swap_command.cpp

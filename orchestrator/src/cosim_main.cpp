@@ -70,6 +70,8 @@ int main(int argc, char** argv) {
   bench->add_option("--pings", bench_rq.pings, "pings per vendor pair")->capture_default_str();
   bench->add_option("--scenario", bench_rq.scenario, "loop scenario (default bench_loop.yaml)");
   bench->add_option("--out", bench_rq.out_dir, "scratch directory");
+  bench->add_option("--sweep-runs", bench_rq.sweep_runs,
+                    "instead: sweep throughput, N short runs at 1, 2 and 4 jobs (runs/min)");
 
   cosim::SwapCommand swap_cmd;
   auto* swap = app.add_subcommand(
@@ -186,7 +188,9 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    if (*bench) return cosim::run_bench(bench_rq);
+    if (*bench)
+      return bench_rq.sweep_runs > 0 ? cosim::run_sweep_bench(bench_rq)
+                                     : cosim::run_bench(bench_rq);
     if (*swap) return cosim::run_swap_command(swap_cmd);
     if (*sweep) return cosim::run_sweep(sweep_rq);
     if (*study) {

@@ -8,10 +8,15 @@ struct BenchRequest {
   int pings = 2000;
   std::string scenario;  // the 4-process loop; default deploy/scenarios/bench_loop.yaml
   std::string out_dir;   // scratch run directories
+  int sweep_runs = 0;    // > 0: only the sweep throughput bench (run_sweep_bench), N runs each
 };
 
 // Measures (a) the DDS round trip between two processes per vendor pair and (b) the lock-step
 // rate of the demo loop per vendor, and prints both with their ratio. Returns an exit code.
 int run_bench(const BenchRequest& request);
+
+// Runs per minute of a `cosim sweep` of request.sweep_runs short runs at 1, 2 and 4 jobs, with
+// the ratio to 1 job measured in the same bench, and how many runs failed (sweep_bench.cpp).
+int run_sweep_bench(const BenchRequest& request);
 
 }  // namespace cosim
