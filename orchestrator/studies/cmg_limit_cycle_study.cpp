@@ -95,6 +95,19 @@ std::vector<nlohmann::json> run_series(const StudyRunner& runner, const StudyOpt
   return out.rows;
 }
 
+// The mean age of the measurement the controller holds when every sample's delay is uniform on
+// [0, 2 tau] and the newest arrived sample wins: the held one is k - A steps old, with
+// P(A > i) = prod_{m=0..i} (1 - m h / (2 tau)) (samples k, k-1, ..., k-i all still in flight),
+// so E[A] h = h sum_i P(A > i), which grows like sqrt(pi tau h), far below the mean delay tau.
+double newest_wins_mean_age(double tau, double h) {
+  double p = 1.0, sum = 0.0;
+  for (int i = 0; p > 1e-15; ++i) {
+    p *= std::max(0.0, 1.0 - i * h / (2.0 * tau));
+    sum += p;
+  }
+  return sum * h;
+}
+
 std::string delay_list(int from, int to, int scale) {
   std::string s;
   for (int d = from; d <= to; ++d) s += (s.empty() ? "" : ",") + ms(d * scale);
@@ -158,14 +171,15 @@ int cmg_limit_cycle_study(const StudyOptions& o) {
          "radius_jitter_sd period_jitter_mean radius_loss_mean radius_loss_sd period_loss_mean "
          "c_alpha_bar_tau2\n";
   md << "| tau (ms) | radius, limits off (rad) | radius, limits on (rad) | period, limits on (s) | "
-        "radius, jitter U[0, 2 tau] (rad, mean ± sd of 3) | radius, 5 % loss (rad, mean ± sd "
+        "radius, jitter U[0, 2 tau] (rad, mean ± sd of 3) | mean age held under jitter (ms) | "
+        "radius, 5 % loss (rad, mean ± sd "
         "of 3) | "
-     << fmt("%.1f", c_amp) << " alpha_bar tau^2 (rad) |\n|---|---|---|---|---|---|---|\n";
+     << fmt("%.1f", c_amp) << " alpha_bar tau^2 (rad) |\n|---|---|---|---|---|---|---|---|\n";
   std::printf(
       "CMG time-optimal law from (x1, x2) = (7.5e-4 rad, 0), 1 ms steps, 6 s, sensor delay tau;\n"
       "limit cycle over t >= 4 s (radius = max |(theta_x, theta_y)|, rad; period s)\n");
-  std::printf("  %5s %10s %10s %8s %10s %10s %10s\n", "tau", "off", "on", "period", "jitter",
-              "5% loss", "c a tau^2");
+  std::printf("  %5s %10s %10s %8s %10s %8s %10s %10s\n", "tau", "off", "on", "period", "jitter",
+              "age ms", "5% loss", "c a tau^2");
   for (int d = 0; d <= kMaxDelayMs; ++d) {
     const double tau = d * 1e-3, ref = c_amp * alpha_bar * tau * tau;
     const double r_off = off_r.at(d).front(), r_on = on_r.at(d).front();
@@ -173,17 +187,18 @@ int cmg_limit_cycle_study(const StudyOptions& o) {
     const Stat sj = d == 0 ? Stat{r_on, 0, 1} : stat_of(jit_r.at(d));
     const Stat pj = d == 0 ? Stat{p_on, 0, 1} : stat_of(jit_p.at(d));
     const Stat sl = stat_of(los_r.at(d)), pl = stat_of(los_p.at(d));
+    const double age = d == 0 ? 0.0 : newest_wins_mean_age(tau, 1e-3);
     lost_off[d] = r_off, lost_on[d] = r_on, lost_jit[d] = sj.mean, lost_los[d] = sl.mean;
     dat << tau << " " << r_off << " " << r_on << " " << a_on << " " << p_on << " " << sj.mean << " "
         << sj.sd << " " << pj.mean << " " << sl.mean << " " << sl.sd << " " << pl.mean << " " << ref
         << "\n";
     md << "| " << d << " | " << fmt("%.2e", r_off) << " | " << fmt("%.2e", r_on) << " | "
        << fmt("%.3f", p_on) << " | " << fmt("%.2e", sj.mean) << " ± " << fmt("%.1e", sj.sd) << " | "
-       << fmt("%.2e", sl.mean) << " ± " << fmt("%.1e", sl.sd) << " | " << fmt("%.2e", ref)
-       << " |\n";
+       << fmt("%.1f", age * 1e3) << " | " << fmt("%.2e", sl.mean) << " ± " << fmt("%.1e", sl.sd)
+       << " | " << fmt("%.2e", ref) << " |\n";
     if (d <= 2 || d % 5 == 0)
-      std::printf("  %3d ms %10.2e %10.2e %8.3f %10.2e %10.2e %10.2e\n", d, r_off, r_on, p_on,
-                  sj.mean, sl.mean, ref);
+      std::printf("  %3d ms %10.2e %10.2e %8.3f %10.2e %8.1f %10.2e %10.2e\n", d, r_off, r_on, p_on,
+                  sj.mean, age * 1e3, sl.mean, ref);
   }
   auto lost_text = [](int d) {
     return d < 0 ? std::string("held up to 50 ms") : "lost from " + std::to_string(d) + " ms";
@@ -212,7 +227,8 @@ int cmg_limit_cycle_study(const StudyOptions& o) {
           "'\nset multiplot layout 2,1\n"
           "set title 'CMG time-optimal law with sensor delay: limit-cycle radius (t >= 4 s)'\n"
           "set xlabel 'sensor delay tau (s); jitter: mean delay'\nset ylabel 'radius (rad)'\n"
-          "set logscale y\nset grid\nset key left top\nset xrange [0:0.051]\n"
+          "set logscale y\nset format y '%.0e'\nset grid\nset key right bottom\n"
+          "set xrange [0:0.051]\n"
           "plot " +
           data + " using 1:2 with linespoints pt 7 ps 0.5 title 'fixed delay, limits off', " +
           data + " using 1:3 with linespoints pt 5 ps 0.5 title 'fixed delay, limits on', " + data +
