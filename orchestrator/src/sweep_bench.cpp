@@ -38,6 +38,7 @@ int run_sweep_bench(const BenchRequest& rq) {
     s.seeds = rq.sweep_runs;
     s.jobs = jobs;
     s.quiet = true;
+    s.summary = false;
     s.out_dir = (base / ("jobs_" + std::to_string(jobs))).string();
     const auto t0 = std::chrono::steady_clock::now();
     const SweepOutcome out = sweep(s);

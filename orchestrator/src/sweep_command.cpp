@@ -299,10 +299,13 @@ SweepOutcome grid_sweep(const SweepRequest& rq) {
       throw std::invalid_argument("--plot: no run reports '" + metric +
                                   "' (see the columns of results.csv)");
   }
-  summarize(rq, axes, points, rows, metric.empty() ? "steps_per_s" : metric, plot_key);
-  std::printf("%zu runs: %zu completed, %d not (%d already done before this sweep); results: %s\n",
-              rows.size(), rows.size() - static_cast<std::size_t>(ex.failed()), ex.failed(),
-              ex.skipped(), (fs::path(rq.out_dir) / "results.csv").c_str());
+  if (rq.summary) {
+    summarize(rq, axes, points, rows, metric.empty() ? "steps_per_s" : metric, plot_key);
+    std::printf(
+        "%zu runs: %zu completed, %d not (%d already done before this sweep); results: %s\n",
+        rows.size(), rows.size() - static_cast<std::size_t>(ex.failed()), ex.failed(), ex.skipped(),
+        (fs::path(rq.out_dir) / "results.csv").c_str());
+  }
   return {ex.failed() ? 1 : 0, rows, nullptr};
 }
 

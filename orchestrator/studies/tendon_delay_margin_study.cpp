@@ -208,7 +208,7 @@ int tendon_delay_margin_study(const StudyOptions& o) {
           "set xlabel '(alpha, beta) of the target (deg)'\nset ylabel 'delay (ms)'\n"
           "set xtics (" +
           xtics +
-          ")\nset xrange [-0.5:4.5]\nset grid\nset key left bottom\n"
+          ")\nset xrange [-0.5:4.5]\nset offsets 0, 0, 0.5, 0.5\nset grid\nset key center center\n"
           "plot " +
           data + " using 1:4 with linespoints pt 7 title 'continuous-time margin', " + data +
           " using 1:5 with linespoints pt 5 title 'sampled-data critical delay (ZOH, h = 5 ms)', " +

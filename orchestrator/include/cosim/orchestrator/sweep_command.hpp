@@ -23,6 +23,7 @@ struct SweepRequest {
   std::string tol;
   std::string until;  // METRIC OP VALUE
   bool quiet = false;
+  bool summary = true;  // the summary table and the closing line (the benches turn them off)
 };
 
 // exit_code: 0 when every run completed (a bisection: when it found the boundary), 1 when some
