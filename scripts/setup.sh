@@ -16,6 +16,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox                         # plots
   procps iproute2 coreutils
+  ethtool                             # the network test bed (deploy/netns): offload off
 )
 
 missing=()

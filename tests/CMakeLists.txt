@@ -1,1 +1,1 @@
-cosim_add_subdirs(transport runtime integration)
+cosim_add_subdirs(transport runtime integration netns)
