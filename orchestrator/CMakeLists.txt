@@ -7,6 +7,7 @@ add_library(cosim_orchestrator
   src/run_session.cpp
   src/bench.cpp
   src/sweep_bench.cpp
+  src/dds_host_config.cpp
   src/study_runner.cpp
   src/shell_command.cpp
   src/swap_command.cpp

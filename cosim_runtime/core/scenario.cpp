@@ -1,5 +1,6 @@
 #include "cosim/core/scenario.hpp"
 
+#include <arpa/inet.h>
 #include <yaml-cpp/eventhandler.h>
 
 #include <cstdio>
@@ -160,9 +161,9 @@ void check_plain_name(const SourceLocation& where, const std::string& prefix,
                                  why);
 }
 
-const std::set<std::string> kTopLevelKeys = {"name",     "description", "step",
-                                             "duration", "seed",        "participants",
-                                             "metrics",  "swaps",       "faults"};
+const std::set<std::string> kTopLevelKeys = {"name",   "description",  "step",    "duration",
+                                             "seed",   "participants", "metrics", "swaps",
+                                             "faults", "hosts"};
 
 std::vector<std::string> split_dots(const std::string& key) {
   std::vector<std::string> parts;
@@ -291,6 +292,50 @@ void parse_faults(Scenario& sc, const YAML::Node& n, const std::string& origin) 
     f.fail("policy", "must be failover, abort or pause, got '" + sc.faults.policy + "'");
 }
 
+void parse_hosts(Scenario& sc, const YAML::Node& n, const std::string& origin) {
+  if (!n.IsDefined() || n.IsNull()) return;
+  if (!n.IsMap())
+    throw ScenarioError(location_of(n, origin),
+                        "hosts: expected a mapping NAME: {address: 10.77.0.2, launch: 'ssh "
+                        "user@host'}");
+  for (const auto& kv : n) {
+    HostSpec h;
+    h.name = kv.first.as<std::string>();
+    h.where = location_of(kv.first, origin);
+    const std::string owner = "host '" + h.name + "'";
+    check_plain_name(h.where, owner + ": ", "name", h.name, kMaxNameLength);
+    if (!kv.second.IsMap())
+      throw ScenarioError(location_of(kv.second, origin),
+                          owner + ": expected a mapping such as {address: 10.77.0.2}");
+    const Settings s(kv.second, origin, owner);
+    for (const auto& key : s.keys())
+      if (key != "address" && key != "launch")
+        s.fail(key, "is not a host setting (known: address, launch)");
+    h.address = s.get_string("address", "");
+    in_addr parsed{};
+    if (h.address.empty()) throw ScenarioError(h.where, owner + ": missing 'address'");
+    if (inet_pton(AF_INET, h.address.c_str(), &parsed) != 1)
+      s.fail("address", "must be an IPv4 address such as 10.77.0.2, got '" + h.address + "'");
+    h.launch = s.get_string("launch", "");
+    for (const auto& other : sc.hosts)
+      if (other.address == h.address)
+        s.fail("address", "is also host '" + other.name + "''s address");
+    sc.hosts.push_back(std::move(h));
+  }
+}
+
+// A participant's `host:` must name one of `hosts:`.
+void check_placement(const Scenario& sc) {
+  for (const auto& p : sc.participants) {
+    if (p.host.empty() || sc.find_host(p.host)) continue;
+    std::string known;
+    for (const auto& h : sc.hosts) known += (known.empty() ? "" : ", ") + h.name;
+    p.settings.fail("host",
+                    "'" + p.host + "' is not in hosts: (" +
+                        (known.empty() ? std::string("there are none") : "known: " + known) + ")");
+  }
+}
+
 void parse_swaps(Scenario& sc, const YAML::Node& n, const std::string& origin) {
   if (!n.IsDefined() || n.IsNull()) return;
   if (!n.IsSequence())
@@ -343,6 +388,12 @@ const InputWire* ParticipantSpec::find_input(const std::string& input) const {
 const ParticipantSpec* Scenario::find(const std::string& n) const {
   for (const auto& p : participants)
     if (p.name == n) return &p;
+  return nullptr;
+}
+
+const HostSpec* Scenario::find_host(const std::string& n) const {
+  for (const auto& h : hosts)
+    if (h.name == n) return &h;
   return nullptr;
 }
 
@@ -485,6 +536,9 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
     if (p.settings.has("role"))
       check_plain_name(p.settings.where("role"), owner + ": ", "role", p.role, kMaxNameLength);
     p.dds = p.settings.get_string("dds", "");
+    // `host: null` (e.g. --set controller.host=null) puts it back on the orchestrator's host.
+    if (body["host"].IsDefined() && !body["host"].IsNull())
+      p.host = p.settings.get_string("host", "");
     p.standby = p.settings.get_bool("standby", false);
     p.shadow = p.settings.get_bool("shadow", true);
     const std::string after = p.settings.get_string("after_swap", "standby");
@@ -512,6 +566,8 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
   check_roles(sc);
   parse_faults(sc, root["faults"], origin);
   parse_swaps(sc, root["swaps"], origin);
+  parse_hosts(sc, root["hosts"], origin);
+  check_placement(sc);
   return sc;
 }
 

@@ -8,8 +8,8 @@
 namespace cosim {
 namespace {
 
-const std::set<std::string> kCommonKeys = {"service", "role",   "inputs",   "dds",
-                                           "standby", "shadow", "on_fault", "after_swap"};
+const std::set<std::string> kCommonKeys = {"service", "role",     "inputs",     "dds", "standby",
+                                           "shadow",  "on_fault", "after_swap", "host"};
 
 const ServiceSpec& service_of(const ParticipantSpec& p) {
   const ServiceSpec* s = find_service(p.service);

@@ -35,6 +35,19 @@ struct InputWire {
   std::string signal() const { return source + "." + port; }
 };
 
+// Where participants can run besides the orchestrator's host (issue 13):
+// `hosts: {ctl: {address: 10.77.0.2, launch: "ip netns exec cosimtb-h2"}}`. `address` is the
+// host's IPv4 address on the network the run uses (DDS discovers by unicast between the hosts'
+// addresses, dds_host_config.hpp); `launch` is the command prefix `cosim run` starts a process
+// there with (`ssh user@host`, `ip netns exec NS`); without it the host's participants are
+// started by hand (`cosim orchestrate` + the service's own command).
+struct HostSpec {
+  std::string name;
+  std::string address;
+  std::string launch;
+  SourceLocation where;
+};
+
 struct ParticipantSpec {
   std::string name;
   std::string role;  // defaults to the name
@@ -46,7 +59,8 @@ struct ParticipantSpec {
   bool shadow = true;
   bool exit_after_swap = false;
   std::string service;
-  std::string dds;  // optional per-participant vendor override ("fast" | "cyclone")
+  std::string dds;   // optional per-participant vendor override ("fast" | "cyclone")
+  std::string host;  // a name in Scenario::hosts; "" = the orchestrator's host
   std::vector<InputWire> inputs;
   Settings settings;  // the participant's whole mapping
   SourceLocation where;
@@ -85,9 +99,11 @@ struct Scenario {
   Settings metrics;  // the optional `metrics:` mapping
   std::vector<ScheduledSwap> swaps;
   FaultSettings faults;
+  std::vector<HostSpec> hosts;
   YAML::Node root;  // the resolved document (overrides applied)
 
   const ParticipantSpec* find(const std::string& name) const;
+  const HostSpec* find_host(const std::string& name) const;
   // The instances of a role, in scenario order (the active one and its standbys).
   std::vector<const ParticipantSpec*> members_of(const std::string& role) const;
   bool has_standbys() const;  // some role has more than one instance
