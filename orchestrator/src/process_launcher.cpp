@@ -43,10 +43,13 @@ ProcessLauncher::~ProcessLauncher() {
 
 const ChildProcess& ProcessLauncher::start(const std::string& name, const std::string& executable,
                                            const std::vector<std::string>& args,
-                                           const std::string& log_path) {
-  if (access(executable.c_str(), X_OK) != 0)
+                                           const std::string& log_path,
+                                           const std::vector<std::string>& prefix) {
+  // Behind a prefix (ssh, ip netns exec) the executable may be another machine's path.
+  if (prefix.empty() && access(executable.c_str(), X_OK) != 0)
     throw std::runtime_error("participant '" + name + "': executable not found: " + executable);
-  std::vector<std::string> argv_s{executable};
+  std::vector<std::string> argv_s = prefix;
+  argv_s.push_back(executable);
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
@@ -83,7 +86,10 @@ const ChildProcess& ProcessLauncher::start(const std::string& name, const std::s
     // A child still finishing when the orchestrator (and the log's reader) is gone gets EPIPE
     // on its output, not a signal that would cut its own last writes short.
     signal(SIGPIPE, SIG_IGN);
-    execv(executable.c_str(), argv.data());
+    if (prefix.empty())
+      execv(executable.c_str(), argv.data());
+    else
+      execvp(argv[0], argv.data());  // the prefix's program, found on PATH
     _exit(127);
   }
   close(out[1]);

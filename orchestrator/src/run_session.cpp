@@ -19,6 +19,7 @@
 #include "cosim/orchestrator/coordinator.hpp"
 #include "cosim/orchestrator/process_launcher.hpp"
 #include "cosim/orchestrator/run_directory.hpp"
+#include "cosim/orchestrator/run_placement.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 #include "cosim/orchestrator/tendon_run_metrics.hpp"
 
@@ -186,6 +187,22 @@ int execute_run(const RunRequest& rq) {
   manifest["orchestrator"] = {{"pid", getpid()}, {"dds", to_string(own_vendor)}};
   manifest["events"] = nlohmann::json::array();
 
+  // Several hosts: this process and its children on its own host use that host's DDS files,
+  // written before the first DDS entity exists.
+  std::optional<RunPlacement> placement;
+  if (!sc.hosts.empty()) {
+    try {
+      placement.emplace(sc, dir.string());
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return kRunBadInput;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s: nothing was run\n", e.what());
+      return kRunDataLost;
+    }
+    manifest["orchestrator"]["host"] = placement->local_host();
+  }
+
   const auto t_start = std::chrono::steady_clock::now();
   std::unique_ptr<Coordinator> coord;
   try {
@@ -224,6 +241,22 @@ int execute_run(const RunRequest& rq) {
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
       const auto& p = sc.participants[i];
       const ServiceSpec* svc = find_service(p.service);
+      std::vector<std::string> prefix;
+      if (placement) {
+        const auto how = placement->launch_prefix(p);
+        if (!how) {
+          // A host `cosim run` cannot reach: the participant is started there by hand.
+          std::string env;
+          for (const auto& v : placement->files_of(p).environment()) env += v + " ";
+          std::printf("start %s on %s with:\n  %s%s --name %s --run %s --dds %s --domain %u\n",
+                      p.name.c_str(), placement->where(p).c_str(), env.c_str(),
+                      svc->executable.c_str(), p.name.c_str(), cfg.run_id.c_str(),
+                      vendors[i].c_str(), rq.domain);
+          std::fflush(stdout);
+          continue;
+        }
+        prefix = *how;
+      }
       const std::vector<std::string> args = {"--name",
                                              p.name,
                                              "--run",
@@ -235,7 +268,7 @@ int execute_run(const RunRequest& rq) {
                                              "--die-with-parent"};
       try {
         launcher.start(p.name, bin + "/" + svc->executable, args,
-                       (dir / "logs" / (p.name + ".log")).string());
+                       (dir / "logs" / (p.name + ".log")).string(), prefix);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kRunAborted;
@@ -318,6 +351,9 @@ int execute_run(const RunRequest& rq) {
       }
       for (const auto& c : launcher.children())
         if (c.name == p.name && c.exited) j["exit_code"] = c.exit_code;
+      // Where the scenario placed it (`host` above is the machine's own name, the same for
+      // every namespace of the test bed).
+      if (placement) j["placed_on"] = p.host.empty() ? placement->local_host() : p.host;
       if (p.standby) j["standby"] = true;
       for (const auto& r : roster.entries)
         if (r.name == p.name) {
@@ -391,6 +427,14 @@ int execute_run(const RunRequest& rq) {
     return finish("aborted", 0, 0.0, "", kRunDataLost);
   }
   if (auto err = coord->wait_ready(std::chrono::seconds(rq.join_timeout_s), abort_check)) {
+    if (placement) {
+      // Who never joined, and from which host (a host unreachable by DDS shows here).
+      std::string where;
+      for (const auto& p : sc.participants)
+        if (err->find(p.name + " (never joined)") != std::string::npos)
+          where += (where.empty() ? "" : ", ") + p.name + " on " + placement->where(p);
+      if (!where.empty()) *err += "; placement: " + where;
+    }
     std::fprintf(stderr, "error: %s\n", err->c_str());
     const bool interrupted = signal_flag().raised();
     return finish("aborted", 0, 0.0, *err, interrupted ? kRunInterrupted : kRunJoinFailed);

@@ -9,49 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "run_helpers.hpp"
+#include "testbed_helpers.hpp"
 
 using namespace cosim::testing;
-
-namespace {
-
-std::string testbed() { return source_dir() + "/deploy/netns/testbed"; }
-
-// Skips unless namespaces can be made here (root, iproute2, ethtool).
-bool can_make_namespaces(std::string& why) {
-  if (geteuid() != 0) return why = "needs root for network namespaces", false;
-  if (run_command("sh -c 'command -v ethtool'").exit_code != 0)
-    return why = "ethtool missing", false;
-  const std::string probe = "cosimprobe" + std::to_string(getpid());
-  if (run_command("ip netns add " + probe + " && ip netns del " + probe).exit_code != 0)
-    return why = "ip netns add is not permitted", false;
-  return true;
-}
-
-class Testbed {
- public:
-  explicit Testbed(std::string name) : name_(std::move(name)) {}
-  ~Testbed() { run_command(testbed() + " down --name " + name_); }
-  CommandResult run(const std::string& args) const {
-    return run_command("env COSIM_BIN_DIR=" + bin_dir() + " " + testbed() + " " + args +
-                       " --name " + name_);
-  }
-  nlohmann::json rtt(int a, int b) const {
-    const auto r = run("rtt " + std::to_string(a) + " " + std::to_string(b) + " --count 40");
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return nlohmann::json::parse(r.output.substr(r.output.find('{')));
-  }
-  const std::string& name() const { return name_; }
-
- private:
-  std::string name_;
-};
-
-int namespaces_named(const std::string& name) {
-  return std::stoi(
-      run_command("ip netns list | awk '{print $1}' | grep -c '^" + name + "-' || true").output);
-}
-
-}  // namespace
 
 TEST(Testbed, HostsTalkAndTheDelayedLinkAddsItsDelayEachWay) {
   std::string why;

@@ -35,8 +35,12 @@ class ProcessLauncher {
   ProcessLauncher& operator=(const ProcessLauncher&) = delete;
 
   // Throws std::runtime_error if the executable does not exist, or fork or the log fails.
+  // With a `prefix` (e.g. {"ip", "netns", "exec", "NS"} or {"ssh", "user@host"}, then
+  // {"env", "VAR=VALUE", ...}) the child runs `prefix... executable args...`: the pid is the
+  // prefix's process (the same as the participant's for ip netns exec and env, which exec).
   const ChildProcess& start(const std::string& name, const std::string& executable,
-                            const std::vector<std::string>& args, const std::string& log_path);
+                            const std::vector<std::string>& args, const std::string& log_path,
+                            const std::vector<std::string>& prefix = {});
   // Reaps exited children; returns the ones that exited since the last call, each with its log
   // complete (copied up to the child's last write).
   std::vector<ChildProcess> poll();

@@ -1,0 +1,109 @@
+// Several hosts for real (issue 13): cmg_multihost.yaml on three namespace hosts of the test
+// bed — the orchestrator (and recorder) on host 1, plant and sensor on host 2, the controller on
+// host 3 — started through each host's `launch` prefix, discovering by unicast (the test bed
+// has no multicast). The recording must be byte-identical to the one-host run of
+// cmg_initial_state.yaml, on every vendor, also with the controller's host behind a delayed
+// link; a host nobody can reach ends the run within the join timeout, naming where.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "run_helpers.hpp"
+#include "testbed_helpers.hpp"
+
+using namespace cosim::testing;
+
+namespace {
+
+// The multi-host run on `bed` (its hosts' launch prefixes pointed at the bed's namespaces).
+CommandResult run_placed(const Testbed& bed, const std::string& dds, const std::string& out,
+                         const std::string& extra = "") {
+  std::string cmd = bin_dir() + "/cosim run " + scenario("cmg_multihost") + " --dds " + dds +
+                    " --quiet --out " + out + " " + extra;
+  for (int k = 1; k <= 3; ++k)
+    cmd += " --set 'hosts.h" + std::to_string(k) + ".launch=ip netns exec " + bed.ns(k) + "'";
+  return bed.on_host(1, cmd, 240);
+}
+
+std::string one_host_recording(const std::string& name, const std::string& duration = "3s") {
+  const std::string dir = scratch_dir(name);
+  const auto r = run_cosim({"run", scenario("cmg_initial_state"), "--quiet", "--set",
+                            "duration=" + duration, "--out", dir});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return read_file(dir + "/plant.state.csv");
+}
+
+}  // namespace
+
+TEST(MultiHost, ThreeHostsGiveTheOneHostBytesOnEveryVendor) {
+  std::string why;
+  if (!can_make_namespaces(why)) GTEST_SKIP() << why;
+  Testbed bed("mh" + std::to_string(getpid()));
+  ASSERT_EQ(bed.run("up --hosts 3").exit_code, 0);
+  const std::string reference = one_host_recording("multihost_reference");
+  for (const std::string dds : {"cyclone", "fast", "mixed"}) {
+    const std::string out = scratch_dir("multihost_" + dds);
+    const auto r = run_placed(bed, dds, out);
+    ASSERT_EQ(r.exit_code, 0) << dds << ": " << r.output;
+    EXPECT_EQ(read_file(out + "/plant.state.csv"), reference) << dds;
+    const auto m = read_manifest(out);
+    EXPECT_EQ(m["orchestrator"]["host"], "h1");
+    for (const auto& p : m["participants"]) {
+      const std::string name = p["name"];
+      const std::string expected = name == "controller" ? "h3" : name == "recorder" ? "h1" : "h2";
+      EXPECT_EQ(p["placed_on"], expected) << dds << " " << name;
+    }
+    // The per-host DDS files are in the run directory.
+    EXPECT_NE(read_file(out + "/dds/h3/cyclonedds.xml").find("10.77.0.3"), std::string::npos);
+    std::printf("%s: %.0f steps/s on three hosts\n", dds.c_str(), m["steps_per_s"].get<double>());
+  }
+}
+
+TEST(MultiHost, ADelayedLinkToTheControllerSlowsTheStepsNotTheResults) {
+  std::string why;
+  if (!can_make_namespaces(why)) GTEST_SKIP() << why;
+  Testbed bed("md" + std::to_string(getpid()));
+  for (const int delay_ms : {5, 20}) {
+    ASSERT_EQ(bed.run("up --hosts 3 --delay-ms " + std::to_string(delay_ms) + " --delay-host 3")
+                  .exit_code,
+              0);
+    // 1 s of the case at 20 ms (each step waits on the controller's host twice).
+    const std::string duration = delay_ms == 20 ? "1s" : "3s";
+    const std::string want =
+        one_host_recording("multihost_delay_reference_" + std::to_string(delay_ms), duration);
+    const std::string out = scratch_dir("multihost_delay_" + std::to_string(delay_ms));
+    const auto r = run_placed(bed, "cyclone", out, "--set duration=" + duration);
+    ASSERT_EQ(r.exit_code, 0) << delay_ms << " ms: " << r.output;
+    EXPECT_EQ(read_file(out + "/plant.state.csv"), want) << delay_ms << " ms";
+    const double rate = read_manifest(out)["steps_per_s"];
+    // Two crossings of the delayed link per step (sensor -> controller -> plant).
+    std::printf(
+        "%d ms one way to the controller's host: %.1f steps/s, %.1f ms a step (2 x %d ms "
+        "on the critical path)\n",
+        delay_ms, rate, 1e3 / rate, delay_ms);
+    ASSERT_EQ(bed.run("down").exit_code, 0);
+  }
+}
+
+TEST(MultiHost, AnUnreachableHostEndsTheJoinNamingWhereItWas) {
+  std::string why;
+  if (!can_make_namespaces(why)) GTEST_SKIP() << why;
+  Testbed bed("mu" + std::to_string(getpid()));
+  ASSERT_EQ(bed.run("up --hosts 3").exit_code, 0);
+  // Host 3's cable pulled: its controller starts but never meets the others.
+  ASSERT_EQ(run_command("ip -n " + bed.name() + "-sw link set h3 down").exit_code, 0);
+  const std::string out = scratch_dir("multihost_unreachable");
+  const auto r = run_placed(bed, "cyclone", out, "--join-timeout 5");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("controller (never joined)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("placement: controller on host h3 (10.77.0.3)"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(read_manifest(out)["status"], "aborted");
+}
+
+TEST(MultiHost, TheOrchestratorMustBeOnOneOfTheHosts) {
+  // In the root namespace this machine has none of 10.77.0.1-3: refused before anything runs.
+  const auto r = run_cosim({"run", scenario("cmg_multihost"), "--out", scratch_dir("mh_nohost")});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("this machine has none of the hosts' addresses"), std::string::npos)
+      << r.output;
+}
