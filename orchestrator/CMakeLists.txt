@@ -9,6 +9,7 @@ add_library(cosim_orchestrator
   src/sweep_bench.cpp
   src/dds_host_config.cpp
   src/run_placement.cpp
+  src/latency_command.cpp
   src/study_runner.cpp
   src/shell_command.cpp
   src/swap_command.cpp

@@ -81,7 +81,8 @@ void read_empirical(const Settings& s, const std::string& key, const std::string
       c.erase(c.find_last_not_of(" \t\r") + 1);
       cells.push_back(c);
     }
-    if (!header_seen && cells.size() > 1) {  // a CSV: find the columns
+    // A CSV (or a one-column file with a header, as `cosim latency` writes): find the columns.
+    if (!header_seen && (cells.size() > 1 || cells[0] == "delay" || cells[0] == "delay_us")) {
       header_seen = true;
       for (std::size_t i = 0; i < cells.size(); ++i) {
         if (cells[i] == "delay") value_col = static_cast<int>(i);

@@ -14,6 +14,7 @@
 #include "cosim/orchestrator/channel_study.hpp"
 #include "cosim/orchestrator/cmg_studies.hpp"
 #include "cosim/orchestrator/delay_studies.hpp"
+#include "cosim/orchestrator/latency_command.hpp"
 #include "cosim/orchestrator/run_session.hpp"
 #include "cosim/orchestrator/swap_command.hpp"
 #include "cosim/orchestrator/sweep_command.hpp"
@@ -123,6 +124,24 @@ int main(int argc, char** argv) {
                     "'METRIC OP VALUE', e.g. 'metrics.envelope_ratio > 1' (OP: > >= < <=)");
   sweep->add_flag("--quiet", sweep_rq.quiet, "no progress lines");
 
+  cosim::LatencyRequest latency_rq;
+  auto* latency = app.add_subcommand(
+      "latency",
+      "DDS latency between two hosts of a scenario's hosts: (one way = round trip / 2), "
+      "written as a distribution a channel's empirical jitter reads");
+  std::vector<std::string> between;
+  latency->add_option("--between", between, "HOST_A HOST_B: names of the scenario's hosts")
+      ->expected(2)
+      ->required();
+  latency->add_option("--scenario", latency_rq.scenario_path,
+                      "scenario whose hosts: are used (default cmg_multihost.yaml)");
+  latency->add_option("--dds", latency_rq.dds, "DDS vendor of both ends")
+      ->check(CLI::IsMember({"fast", "cyclone"}))
+      ->capture_default_str();
+  latency->add_option("--count", latency_rq.count, "round trips")->capture_default_str();
+  latency->add_option("--out", latency_rq.out_file, "distribution file (delay_us rows)")
+      ->required();
+
   cosim::StudyOptions study_opts;
   std::string study_name;
   auto* study = app.add_subcommand(
@@ -193,6 +212,11 @@ int main(int argc, char** argv) {
                                      : cosim::run_bench(bench_rq);
     if (*swap) return cosim::run_swap_command(swap_cmd);
     if (*sweep) return cosim::run_sweep(sweep_rq);
+    if (*latency) {
+      latency_rq.host_a = between.at(0);
+      latency_rq.host_b = between.at(1);
+      return cosim::run_latency(latency_rq);
+    }
     if (*study) {
       if (study_name == "table1") return cosim::cmg_table1_study(study_opts);
       if (study_name == "table2") return cosim::cmg_table2_study(study_opts);

@@ -7,6 +7,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "run_helpers.hpp"
 #include "testbed_helpers.hpp"
 
@@ -106,4 +110,50 @@ TEST(MultiHost, TheOrchestratorMustBeOnOneOfTheHosts) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("this machine has none of the hosts' addresses"), std::string::npos)
       << r.output;
+}
+
+TEST(MultiHost, LatencyBetweenTwoHostsIsMeasuredAndReplayedByAChannel) {
+  std::string why;
+  if (!can_make_namespaces(why)) GTEST_SKIP() << why;
+  Testbed bed("ml" + std::to_string(getpid()));
+  ASSERT_EQ(bed.run("up --hosts 3 --delay-ms 5 --delay-host 3").exit_code, 0);
+  const std::string dir = scratch_dir("multihost_latency");
+  std::filesystem::create_directories(dir);
+  const std::string hosts = dir + "/hosts.yaml";
+  std::ofstream(hosts) << "name: hosts\nstep: 5ms\nduration: 1s\nhosts:\n"
+                       << "  h1: {address: 10.77.0.1, launch: ip netns exec " << bed.ns(1)
+                       << "}\n  h3: {address: 10.77.0.3, launch: ip netns exec " << bed.ns(3)
+                       << "}\nparticipants:\n  recorder: {service: recorder}\n";
+  const std::string file = dir + "/h1_h3.csv";
+  const auto r = run_cosim(
+      {"latency", "--between", "h1", "h3", "--scenario", hosts, "--count", "200", "--out", file});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("one way = round trip / 2"), std::string::npos) << r.output;
+  std::printf("%s", r.output.c_str());
+  // Every sample crossed the 5 ms link each way: one way can never be below 5 ms.
+  std::size_t n = 0;
+  for (const auto& line : lines_of(read_file(file))) {
+    if (line.empty() || line[0] == '#' || line == "delay_us") continue;
+    EXPECT_GE(std::stod(line), 5000.0) << line;
+    ++n;
+  }
+  EXPECT_EQ(n, 200u);
+  // The measured link as a sensor's jitter: a deterministic experiment with that latency.
+  const std::string run = dir + "/replayed";
+  const auto replay = run_cosim({"run", scenario("cmg_jitter"), "--quiet", "--set",
+                                 "sensor.jitter={distribution: empirical, file: " + file + "}",
+                                 "--set", "sensor.loss=null", "--out", run});
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  double mean = 0;
+  int rows = 0;
+  const auto draws = lines_of(read_file(run + "/sensor.draws.csv"));
+  ASSERT_EQ(draws.at(0).rfind("step,t,sampled_at,delay,jitter,", 0), 0u) << draws.at(0);
+  for (std::size_t i = 1; i < draws.size(); ++i) {
+    std::stringstream ss(draws[i]);
+    std::vector<std::string> c;
+    for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+    if (c.size() > 4) mean += std::stod(c[4]), ++rows;  // the jitter column
+  }
+  EXPECT_GT(rows, 0);
+  EXPECT_GE(mean / rows, 0.005);
 }

@@ -137,6 +137,11 @@ TEST_F(EmpiricalFile, ValuesHistogramsAndErrorsNamingTheFileAndLine) {
   EXPECT_EQ(h.jitter.values, (std::vector<double>{0.0005, 0.0015}));
   EXPECT_EQ(h.jitter.weights, (std::vector<double>{3, 1}));
   expect_error({jitter(neg)}, neg + ":2: holds a negative or non-finite delay");
+  // One column with a header: what `cosim latency --out` writes.
+  const std::string measured =
+      write("latency.csv", "# one-way latency = round trip / 2\ndelay_us\n5226.85\n5222.5\n");
+  EXPECT_EQ(settings_of({jitter(measured)}).jitter.values,
+            (std::vector<double>{0.00522685, 0.0052225}));
   expect_error({jitter((dir_ / "absent.txt").string())}, "absent.txt' cannot be read");
 }
 

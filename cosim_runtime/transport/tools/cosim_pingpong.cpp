@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <mutex>
@@ -204,6 +205,9 @@ nlohmann::json summary(std::vector<double> rtt) {
   j["rtt_us_median"] = at(0.5);
   j["rtt_us_mean"] = std::accumulate(rtt.begin(), rtt.end(), 0.0) / static_cast<double>(rtt.size());
   j["rtt_us_p99"] = at(0.99);
+  j["rtt_us_min"] = rtt.front();
+  j["rtt_us_p90"] = at(0.90);
+  j["rtt_us_max"] = rtt.back();
   return j;
 }
 
@@ -212,10 +216,13 @@ std::string random_partition() {
   return "pingpong-" + std::to_string(getpid()) + "-" + std::to_string(rd());
 }
 
+// `spawn`: start the echo here; otherwise it was started elsewhere (another host, by `cosim
+// latency`) with `--echo --partition P`. `samples`: a file for every measured round trip's
+// half, as `delay_us` rows (the format of a channel's `jitter: {distribution: empirical}`).
 int run_ping(cosim::Vendor ping_vendor, cosim::Vendor echo_vendor, int count, int warmup,
-             std::string partition) {
+             std::string partition, bool spawn, const std::string& samples) {
   if (partition.empty()) partition = random_partition();
-  const pid_t echo = spawn_echo(echo_vendor, partition);
+  const pid_t echo = spawn ? spawn_echo(echo_vendor, partition) : 0;
   int rc = 1;
   try {
     auto transport = cosim::make_transport(ping_vendor, {partition, 0, ""});
@@ -231,6 +238,13 @@ int run_ping(cosim::Vendor ping_vendor, cosim::Vendor echo_vendor, int count, in
       pinger.exchange_until_echoed(kStopSeq, std::chrono::seconds(2));
       rtt = pinger.rtt_us();
     }
+    if (!samples.empty()) {
+      std::ofstream out(samples);
+      out << "# one-way latency = round trip / 2 (the two hosts' clocks are not compared)\n"
+             "delay_us\n";
+      for (double r : rtt) out << r / 2.0 << "\n";
+      if (!out) throw std::runtime_error("cannot write " + samples);
+    }
     nlohmann::json j = summary(std::move(rtt));
     j["ping_vendor"] = cosim::to_string(ping_vendor);
     j["echo_vendor"] = cosim::to_string(echo_vendor);
@@ -239,7 +253,7 @@ int run_ping(cosim::Vendor ping_vendor, cosim::Vendor echo_vendor, int count, in
   } catch (const std::exception& e) {
     std::cerr << "cosim_pingpong: " << e.what() << "\n";
   }
-  reap(echo);
+  if (echo > 0) reap(echo);
   return rc;
 }
 
@@ -268,14 +282,21 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--partition", partition, "DDS partition (default: unique per run)");
+  bool no_spawn = false;
+  std::string samples;
+  app.add_flag("--no-spawn", no_spawn,
+               "the echo runs elsewhere (started with --echo --partition P)");
+  app.add_option("--samples", samples, "write every round trip / 2 to FILE (delay_us rows)");
   app.add_flag("--echo", echo, "run as the echo process (spawned by the pinger)")->group("");
   app.add_option("--parent-pid", parent_pid, "pid of the pinger (echo only)")->group("");
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (echo) return run_echo(cosim::parse_vendor(echo_dds), partition, parent_pid);
+    if (no_spawn && partition.empty())
+      throw std::invalid_argument("--no-spawn needs the echo's --partition");
     return run_ping(cosim::parse_vendor(ping_dds), cosim::parse_vendor(echo_dds), count, warmup,
-                    partition);
+                    partition, !no_spawn, samples);
   } catch (const std::exception& e) {
     std::cerr << "cosim_pingpong: " << e.what() << "\n";
     return 1;
