@@ -16,6 +16,8 @@
 #include "cosim/core/duration.hpp"
 #include "cosim/core/protocol_topics.hpp"
 #include "cosim/core/run_id.hpp"
+#include "cosim/core/scenario.hpp"
+#include "cosim/orchestrator/dds_host_config.hpp"
 
 namespace fs = std::filesystem;
 
@@ -78,6 +80,20 @@ int run_swap_command(const SwapCommand& cmd) {
   TransportOptions topts;
   topts.partition = topics::partition(run_id);
   topts.domain = domain;
+  // A run on several hosts: from one of its hosts, use that host's DDS files (RUN_DIR/dds/HOST,
+  // written by cosim run), so that the request reaches the orchestrator by unicast.
+  if (fs::is_directory(cmd.run) && fs::exists(fs::path(cmd.run) / "dds")) {
+    try {
+      const Scenario sc = load_scenario_file((fs::path(cmd.run) / "scenario.yaml").string());
+      if (const auto host = local_host_of(sc))
+        topts.config_file =
+            (fs::path(cmd.run) / "dds" / *host /
+             (vendor == Vendor::cyclone ? "cyclonedds.xml" : "fastdds_profiles.xml"))
+                .string();
+    } catch (const std::exception&) {
+      // Not a multi-host run after all: the default configuration.
+    }
+  }
   auto transport = make_transport(vendor, topts);
   std::mutex mu;
   std::condition_variable cv;

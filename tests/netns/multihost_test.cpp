@@ -157,3 +157,54 @@ TEST(MultiHost, LatencyBetweenTwoHostsIsMeasuredAndReplayedByAChannel) {
   EXPECT_GT(rows, 0);
   EXPECT_GE(mean / rows, 0.005);
 }
+
+TEST(MultiHost, ALiveSwapFromAFourthHostLandsAsIfScheduled) {
+  std::string why;
+  if (!can_make_namespaces(why)) GTEST_SKIP() << why;
+  Testbed bed("mw" + std::to_string(getpid()));
+  ASSERT_EQ(bed.run("up --hosts 4").exit_code, 0);
+  const std::string standby =
+      "participants.controller_b={service: cmg_time_optimal, role: controller, standby: true, "
+      "host: h3, inputs: {measurement: sensor.measurement}}";
+  const std::string out = scratch_dir("multihost_swap");
+  std::vector<std::string> args = {"netns",
+                                   "exec",
+                                   bed.ns(1),
+                                   bin_dir() + "/cosim",
+                                   "run",
+                                   scenario("cmg_multihost"),
+                                   "--quiet",
+                                   "--set",
+                                   "duration=30s",
+                                   "--set",
+                                   standby,
+                                   "--set",
+                                   "hosts.h4={address: 10.77.0.4}",
+                                   "--out",
+                                   out};
+  for (int k = 1; k <= 3; ++k) {
+    args.push_back("--set");
+    args.push_back("hosts.h" + std::to_string(k) + ".launch=ip netns exec " + bed.ns(k));
+  }
+  // start_background execs a path: ip from the PATH the test runs with.
+  const std::string ip = run_command("sh -c 'command -v ip'").output;
+  const pid_t run = start_background(ip.substr(0, ip.find('\n')), args, out + ".log");
+  ASSERT_FALSE(wait_for_run_id(out).empty()) << read_file(out + ".log");
+  // Host 4 runs no participant: the request crosses the network to the orchestrator on host 1.
+  const auto swap = bed.on_host(
+      4, bin_dir() + "/cosim swap " + out + " --role controller --to controller_b --at-step 4000");
+  EXPECT_EQ(swap.exit_code, 0) << swap.output;
+  ASSERT_EQ(wait_exit(run), 0) << read_file(out + ".log");
+  // The same swap scheduled, on one host.
+  const std::string ref = scratch_dir("multihost_swap_reference");
+  const auto r =
+      run_cosim({"run", scenario("cmg_initial_state"), "--quiet", "--set", "duration=30s", "--set",
+                 standby, "--set", "controller_b.host=null", "--set",
+                 "swaps=[{at_step: 4000, role: controller, to: controller_b}]", "--out", ref});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_file(out + "/plant.state.csv"), read_file(ref + "/plant.state.csv"));
+  int swaps = 0;
+  const auto manifest = read_manifest(out);  // kept: the loop reads into it
+  for (const auto& e : manifest["events"]) swaps += e["kind"] == "swap";
+  EXPECT_EQ(swaps, 1);
+}
