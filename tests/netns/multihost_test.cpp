@@ -208,3 +208,24 @@ TEST(MultiHost, ALiveSwapFromAFourthHostLandsAsIfScheduled) {
   for (const auto& e : manifest["events"]) swaps += e["kind"] == "swap";
   EXPECT_EQ(swaps, 1);
 }
+
+TEST(MultiHost, TheTendonMoveWithItsControllerOnAnotherHostIsByteIdentical) {
+  std::string why;
+  if (!can_make_namespaces(why)) GTEST_SKIP() << why;
+  Testbed bed("mt" + std::to_string(getpid()));
+  ASSERT_EQ(bed.run("up --hosts 2").exit_code, 0);
+  const std::string ref = scratch_dir("multihost_tendon_reference");
+  const auto one = run_cosim({"run", scenario("tendon_move"), "--quiet", "--out", ref});
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  // The orchestrator, plant and recorder on host 1; the two-phase controller (planner and
+  // regulator) on host 2.
+  const std::string out = scratch_dir("multihost_tendon");
+  const auto r = bed.on_host(
+      1, bin_dir() + "/cosim run " + scenario("tendon_move") + " --quiet --out " + out +
+             " --set 'hosts={h1: {address: 10.77.0.1}, h2: {address: 10.77.0.2, launch: ip netns "
+             "exec " +
+             bed.ns(2) + "}}' --set controller.host=h2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"plant.state.csv", "controller.command.csv"})
+    EXPECT_EQ(read_file(out + "/" + f), read_file(ref + "/" + f)) << f;
+}
