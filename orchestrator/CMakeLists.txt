@@ -10,6 +10,7 @@ add_library(cosim_orchestrator
   src/dds_host_config.cpp
   src/run_placement.cpp
   src/latency_command.cpp
+  src/step_pacer.cpp
   src/study_runner.cpp
   src/shell_command.cpp
   src/swap_command.cpp
