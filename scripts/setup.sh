@@ -15,6 +15,7 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox                         # plots
+  libzstd-dev zlib1g-dev              # recording.mcap: zstd chunks, CRC32
   procps iproute2 coreutils
 )
 

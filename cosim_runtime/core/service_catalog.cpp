@@ -2,6 +2,8 @@
 
 #include "cosim/core/channel_settings.hpp"
 #include "cosim/core/record_fields.hpp"
+#include "cosim/core/recording_format.hpp"
+#include "cosim/core/scenario.hpp"
 
 namespace cosim {
 namespace {
@@ -64,6 +66,19 @@ void check_tendon_sensor(const Settings& s, const Scenario& sc) {
   if (v != "measured" && v != "backward_difference")
     s.fail("velocity",
            "unknown velocity source '" + v + "' (known: measured, backward_difference)");
+}
+
+// One recording.mcap per run directory: a second recorder writing it would clobber the first.
+void check_recorder(const Settings& s, const Scenario& sc) {
+  if (!recording_formats(s).mcap) return;
+  int writers = 0;
+  for (const auto& p : sc.participants) {
+    const ServiceSpec* svc = find_service(p.service);
+    if (svc && svc->records_signals && recording_formats(p.settings).mcap) ++writers;
+  }
+  if (writers > 1)
+    s.fail("format", "mcap: only one recorder of a run may write " +
+                         std::string(kMcapRecordingFile) + " (" + std::to_string(writers) + " do)");
 }
 
 std::vector<ServiceSpec> build_catalog() {
@@ -234,14 +249,18 @@ std::vector<ServiceSpec> build_catalog() {
        nullptr},
       {"recorder",
        "cosim_recorder",
-       "writes every recorded signal to SOURCE.PORT.csv in the run directory",
+       "writes every recorded signal to SOURCE.PORT.csv and/or recording.mcap in the run "
+       "directory",
        {},
        {},
        {{"record", SettingKind::list, "signals to record, e.g. [plant.state]; default all"},
-        {"flush_every", SettingKind::integer, "flush files every N steps (default 1)"}},
+        {"flush_every", SettingKind::integer, "flush the CSVs every N steps (default 1)"},
+        {"format", SettingKind::string,
+         "csv (default: SOURCE.PORT.csv) | mcap (recording.mcap) | both"}},
        never,
        true,
-       true},
+       true,
+       check_recorder},
   };
 }
 

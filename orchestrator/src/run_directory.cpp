@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "cosim/core/recording_format.hpp"
 #include "cosim/core/service_catalog.hpp"
 #include "cosim/core/step_graph.hpp"
 
@@ -158,7 +159,8 @@ void RunDirectory::clear_previous_run() const {
     // A run of an older cosim lists no files: its resolved scenario says what it wrote.
     if (!listed && fs::exists(scenario_yaml)) {
       std::ifstream in(scenario_yaml);
-      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const std::string text((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
       files = run_files(parse_scenario(text, scenario_yaml.string(), {}), true);
       listed = true;
     }
@@ -242,8 +244,11 @@ std::vector<std::string> run_files(const Scenario& scenario, bool launched) {
   std::vector<std::string> files;
   for (const auto& p : scenario.participants) {
     const ServiceSpec* s = find_service(p.service);
-    if (s && s->records_signals)
+    if (!s || !s->records_signals) continue;
+    const RecordingFormats formats = recording_formats(p.settings);
+    if (formats.csv)
       for (const auto& signal : recorded_signals(scenario, p)) files.push_back(signal + ".csv");
+    if (formats.mcap) files.push_back(kMcapRecordingFile);
   }
   if (launched)
     for (const auto& p : scenario.participants) files.push_back("logs/" + p.name + ".log");

@@ -1,0 +1,75 @@
+#pragma once
+// The bytes a data sample has on the wire: XCDR1 (plain CDR, little-endian) with the 4-byte
+// encapsulation header, as both vendors send every @final struct of idl/ (see
+// idl/sample_header.idl for why everything is @final). Written here rather than taken from a
+// vendor so that a recording does not depend on the vendor that carried it;
+// cdr_encoding_test checks these bytes against Fast DDS's and Cyclone DDS's own serializers
+// for every data type.
+//
+// Rules (OMG DDS-XTypes 1.3, 7.4.1 "Plain CDR" and 7.6.3.1.2 "Encapsulation"): the header is
+// {0x00, 0x01} (CDR_LE) followed by two option bytes; each primitive is aligned to its size
+// (at most 8) counted from the first byte after the header; a string is a uint32 length that
+// counts its terminating NUL, its bytes and the NUL; a nested struct is its members in order.
+// The option bytes hold the number of padding bytes that bring the payload to a multiple of 4
+// (XTypes 7.6.3.1.2); every data type here ends with a double, so that is 0 and no padding is
+// added.
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "cosim/core/record_fields.hpp"
+#include "cosim/types/sample_header.hpp"
+
+namespace cosim::cdr {
+
+class Xcdr1Writer {
+ public:
+  Xcdr1Writer() { buf_ = {0x00, 0x01, 0x00, 0x00}; }
+  void put_i64(std::int64_t v) { put_aligned(static_cast<std::uint64_t>(v), 8); }
+  void put_u16(std::uint16_t v) { put_aligned(v, 2); }
+  void put_u32(std::uint32_t v) { put_aligned(v, 4); }
+  void put_bool(bool v) { buf_.push_back(v ? 1 : 0); }
+  void put_double(double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    put_aligned(bits, 8);
+  }
+  void put_string(const std::string& s) {
+    put_u32(static_cast<std::uint32_t>(s.size() + 1));
+    buf_.insert(buf_.end(), s.begin(), s.end());
+    buf_.push_back(0);
+  }
+  std::vector<std::uint8_t> take() {
+    // The payload already ends on a 4-byte boundary for every data type (see above); were it
+    // not, the options would say how many bytes were added.
+    const std::size_t pad = (4 - (buf_.size() - 4) % 4) % 4;
+    buf_.insert(buf_.end(), pad, 0);
+    buf_[3] = static_cast<std::uint8_t>(pad);
+    return std::move(buf_);
+  }
+
+ private:
+  void put_aligned(std::uint64_t v, std::size_t size) {
+    while ((buf_.size() - 4) % size != 0) buf_.push_back(0);
+    for (std::size_t i = 0; i < size; ++i) buf_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  std::vector<std::uint8_t> buf_;
+};
+
+// cosim::wire::SampleHeader hdr, then the value's fields (the X-macro order, which the IDL
+// follows: the vendors' conversions copy fields through the same lists).
+template <class T>
+std::vector<std::uint8_t> encode(const Stamped<T>& s) {
+  Xcdr1Writer w;
+  w.put_i64(s.header.step);
+  w.put_string(s.header.source);
+  w.put_bool(s.header.shadow);
+  w.put_i64(s.header.offset_ns);
+  w.put_u16(s.header.part);
+  w.put_u16(s.header.parts);
+  for (double v : RecordFields<T>::values(s.value)) w.put_double(v);
+  return w.take();
+}
+
+}  // namespace cosim::cdr

@@ -1,0 +1,10 @@
+# The MCAP writer alone (unit), the sample bytes against both vendors' serializers (unit), and
+# recordings of real runs read by the reference TypeScript reader (integration).
+cosim_add_test(NAME mcap_writer_unit_test LABEL unit
+  SOURCES mcap_writer_test.cpp
+  LIBS cosim_mcap_writer)
+
+cosim_add_test(NAME cdr_encoding_unit_test LABEL unit
+  SOURCES cdr_encoding_test.cpp
+  LIBS cosim_mcap_recording cosim_transport_internal)
+target_include_directories(cdr_encoding_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/transport)
