@@ -1,16 +1,18 @@
 # The IDL text of the data types, for the MCAP schemas (embed_idl.cmake).
 set(COSIM_RECORDER_IDLS cmg.idl tendon.idl channel.idl)
 set(COSIM_RECORDER_IDL_DEPS)
-foreach(idl IN LISTS COSIM_RECORDER_IDLS sample_header.idl)
+list(JOIN COSIM_RECORDER_IDLS "," COSIM_RECORDER_IDL_ARG)
+foreach(idl IN LISTS COSIM_RECORDER_IDLS ITEMS sample_header.idl)
   list(APPEND COSIM_RECORDER_IDL_DEPS ${PROJECT_SOURCE_DIR}/idl/${idl})
 endforeach()
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/idl_texts.inc
   COMMAND ${CMAKE_COMMAND} -D CC=${CMAKE_C_COMPILER} -D IDL_DIR=${PROJECT_SOURCE_DIR}/idl
-          -D OUT=${CMAKE_CURRENT_BINARY_DIR}/idl_texts.inc "-D IDLS=${COSIM_RECORDER_IDLS}"
+          -D OUT=${CMAKE_CURRENT_BINARY_DIR}/idl_texts.inc -D IDLS=${COSIM_RECORDER_IDL_ARG}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_idl.cmake
   DEPENDS ${COSIM_RECORDER_IDL_DEPS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_idl.cmake
-  COMMENT "Embedding the IDL schemas for recording.mcap")
+  COMMENT "Embedding the IDL schemas for recording.mcap"
+  VERBATIM)
 
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
