@@ -5,7 +5,7 @@ cosim_add_test(NAME mcap_writer_unit_test LABEL unit
   LIBS cosim_mcap_writer)
 
 cosim_add_test(NAME cdr_encoding_unit_test LABEL unit
-  SOURCES cdr_encoding_test.cpp
+  SOURCES cdr_encoding_test.cpp cyclone_loop.cpp
   LIBS cosim_mcap_recording cosim_transport_internal)
 target_include_directories(cdr_encoding_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/transport)
 

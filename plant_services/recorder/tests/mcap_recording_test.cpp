@@ -149,13 +149,19 @@ std::size_t expect_matches_csv(const nlohmann::json& rd, const std::string& dir,
       const auto& r = csv.rows[row++];
       EXPECT_EQ(static_cast<std::int64_t>(r[0]), step);
       const auto& fields = m["fields"];
-      ASSERT_EQ(fields.size(), nfields);
+      if (fields.size() != nfields) {
+        ADD_FAILURE() << "step " << step << ": " << fields.size() << " fields, the CSV has "
+                      << nfields;
+        break;
+      }
       for (std::size_t i = 0; i < nfields; ++i) {
         EXPECT_EQ(fields[i][0], csv.header[2 + i]);
         EXPECT_EQ(fields[i][1], hex_bits(r[2 + i]))
             << "step " << step << " " << csv.header[2 + i] << " = " << r[2 + i];
       }
-      if (per_instance) EXPECT_EQ(h["shadow"].get<bool>(), r.back() == 1.0);
+      if (per_instance) {
+        EXPECT_EQ(h["shadow"].get<bool>(), r.back() == 1.0);
+      }
     }
     EXPECT_EQ(row, csv.rows.size()) << "CSV rows without a message";
   }
@@ -188,20 +194,20 @@ void expect_finished_file(const nlohmann::json& rd, const std::string& dir, std:
   EXPECT_EQ(man["steps_planned"], std::to_string(m["steps_planned"].get<std::int64_t>()));
 }
 
-struct Run {
+struct CmgRun {
   std::string dir;
   CommandResult result;
 };
 
-Run run_cmg(const std::string& vendor) {
-  Run r{run_dir("cmg_" + vendor), {}};
+CmgRun run_cmg(const std::string& vendor) {
+  CmgRun r{run_dir("cmg_" + vendor), {}};
   r.result = run_cosim({"run", scenario("cmg_initial_state"), "--out", r.dir, "--quiet", "--dds",
                         vendor, "--set", "recorder.format=both"});
   return r;
 }
 
-const Run& cmg_cyclone() {
-  static const Run r = run_cmg("cyclone");
+const CmgRun& cmg_cyclone() {
+  static const CmgRun r = run_cmg("cyclone");
   return r;
 }
 
@@ -215,7 +221,7 @@ class McapRecording : public ::testing::Test {
 };
 
 TEST_F(McapRecording, CmgInitialStateReadsBackAsItsCsvBitForBit) {
-  const Run& r = cmg_cyclone();
+  const CmgRun& r = cmg_cyclone();
   ASSERT_EQ(r.result.exit_code, 0) << r.result.output;
   const auto m = read_manifest(r.dir);
   ASSERT_EQ(m["status"], "completed");
@@ -235,9 +241,9 @@ TEST_F(McapRecording, CmgInitialStateReadsBackAsItsCsvBitForBit) {
 
 TEST_F(McapRecording, OneScenarioAndSeedGiveTheSameFileOnCycloneAndFastDds) {
   // Nothing is excluded from the comparison: the file holds no wall-clock, pid, host or vendor.
-  const Run& cyc = cmg_cyclone();
+  const CmgRun& cyc = cmg_cyclone();
   ASSERT_EQ(cyc.result.exit_code, 0) << cyc.result.output;
-  const Run fast = run_cmg("fast");
+  const CmgRun fast = run_cmg("fast");
   ASSERT_EQ(fast.result.exit_code, 0) << fast.result.output;
   EXPECT_EQ(read_manifest(fast.dir)["participants"][0]["dds"], "fast");
   const std::string a = read_file(cyc.dir + "/recording.mcap");
