@@ -13,14 +13,14 @@
 // the C++ test compares bits, not printed decimals.
 import { createRequire } from "node:module";
 import { readFileSync, writeFileSync } from "node:fs";
-import { join } from "node:path";
+import { join, resolve } from "node:path";
 
 const [modulesDir, file, out] = process.argv.slice(2);
 if (!modulesDir || !file || !out) {
   console.error("usage: node mcap_reader.mjs NODE_MODULES_DIR FILE.mcap OUT.json");
   process.exit(2);
 }
-const require = createRequire(join(modulesDir, "package.json"));
+const require = createRequire(join(resolve(modulesDir), "package.json"));
 const { McapIndexedReader, McapStreamReader } = require("@mcap/core");
 const { parseIDL } = require("@foxglove/omgidl-parser");
 const { MessageReader } = require("@foxglove/omgidl-serialization");
