@@ -288,6 +288,27 @@ TEST_F(McapRecording, SubStepPartsAreOneMessageEachInPartOrder) {
   expect_finished_file(rd, dir, n, 50, true);
 }
 
+TEST_F(McapRecording, AStandbysSignalsArePerInstanceWithTheirShadowFlag) {
+  // controller_b stands by in shadow and takes over at step 200: both instances' commands
+  // are recorded, each its own channel, hdr.shadow as the CSV's shadow column.
+  const std::string dir = run_dir("swap");
+  const auto r = run_cosim({"run", scenario("cmg_swap"), "--out", dir, "--quiet", "--set",
+                            "recorder.format=both", "--set", "duration=1.25s"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rd = read_with_reference_reader(dir);
+  ASSERT_FALSE(rd.is_null());
+  for (const char* t : {"controller.command", "controller_b.command"}) {
+    ASSERT_TRUE(rd["channels"].contains(t)) << t;
+    EXPECT_EQ(rd["channels"][t]["metadata"]["per_instance"], "true") << t;
+  }
+  std::size_t shadowed = 0;
+  for (const auto& m : rd["channels"]["controller_b.command"]["messages"])
+    shadowed += m["hdr"]["shadow"].get<bool>() ? 1 : 0;
+  EXPECT_GE(shadowed, 199u);  // in shadow until the swap
+  const std::size_t n = expect_matches_csv(rd, dir, 5'000'000);
+  expect_finished_file(rd, dir, n, 250, true);
+}
+
 TEST_F(McapRecording, AnAbortedRunLeavesAFinishedFileOfEveryCompletedStep) {
   // The tendon arm's step response reaches a tendon that would have to push (F < 0) near
   // 140 ms; with on_domain_violation: stop the plant fails that step and the run aborts.
