@@ -342,6 +342,21 @@ TEST_F(McapRecording, ABadFormatIsOneLineNamingTheKeyFromValidateAndRun) {
   }
 }
 
+TEST_F(McapRecording, TwoRecordersCannotBothWriteTheMcapFile) {
+  const std::string dir = run_dir("two_recorders");
+  fs::create_directories(dir);
+  std::ofstream(dir + "/two.yaml") << "name: two\nstep: 5ms\nduration: 10ms\nseed: 1\n"
+                                      "participants:\n"
+                                      "  controller: {service: tendon_constant_current}\n"
+                                      "  rec_a: {service: recorder, format: both}\n"
+                                      "  rec_b: {service: recorder, format: mcap}\n";
+  const auto r = run_cosim({"validate", dir + "/two.yaml"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("only one recorder of a run may write recording.mcap (2 do)"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST_F(McapRecording, FormatMcapWritesNoCsvAndListsTheFileInRunJson) {
   const std::string dir = run_dir("mcap_only");
   const auto r = run_cosim({"run", scenario("cmg_initial_state"), "--out", dir, "--quiet", "--set",
