@@ -77,8 +77,9 @@ void check_recorder(const Settings& s, const Scenario& sc) {
     if (svc && svc->records_signals && recording_formats(p.settings).mcap) ++writers;
   }
   if (writers > 1)
-    s.fail("format", "mcap: only one recorder of a run may write " +
-                         std::string(kMcapRecordingFile) + " (" + std::to_string(writers) + " do)");
+    s.fail("format", "asks for " + std::string(kMcapRecordingFile) + " in " +
+                         std::to_string(writers) +
+                         " recorders; only one recorder of a run may write it");
 }
 
 std::vector<ServiceSpec> build_catalog() {

@@ -352,7 +352,8 @@ TEST_F(McapRecording, TwoRecordersCannotBothWriteTheMcapFile) {
                                       "  rec_b: {service: recorder, format: mcap}\n";
   const auto r = run_cosim({"validate", dir + "/two.yaml"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("only one recorder of a run may write recording.mcap (2 do)"),
+  EXPECT_NE(r.output.find("'format' asks for recording.mcap in 2 recorders; only one recorder "
+                          "of a run may write it"),
             std::string::npos)
       << r.output;
 }
