@@ -12,3 +12,5 @@ cosim_add_test(NAME tendon_run_metrics_test LABEL unit
   SOURCES tendon_run_metrics_test.cpp LIBS cosim_orchestrator cosim_tendon_lqr)
 cosim_add_test(NAME run_id_unit_test LABEL unit
   SOURCES run_id_test.cpp LIBS cosim_core cosim_transport_internal)
+# LivenessJudge and the /proc probe (issue 17, items 4 and 5): no DDS, forked children only.
+cosim_add_test(NAME liveness_unit_test LABEL unit SOURCES liveness_test.cpp LIBS cosim_core)
