@@ -13,11 +13,10 @@
 namespace cosim {
 namespace {
 
-std::string host_name() {
-  char buf[256] = {0};
-  if (gethostname(buf, sizeof(buf) - 1) != 0) return "unknown";
-  return buf;
-}
+const std::string& host_name() { return this_host_name(); }
+
+// At most this many orchestrator liveliness events per participant go into the run's record.
+constexpr int kLivelinessEventsKept = 10;
 
 template <class Pred>
 bool wait_until(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
@@ -43,6 +42,21 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
       make_writer<Announcement>(*transport_, topics::kAnnouncement, topics::announcement_qos());
   done_writer_ = make_writer<StepDone>(*transport_, topics::kDone, topics::done_qos());
   event_writer_ = make_writer<ParticipantEvent>(*transport_, topics::kEvent, topics::event_qos());
+  admission_reader_ = make_reader<Announcement>(
+      *transport_, topics::kAdmission, topics::admission_qos(), [this](const Announcement& a) {
+        // The answer to this process, not to another one under the same name.
+        if (a.name != options_.name || a.pid != static_cast<std::int32_t>(getpid()) ||
+            a.host != host_name())
+          return;
+        std::lock_guard<std::mutex> lock(mu_);
+        if (a.state == ParticipantState::ready) {
+          admitted_ = true;
+        } else {
+          refused_ = true;
+          refusal_ = a.detail;
+        }
+        cv_.notify_all();
+      });
   shutdown_reader_ = make_reader<Shutdown>(*transport_, topics::kShutdown, topics::shutdown_qos(),
                                            [this](const Shutdown& s) {
                                              std::lock_guard<std::mutex> lock(mu_);
@@ -50,15 +64,9 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
                                              shutdown_msg_ = s;
                                              cv_.notify_all();
                                            });
-  grant_reader_ = make_reader<StepGrant>(
-      *transport_, topics::grant(options_.name), topics::grant_qos(),
-      [this](const StepGrant& g) { on_grant(g); },
-      [this](int alive) {
-        std::lock_guard<std::mutex> lock(mu_);
-        if (alive == 0 && alive_orchestrators_ > 0) orchestrator_lost_ = true;
-        alive_orchestrators_ = alive;
-        cv_.notify_all();
-      });
+  grant_reader_ =
+      make_reader<StepGrant>(*transport_, topics::grant(options_.name), topics::grant_qos(),
+                             [this](const StepGrant& g) { on_grant(g); });
   config_reader_ = make_reader<RunConfig>(*transport_, topics::kRunConfig, topics::config_qos(),
                                           [this](const RunConfig& c) {
                                             std::lock_guard<std::mutex> lock(mu_);
@@ -102,15 +110,40 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
     roster_reader_ = make_reader<Roster>(*transport_, topics::kRoster, topics::roster_qos(),
                                          [this](const Roster& r) { on_roster(r); });
   }
-  // Liveliness toward the orchestrator, with the scenario's lease: a killed process is noticed
-  // within about a lease even when nobody launched it locally.
-  alive_writer_ = make_writer<Announcement>(*transport_, topics::alive(options_.name),
-                                            topics::alive_qos(scenario_.faults.lease_ns));
+  // The orchestrator's liveliness, with the scenario's lease. A lapse is confirmed before it is
+  // believed: the orchestrator on this host is probed (its pid is in the sample), one elsewhere
+  // gets a long window in which anything from it (a grant, liveliness back) clears the lapse.
+  // Long, because an orchestrator wrongly given up ends the run for everyone, while one really
+  // gone costs only this wait (a launched participant also dies with it by PDEATHSIG).
+  {
+    const auto lease = std::chrono::milliseconds(scenario_.faults.lease_ns / 1'000'000);
+    LivenessJudge::Options j;
+    j.lease = lease;
+    j.stop_limit = j.confirm_window = std::max(std::chrono::milliseconds(10000), 10 * lease);
+    orchestrator_judge_ = std::make_unique<LivenessJudge>(1, j);
+  }
+  orchestrator_alive_reader_ = make_reader<Announcement>(
+      *transport_, topics::kOrchestratorAlive, topics::alive_qos(scenario_.faults.lease_ns),
+      [this](const Announcement& a) {
+        std::lock_guard<std::mutex> lock(mu_);
+        orchestrator_ = a;
+        cv_.notify_all();
+      },
+      [this](int alive) {
+        std::lock_guard<std::mutex> lock(mu_);
+        const auto now = std::chrono::steady_clock::now();
+        if (alive == 0 && alive_orchestrators_ > 0) orchestrator_judge_->on_lapse(0, now);
+        if (alive > 0) orchestrator_judge_->on_regain(0, now);
+        alive_orchestrators_ = alive;
+        cv_.notify_all();
+      });
 }
 
 ParticipantRuntime::~ParticipantRuntime() {
   // Readers first: no callback may run into a half-destroyed runtime.
   inputs_.clear();
+  orchestrator_alive_reader_ = {};
+  admission_reader_ = {};
   roster_reader_ = {};
   grant_reader_ = {};
   shutdown_reader_ = {};
@@ -239,6 +272,7 @@ void ParticipantRuntime::on_roster(const Roster& r) {
 
 void ParticipantRuntime::on_grant(const StepGrant& g) {
   std::lock_guard<std::mutex> lock(mu_);
+  if (orchestrator_judge_) orchestrator_judge_->on_sample(0, std::chrono::steady_clock::now());
   if (dynamic_roster_) {
     auto& v = step_version_[g.step];
     if (g.roster_version > v) v = g.roster_version;
@@ -335,6 +369,33 @@ void ParticipantRuntime::progress_locked() {
   }
 }
 
+void ParticipantRuntime::judge_orchestrator_locked() {
+  if (!orchestrator_judge_ || shutdown_) return;
+  const auto findings = orchestrator_judge_->tick(
+      std::chrono::steady_clock::now(), [this](std::size_t) -> std::optional<ProcessProbe> {
+        // Probed every tick, lapse or not: under Fast DDS 2.9 a lapse may never be reported
+        // (see liveness.hpp), and a gone orchestrator on this host is then still noticed.
+        if (!orchestrator_ || orchestrator_->host != host_name()) return std::nullopt;
+        return probe_process(orchestrator_->pid);
+      });
+  const std::string who = orchestrator_
+                              ? "the orchestrator (pid " + std::to_string(orchestrator_->pid) +
+                                    ", host " + orchestrator_->host + ")"
+                              : std::string("the orchestrator");
+  for (const auto& f : findings) {
+    if (f.kind == LivenessJudge::Kind::lost) {
+      orchestrator_lost_ = true;
+      orchestrator_lost_why_ = who + ": " + f.detail;
+      continue;
+    }
+    if (++orchestrator_events_ > kLivelinessEventsKept) continue;
+    report_event(next_step_,
+                 f.kind == LivenessJudge::Kind::lapsed ? "orchestrator_liveliness_lapsed"
+                                                       : "orchestrator_liveliness_regained",
+                 who + ": " + f.detail);
+  }
+}
+
 int ParticipantRuntime::run() {
   if (update_fn_ && !service_->has_update)
     throw std::logic_error("service " + service_->name +
@@ -342,18 +403,13 @@ int ParticipantRuntime::run() {
                            "be implied before its update ran");
   announce(ParticipantState::joined, "");
   {
-    Announcement a;
-    a.run_id = options_.run_id;
-    a.name = options_.name;
-    a.pid = static_cast<std::int32_t>(getpid());
-    a.host = host_name();
-    alive_writer_.write(a);
-  }
-  {
-    // Ready = every reader we depend on has matched its writer(s). Data topics are
-    // transient-local, so a sample written before a late match still arrives.
+    // Ready = every reader we depend on has matched its writer(s) and the orchestrator has
+    // admitted this process under its name. Data topics are transient-local, so a sample
+    // written before a late match still arrives.
     std::unique_lock<std::mutex> lock(mu_);
     auto all_matched = [&] {
+      if (refused_) return true;
+      if (!admitted_) return false;
       if (grant_reader_.matched_writers() < 1 || done_writer_.matched_readers() < 1) return false;
       for (const auto& in : inputs_)
         if (in->wired() && in->matched_writers() < 1) return false;
@@ -363,6 +419,7 @@ int ParticipantRuntime::run() {
       std::string missing;
       for (const auto& in : inputs_)
         if (in->wired() && in->matched_writers() < 1) missing += " " + in->name();
+      if (!admitted_) missing += " (no admission from the orchestrator)";
       const std::string why = "not all inputs matched within the ready timeout:" +
                               (missing.empty() ? std::string(" orchestrator") : missing);
       lock.unlock();
@@ -370,14 +427,37 @@ int ParticipantRuntime::run() {
       std::fprintf(stderr, "%s: %s\n", options_.name.c_str(), why.c_str());
       return signal_flag().raised() ? kExitInterrupted : kExitNoOrchestrator;
     }
+    if (refused_) {
+      // Nothing was published under the name but the announcement the orchestrator refused.
+      std::fprintf(stderr, "%s: refused: %s; exiting\n", options_.name.c_str(), refusal_.c_str());
+      return kExitNameTaken;
+    }
+  }
+  // Liveliness toward the orchestrator, with the scenario's lease; only once admitted, so a
+  // refused process never counts as the name's liveliness.
+  alive_writer_ = make_writer<Announcement>(*transport_, topics::alive(options_.name),
+                                            topics::alive_qos(scenario_.faults.lease_ns));
+  {
+    Announcement a;
+    a.run_id = options_.run_id;
+    a.name = options_.name;
+    a.pid = static_cast<std::int32_t>(getpid());
+    a.host = host_name();
+    alive_writer_.write(a);
+  }
+  {
+    std::lock_guard<std::mutex> lock(mu_);
     stepping_ = true;
     progress_locked();  // a grant may already be here
   }
   announce(ParticipantState::ready, "");
 
   std::unique_lock<std::mutex> lock(mu_);
-  while (!shutdown_ && !failed_ && !orchestrator_lost_ && !swapped_out_ && !signal_flag().raised())
+  while (!shutdown_ && !failed_ && !orchestrator_lost_ && !swapped_out_ &&
+         !signal_flag().raised()) {
     cv_.wait_for(lock, std::chrono::milliseconds(100));
+    judge_orchestrator_locked();
+  }
   const bool failed = failed_;
   const bool lost = orchestrator_lost_ && !shutdown_;
   const bool swapped_out = swapped_out_ && !shutdown_ && !failed;
@@ -405,8 +485,8 @@ int ParticipantRuntime::run() {
     return kExitStepFailed;
   }
   if (lost) {
-    std::fprintf(stderr, "%s: lost the orchestrator (liveliness) at step %lld; exiting\n",
-                 options_.name.c_str(), static_cast<long long>(at));
+    std::fprintf(stderr, "%s: lost the orchestrator at step %lld: %s; exiting\n",
+                 options_.name.c_str(), static_cast<long long>(at), orchestrator_lost_why_.c_str());
     return kExitOrchestratorLost;
   }
   if (swapped_out) {

@@ -8,11 +8,34 @@
 #include "cosim/core/state_blob.hpp"
 
 namespace cosim {
+namespace {
+
+// At most this many liveliness events per participant go into the manifest (a loaded machine
+// with a short lease lapses often; the count of the rest is told in one more event).
+constexpr int kLivelinessEventsKept = 10;
+
+LivenessJudge::Options judge_options(const CoordinatorOptions& o) {
+  LivenessJudge::Options j;
+  j.lease = o.lease;
+  // Frozen for longer than the lease is a loss: the bound for naming a frozen process.
+  j.stop_limit = o.lease;
+  // A participant on another host cannot be probed: five leases of silence (at least 2 s, a
+  // loaded host's scheduling hiccup) after a lapse make the verdict.
+  j.confirm_window = std::max(std::chrono::milliseconds(2000), 5 * o.lease);
+  return j;
+}
+
+}  // namespace
 
 Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t domain,
                          std::vector<ExpectedParticipant> expected, CoordinatorOptions options)
-    : config_(config), expected_(std::move(expected)), options_(std::move(options)) {
+    : config_(config),
+      expected_(std::move(expected)),
+      options_(std::move(options)),
+      judge_(expected_.size(), judge_options(options_)) {
   const std::size_t n = expected_.size();
+  launched_pid_.assign(n, 0);
+  liveliness_events_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) index_[expected_[i].name] = i;
   done_flags_.assign(n, 0);
   state_.assign(n, "");
@@ -41,7 +64,16 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
     orchestrator_writer_ =
         make_writer<Announcement>(*transport_, topics::kOrchestrator, topics::orchestrator_qos());
     orchestrator_writer_.write(self);
+    // Our liveliness, with the scenario's lease like the participants' (participants confirm a
+    // lapse with a probe of this pid before they believe it, so a short lease is safe).
+    orchestrator_alive_writer_ = make_writer<Announcement>(
+        *transport_, topics::kOrchestratorAlive,
+        topics::alive_qos(
+            std::chrono::duration_cast<std::chrono::nanoseconds>(options_.lease).count()));
+    orchestrator_alive_writer_.write(self);
   }
+  admission_writer_ =
+      make_writer<Announcement>(*transport_, topics::kAdmission, topics::admission_qos());
   config_writer_ = make_writer<RunConfig>(*transport_, topics::kRunConfig, topics::config_qos());
   roster_writer_ = make_writer<Roster>(*transport_, topics::kRoster, topics::roster_qos());
   for (const auto& e : expected_)
@@ -54,12 +86,14 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
                                 [this](const Announcement& a) { on_announcement(a); });
   done_reader_ = make_reader<StepDone>(*transport_, topics::kDone, topics::done_qos(),
                                        [this](const StepDone& d) { on_done(d); });
-  event_reader_ = make_reader<ParticipantEvent>(*transport_, topics::kEvent, topics::event_qos(),
-                                                [this](const ParticipantEvent& e) {
-                                                  std::lock_guard<std::mutex> lock(mu_);
-                                                  if (index_.count(e.name))
-                                                    events_.push_back(e);  // roster members only
-                                                });
+  event_reader_ = make_reader<ParticipantEvent>(
+      *transport_, topics::kEvent, topics::event_qos(), [this](const ParticipantEvent& e) {
+        std::lock_guard<std::mutex> lock(mu_);
+        auto it = index_.find(e.name);
+        if (it == index_.end()) return;  // roster members only
+        events_.push_back(e);
+        judge_.on_sample(it->second, std::chrono::steady_clock::now());
+      });
   swap_reader_ = make_reader<SwapRequest>(*transport_, topics::kSwapRequest, topics::swap_qos(),
                                           [this](const SwapRequest& r) { on_swap_request(r); });
   const TopicQos alive_qos = topics::alive_qos(
@@ -68,23 +102,19 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
     alive_readers_.push_back(make_reader<Announcement>(
         *transport_, topics::alive(expected_[i].name), alive_qos, [](const Announcement&) {},
         [this, i](int alive) {
+          // A hint only: the judge confirms it (probe or silence) in drive() before anyone is
+          // declared lost. Before stepping, a participant that dies is reported by the launcher
+          // (with its exit code and log) or by the join timeout.
           std::unique_lock<std::mutex> lock(mu_);
+          const auto now = std::chrono::steady_clock::now();
           if (alive > 0) {
             ever_alive_[i] = 1;
+            judge_.on_regain(i, now);
             return;
           }
           if (!ever_alive_[i]) return;
           ever_alive_[i] = 0;
-          // Before stepping, a participant that dies is reported by the launcher (with its
-          // exit code and log) or by the join timeout, which say more than a lapsed lease.
-          if (!driving_) return;
-          const std::string abort =
-              lost_locked(i, "its DDS liveliness lapsed (lease " +
-                                 std::to_string(options_.lease.count()) + " ms)");
-          if (!abort.empty() && failure_.empty() && !finished_) {
-            failure_ = abort;
-            failed_participant_ = expected_[i].name;
-          }
+          judge_.on_lapse(i, now);
           cv_.notify_all();
         }));
   config_writer_.write(config_);
@@ -140,6 +170,97 @@ void Coordinator::refuse_if_run_id_in_use(std::chrono::milliseconds listen) {
 
 void Coordinator::event_locked(nlohmann::json e) { run_events_.push_back(std::move(e)); }
 
+void Coordinator::set_launched(const std::string& name, int pid) {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = index_.find(name);
+  if (it == index_.end()) return;
+  launched_pid_[it->second] = pid;
+  judge_.set_exit_watched(it->second, true);
+}
+
+void Coordinator::fail_locked(std::size_t i, const std::string& abort) {
+  if (abort.empty() || !failure_.empty() || finished_) return;
+  failure_ = abort;
+  failed_participant_ = expected_[i].name;
+  cv_.notify_all();
+}
+
+std::optional<ProcessProbe> Coordinator::probe_locked(std::size_t i) const {
+  pid_t pid = 0;
+  auto it = announcements_.find(expected_[i].name);
+  if (it != announcements_.end()) {
+    if (it->second.host != this_host_name()) return std::nullopt;  // not ours to look at
+    pid = it->second.pid;
+  } else {
+    pid = launched_pid_[i];
+  }
+  if (pid <= 0) return std::nullopt;
+  // Every participant carries the run id on its command line (--run ID): a pid that no longer
+  // does was reused by someone else after ours exited.
+  return probe_process(pid, config_.run_id);
+}
+
+void Coordinator::judge_locked(std::chrono::steady_clock::time_point now) {
+  const auto findings = judge_.tick(now, [this](std::size_t i) -> std::optional<ProcessProbe> {
+    if (!roster_.entries[i].present) return std::nullopt;
+    return probe_locked(i);
+  });
+  for (const auto& f : findings) {
+    const std::size_t i = f.who;
+    if (f.kind == LivenessJudge::Kind::lost) {
+      fail_locked(i, lost_locked(i, f.detail));
+      continue;
+    }
+    const int n = ++liveliness_events_[i];
+    if (n > kLivelinessEventsKept) continue;  // counted, told at the end of drive()
+    event_locked({{"step", std::max<StepIndex>(current_, 0)},
+                  {"kind", f.kind == LivenessJudge::Kind::lapsed ? "liveliness_lapsed"
+                                                                 : "liveliness_regained"},
+                  {"participant", expected_[i].name},
+                  {"detail", describe_locked(i) + ": " + f.detail}});
+  }
+}
+
+bool Coordinator::admit_locked(std::size_t i, const Announcement& a) {
+  const std::string key = a.name + " " + std::to_string(a.pid) + " " + a.host;
+  auto answered = answered_.find(key);
+  if (answered != answered_.end()) return answered->second;
+  auto holder = announcements_.find(a.name);
+  const bool is_holder = holder != announcements_.end() && holder->second.pid == a.pid &&
+                         holder->second.host == a.host;
+  const bool is_launched = launched_pid_[i] == a.pid && a.host == this_host_name();
+  // The name is taken while its participant is in the run: by the process that announced it
+  // first, or by the one we launched under it. A replacement after a loss (`present` false:
+  // failover or pause) takes the name over.
+  bool taken = false;
+  std::string held_by;
+  if (roster_.entries[i].present) {
+    if (holder != announcements_.end() && !is_holder) {
+      taken = true;
+      held_by = "pid " + std::to_string(holder->second.pid) + " on host " + holder->second.host;
+    } else if (holder == announcements_.end() && launched_pid_[i] > 0 && !is_launched) {
+      taken = true;
+      held_by = "pid " + std::to_string(launched_pid_[i]) + " on host " + this_host_name() +
+                " (launched by this orchestrator)";
+    }
+  }
+  Announcement answer = a;
+  answer.run_id = config_.run_id;
+  answer.state = taken ? ParticipantState::failed : ParticipantState::ready;
+  answer.detail =
+      taken ? "the name '" + a.name + "' in run '" + config_.run_id + "' is held by " + held_by
+            : "";
+  admission_writer_.write(answer);
+  answered_[key] = !taken;
+  if (taken)
+    event_locked({{"step", std::max<StepIndex>(current_, 0)},
+                  {"kind", "name_taken"},
+                  {"participant", a.name},
+                  {"detail", "refused pid " + std::to_string(a.pid) + " on host " + a.host + ": " +
+                                 answer.detail.substr(0, 900)}});
+  return !taken;
+}
+
 std::string Coordinator::describe_locked(std::size_t i) const {
   std::string s = "'" + expected_[i].name + "'";
   auto it = announcements_.find(expected_[i].name);
@@ -158,6 +279,8 @@ void Coordinator::on_announcement(const Announcement& a) {
     return;
   }
   const std::size_t i = it->second;
+  if (!admit_locked(i, a)) return;  // an intruder under a name in use: never used
+  judge_.on_sample(i, std::chrono::steady_clock::now());
   // A replacement joining a paused run under the lost participant's name.
   if (!roster_.entries[i].present && paused_for_ == a.name && a.state == ParticipantState::ready) {
     announcements_[a.name] = a;
@@ -395,6 +518,7 @@ std::string Coordinator::participant_lost(const std::string& name, const std::st
   auto it = index_.find(name);
   if (it == index_.end()) return "";
   std::string abort = lost_locked(it->second, reason);
+  fail_locked(it->second, abort);
   cv_.notify_all();
   return abort;
 }
@@ -406,6 +530,7 @@ std::string Coordinator::lost_locked(std::size_t i, const std::string& reason) {
   const StepIndex k = std::max<StepIndex>(current_, 0);
   const std::string who = describe_locked(i);
   e.present = false;
+  judge_.forget(i);  // one verdict per participant
   const std::string policy = x.fault_policy;
   if (!e.active) {
     e.shadow = false;
@@ -469,6 +594,7 @@ void Coordinator::on_done(const StepDone& d) {
   if (it == index_.end()) return;  // not in the roster: ignored
   const std::size_t i = it->second;
   if (!roster_.entries[i].present) return;  // a lost or swapped-out instance
+  judge_.on_sample(i, std::chrono::steady_clock::now());
   if (d.status == StepStatus::failed) {
     if (failure_.empty()) {
       failure_ =
@@ -486,7 +612,9 @@ void Coordinator::on_done(const StepDone& d) {
 }
 
 void Coordinator::maybe_advance_locked() {
-  if (!driving_ || finished_ || !paused_for_.empty()) return;
+  // Not past a failure: the step a loss names must be the manifest's `steps` (the done
+  // listener would otherwise go on granting until the drive loop sees the failure).
+  if (!driving_ || finished_ || !paused_for_.empty() || !failure_.empty()) return;
   for (std::size_t i = 0; i < expected_.size(); ++i)
     if (awaited_locked(i)) return;
   completed_ = current_ + 1;
@@ -514,9 +642,15 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
   auto last_progress_print = std::chrono::steady_clock::now();
   auto last_change = last_progress_print;
   auto last_regrant = last_progress_print;
+  // The judge probes local processes every quarter lease, so a frozen one is named within
+  // about a lease (and every 100 ms at most, for long leases).
+  const auto tick = std::clamp<std::chrono::milliseconds>(
+      options_.lease / 4, std::chrono::milliseconds(20), std::chrono::milliseconds(100));
   while (!finished_ && failure_.empty()) {
-    cv_.wait_for(lock, std::chrono::milliseconds(100));
+    cv_.wait_for(lock, tick);
     const auto now = std::chrono::steady_clock::now();
+    judge_locked(now);
+    if (finished_ || !failure_.empty()) break;
     if (completed_ != last_seen || !paused_for_.empty()) {
       if (completed_ != last_seen) last_seen = completed_;
       last_change = last_regrant = now;
@@ -534,17 +668,24 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
         now - last_change > options_.step_deadline) {
       // The step deadline: name who has not reported, and whose outputs they wait on.
       std::string missing;
-      const std::optional<std::size_t> first = stall_root_locked(missing);
-      const std::string reason = "step " + std::to_string(current_) + " not done within " +
-                                 std::to_string(options_.step_deadline.count()) + " ms: " + missing;
-      last_change = now;
-      if (first) {
-        const std::string abort = lost_locked(*first, "missed the step deadline; " + reason);
-        if (!abort.empty()) {
-          failure_ = abort;
-          failed_participant_ = expected_[*first].name;
+      std::optional<std::size_t> first = stall_root_locked(missing);
+      std::string reason = "step " + std::to_string(current_) + " not done within " +
+                           std::to_string(options_.step_deadline.count()) + " ms: " + missing;
+      // Who is really stuck: a process of the run that is stopped now (not yet for a lease)
+      // outranks the reasoning over who waits on whom, which cannot see a participant whose
+      // done is implied (a controller between sensor and plant reports none).
+      for (std::size_t i = 0; i < expected_.size(); ++i) {
+        if (!roster_.entries[i].present) continue;
+        const auto p = probe_locked(i);
+        if (p && p->state != ProcessState::running) {
+          first = i;
+          reason += "; " + describe_locked(i) + " is " + to_string(p->state) + " (state " +
+                    std::string(1, p->code) + ")";
+          break;
         }
       }
+      last_change = now;
+      if (first) fail_locked(*first, lost_locked(*first, "missed the step deadline; " + reason));
     }
     if (on_progress && now - last_progress_print >= std::chrono::milliseconds(250)) {
       last_progress_print = now;
@@ -561,6 +702,14 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
     if (!abort.empty() && failure_.empty() && !finished_) failure_ = abort;
   }
   driving_ = false;
+  for (std::size_t i = 0; i < expected_.size(); ++i)
+    if (liveliness_events_[i] > kLivelinessEventsKept)
+      event_locked({{"step", std::max<StepIndex>(current_, 0)},
+                    {"kind", "liveliness_lapsed"},
+                    {"participant", expected_[i].name},
+                    {"detail", std::to_string(liveliness_events_[i] - kLivelinessEventsKept) +
+                                   " more liveliness lapses and regains of " + describe_locked(i) +
+                                   " not listed"}});
   for (const auto& s : swaps_)
     reply_locked(s, false, -1, "the run ended before step " + std::to_string(s.at_step));
   if (on_progress && finished_) {

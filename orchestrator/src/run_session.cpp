@@ -12,6 +12,7 @@
 #include <random>
 
 #include "cosim/core/duration.hpp"
+#include "cosim/core/participant_runtime.hpp"
 #include "cosim/core/run_id.hpp"
 #include "cosim/core/signal_flag.hpp"
 #include "cosim/core/step_graph.hpp"
@@ -234,8 +235,9 @@ int execute_run(const RunRequest& rq) {
                                              std::to_string(rq.domain),
                                              "--die-with-parent"};
       try {
-        launcher.start(p.name, bin + "/" + svc->executable, args,
-                       (dir / "logs" / (p.name + ".log")).string());
+        const ChildProcess& c = launcher.start(p.name, bin + "/" + svc->executable, args,
+                                               (dir / "logs" / (p.name + ".log")).string());
+        coord->set_launched(p.name, c.pid);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kRunAborted;
@@ -258,9 +260,14 @@ int execute_run(const RunRequest& rq) {
       return "interrupted by signal " + std::to_string(signal_flag().signal_number());
     for (const auto& c : launcher.poll()) {
       const std::string tail = last_line_of(c.log_path);
-      const std::string how = c.exit_code > 128
-                                  ? "was killed by signal " + std::to_string(c.exit_code - 128)
-                                  : "exited with code " + std::to_string(c.exit_code);
+      // A participant that gave up on the orchestrator is the consequence, not the cause: say
+      // so (the participant confirmed the lapse first, see participant_runtime.cpp).
+      const std::string how =
+          c.exit_code > 128 ? "was killed by signal " + std::to_string(c.exit_code - 128)
+          : c.exit_code == kExitOrchestratorLost
+              ? "exited with code " + std::to_string(c.exit_code) +
+                    " because it lost the orchestrator (it found this orchestrator unresponsive)"
+              : "exited with code " + std::to_string(c.exit_code);
       // The fault policy decides: a failover or a pause goes on, an abort ends the run.
       const std::string abort = coord->participant_lost(
           c.name, "its process " + how + (tail.empty() ? "" : " (its log ends: " + tail + ")"));

@@ -23,11 +23,13 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "cosim/core/liveness.hpp"
 #include "cosim/core/protocol_topics.hpp"
 #include "cosim/core/scenario.hpp"
 #include "cosim/core/service_catalog.hpp"
@@ -51,6 +53,8 @@ enum ExitCode : int {
   kExitBadConfig = 2,
   kExitNoOrchestrator = 3,
   kExitOrchestratorLost = 4,
+  // Refused by the orchestrator: another live process holds this participant's name in the run.
+  kExitNameTaken = 5,
   kExitInterrupted = 130,
 };
 
@@ -256,6 +260,8 @@ class ParticipantRuntime final : private SourceResolver {
   void progress_locked();
   StepContext context(StepIndex k) const;
   void fail_locked(StepIndex k, const std::string& why);
+  // Confirms a lapse of the orchestrator's liveliness before believing it (see run()).
+  void judge_orchestrator_locked();
   // SourceResolver
   const std::string* source_for(const std::string& wired, bool follow_role,
                                 StepIndex k) const override;
@@ -283,6 +289,8 @@ class ParticipantRuntime final : private SourceResolver {
   Reader<Shutdown> shutdown_reader_;
   Reader<Roster> roster_reader_;
   Writer<Announcement> alive_writer_;  // liveliness toward the orchestrator (scenario's lease)
+  Reader<Announcement> orchestrator_alive_reader_;  // its liveliness, pid and host
+  Reader<Announcement> admission_reader_;
 
   std::vector<std::unique_ptr<InputPortBase>> inputs_;
   std::vector<std::shared_ptr<OutputPortBase>> outputs_;
@@ -310,6 +318,13 @@ class ParticipantRuntime final : private SourceResolver {
   Shutdown shutdown_msg_;
   int alive_orchestrators_ = 0;
   bool orchestrator_lost_ = false;
+  std::string orchestrator_lost_why_;
+  std::optional<Announcement> orchestrator_;  // its pid and host, from kOrchestratorAlive
+  std::unique_ptr<LivenessJudge> orchestrator_judge_;
+  int orchestrator_events_ = 0;  // liveliness events reported (bounded)
+  bool admitted_ = false;
+  bool refused_ = false;
+  std::string refusal_;
 
   // Roster (only with standbys: dynamic_roster_). Every grant names the roster version its step
   // runs under; a step waits until that roster is here.

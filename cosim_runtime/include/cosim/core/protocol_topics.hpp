@@ -11,6 +11,14 @@ inline const std::string kRunConfig = "cosim/run_config";
 // second orchestrator for the same run id finds it and refuses to start.
 inline const std::string kOrchestrator = "cosim/orchestrator";
 inline const std::string kAnnouncement = "cosim/announcement";
+// The orchestrator's liveliness toward participants, with the scenario's lease (faults.lease).
+// Its sample carries the orchestrator's pid and host, so that a participant can probe the
+// process before it believes a lapse (cosim/core/liveness.hpp).
+inline const std::string kOrchestratorAlive = "cosim/orchestrator_alive";
+// The orchestrator's answer to each participant process that announces itself (name, pid,
+// host): state `ready` admitted, `failed` refused (detail: the name is held by another live
+// process). A participant steps only once admitted.
+inline const std::string kAdmission = "cosim/admission";
 // Grants go to each participant on its own topic, so the orchestrator can leave out the ones
 // whose grants are implied by their inputs (see StepRole in step_graph.hpp).
 inline std::string grant(const std::string& participant) { return "cosim/grant/" + participant; }
@@ -31,7 +39,11 @@ inline std::string data(const std::string& source, const std::string& port) {
 // One partition per run: two runs on one host (or domain) never see each other's samples.
 inline std::string partition(const std::string& run_id) { return "cosim_" + run_id; }
 
-// Liveliness lease of the protocol writers: a killed process is noticed within about a lease.
+// Liveliness lease of the protocol writers. Nobody decides anything on these writers'
+// liveliness any more: the orchestrator is watched on kOrchestratorAlive (faults.lease), the
+// participants on alive(NAME) (faults.lease). It stays fixed because a participant creates its
+// readers of these topics before it has the scenario, and a reader's requested lease must not be
+// shorter than the writer's offered one (else DDS does not match them).
 inline constexpr std::chrono::milliseconds kLease{1000};
 
 // Late joiners get the configuration, announcements, roster and shutdown (transient-local).
@@ -48,6 +60,9 @@ inline TopicQos done_qos() { return {false, 256, kLease}; }
 // Events are rare; reliable and deep so a burst is not lost.
 inline TopicQos event_qos() { return {false, 256, kLease}; }
 inline TopicQos swap_qos() { return {false, 16, kLease}; }
+// Transient-local: an answer written before the participant's reader matched still reaches it.
+// Deep enough for a roster's worth of answers (the roster is bounded to 256 entries).
+inline TopicQos admission_qos() { return {true, 256, kLease}; }
 // The scenario's lease (faults.lease): orchestrator and participant compute the same QoS.
 inline TopicQos alive_qos(SimTimeNs lease_ns) {
   return {true, 1, std::chrono::milliseconds{lease_ns / 1'000'000}};

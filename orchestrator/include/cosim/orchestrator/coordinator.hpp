@@ -13,8 +13,14 @@
 // that roster, so "who is active at step k" is decided by the orchestrator alone and seen alike
 // by everyone, whatever the timing. A swap (scheduled in the scenario or asked for by
 // `cosim swap`) takes effect at a step boundary: the roster is bumped before the step's grant.
-// A lost participant (process exit, DDS liveliness, step deadline) is handled by its policy:
-// `failover` promotes a standby and re-grants the unfinished step, `pause` waits for a
+// Who is lost is decided by evidence, not by DDS liveliness alone (cosim/core/liveness.hpp): a
+// lapse of a process on this host is checked against /proc (running: an event; gone or frozen:
+// lost); a lapse of one on another host is confirmed by silence over a window of several leases.
+// Local processes are probed every quarter lease during the run, so a frozen one (SIGSTOP) is
+// named within about a lease on both vendors, whether or not DDS reports a lapse.
+//
+// A lost participant (process exit, probe, confirmed lapse, step deadline) is handled by its
+// policy: `failover` promotes a standby and re-grants the unfinished step, `pause` waits for a
 // replacement under the same name, `abort` ends the run.
 //
 // Why not DDS exclusive ownership: it picks the writer by strength per sample as samples
@@ -33,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "cosim/core/liveness.hpp"
 #include "cosim/core/protocol_topics.hpp"
 #include "cosim/transport/transport.hpp"
 
@@ -104,6 +111,11 @@ class Coordinator {
   DriveOutcome drive(const std::function<void(const DriveProgress&)>& on_progress,
                      const std::function<std::string()>& abort_check);
 
+  // `name` was launched as process `pid` on this host: its exits are the launcher's to report
+  // (with the exit code), and another process announcing itself under `name` is refused even
+  // if it comes first.
+  void set_launched(const std::string& name, int pid);
+
   // A participant is gone (its process exited, its liveliness lapsed, it missed the deadline).
   // Applies its fault policy; returns the reason to abort the run, or "" when the run goes on
   // (failover, pause, a standby lost, an instance that was swapped out and left).
@@ -158,13 +170,24 @@ class Coordinator {
   std::optional<std::size_t> stall_root_locked(std::string& report) const;
   std::string describe_locked(std::size_t i) const;  // "'plant' (pid 12, host h)"
   void event_locked(nlohmann::json e);
+  // Answers a participant process's announcement (admitted or refused, see kAdmission); true
+  // when it is admitted and its announcement may be used.
+  bool admit_locked(std::size_t i, const Announcement& a);
+  // The state of participant i's process when it runs on this host and its pid is known.
+  std::optional<ProcessProbe> probe_locked(std::size_t i) const;
+  // Runs the liveness judge: events for lapses of live processes, losses for the rest.
+  void judge_locked(std::chrono::steady_clock::time_point now);
+  // Sets failure_ (the first cause wins) for an abort returned by lost_locked.
+  void fail_locked(std::size_t i, const std::string& abort);
 
   RunConfig config_;
   std::vector<ExpectedParticipant> expected_;
   CoordinatorOptions options_;
   std::map<std::string, std::size_t> index_;
   std::unique_ptr<Transport> transport_;
-  Writer<Announcement> orchestrator_writer_;  // who drives this run id (see refuse_if_...)
+  Writer<Announcement> orchestrator_writer_;        // who drives this run id (see refuse_if_...)
+  Writer<Announcement> orchestrator_alive_writer_;  // our liveliness, faults.lease
+  Writer<Announcement> admission_writer_;
   Writer<RunConfig> config_writer_;
   Writer<Roster> roster_writer_;
   std::vector<Writer<StepGrant>> grant_writers_;  // one per expected participant
@@ -186,6 +209,10 @@ class Coordinator {
   std::vector<std::string> state_;  // last state blob (hex) reported in a done, per participant
   std::vector<Handover> handover_;  // what the next grant to a participant hands over
   std::vector<char> ever_alive_;    // liveliness seen at least once
+  LivenessJudge judge_;
+  std::vector<int> launched_pid_;         // 0: not launched by us
+  std::map<std::string, bool> answered_;  // "name pid host" -> admitted
+  std::vector<int> liveliness_events_;    // per participant, to bound the manifest
   std::vector<PendingSwap> swaps_;
   bool driving_ = false;
   StepIndex current_ = -1;
