@@ -85,6 +85,7 @@ void LivenessJudge::on_lapse(std::size_t who, Clock::time_point now) {
   s.lapsed_since = now;
   s.lapse_reported = false;
   s.heard_since_lapse.reset();
+  s.stopped_in_lapse.reset();
 }
 
 void LivenessJudge::on_regain(std::size_t who, Clock::time_point now) {
@@ -97,6 +98,7 @@ void LivenessJudge::on_regain(std::size_t who, Clock::time_point now) {
 
 void LivenessJudge::on_sample(std::size_t who, Clock::time_point now) {
   State& s = state_.at(who);
+  s.last_heard = now;
   if (s.lapsed_since) s.heard_since_lapse = now;
 }
 
@@ -139,16 +141,37 @@ std::vector<LivenessJudge::Finding> LivenessJudge::tick(Clock::time_point now, c
         }
         continue;
       }
-      s.stopped_since.reset();  // running again: a STOP/CONT shorter than the limit is harmless
+      if (s.stopped_since) {
+        // Running again: a STOP/CONT shorter than the limit is harmless.
+        if (s.lapsed_since)
+          s.stopped_in_lapse =
+              std::chrono::duration_cast<std::chrono::milliseconds>(now - *s.stopped_since);
+        s.stopped_since.reset();
+      }
       if (s.lapsed_since && !s.lapse_reported) {
         s.lapse_reported = true;
-        out.push_back({i, Kind::lapsed,
-                       lapse + " but its process is running (state " + std::string(1, p->code) +
-                           "): not a loss"});
+        const std::string state = "(state " + std::string(1, p->code) + ")";
+        out.push_back(
+            {i, Kind::lapsed,
+             lapse + " but its process " +
+                 (s.stopped_in_lapse ? "was stopped for about " + ms(*s.stopped_in_lapse) +
+                                           " and runs again " + state
+                                     : "is running " + state) +
+                 ": not a loss"});
       }
       continue;
     }
-    if (!s.lapsed_since) continue;
+    if (!s.lapsed_since) {
+      if (options_.silence_is_lapse && s.last_heard &&
+          now - *s.last_heard > options_.confirm_window) {
+        s.forgotten = true;
+        out.push_back({i, Kind::lost,
+                       "nothing arrived from it (not even its heartbeat) for " +
+                           ms(options_.confirm_window) +
+                           " (its process cannot be probed from this host)"});
+      }
+      continue;
+    }
     // Cannot be probed from here: only what arrives from it tells.
     if (s.heard_since_lapse && !s.lapse_reported) {
       s.lapse_reported = true;

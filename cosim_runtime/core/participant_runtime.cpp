@@ -127,6 +127,7 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
       [this](const Announcement& a) {
         std::lock_guard<std::mutex> lock(mu_);
         orchestrator_ = a;
+        orchestrator_judge_->on_sample(0, std::chrono::steady_clock::now());  // its heartbeat
         cv_.notify_all();
       },
       [this](int alive) {
@@ -453,10 +454,24 @@ int ParticipantRuntime::run() {
   announce(ParticipantState::ready, "");
 
   std::unique_lock<std::mutex> lock(mu_);
+  const auto heartbeat = std::chrono::milliseconds(scenario_.faults.lease_ns / 2'000'000);
+  auto last_heartbeat = std::chrono::steady_clock::now();
   while (!shutdown_ && !failed_ && !orchestrator_lost_ && !swapped_out_ &&
          !signal_flag().raised()) {
     cv_.wait_for(lock, std::chrono::milliseconds(100));
     judge_orchestrator_locked();
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_heartbeat >= heartbeat) {
+      // A sample on our liveliness topic every half lease: for the orchestrator, proof of
+      // life after a lapse (a participant whose dones are implied sends nothing else).
+      Announcement a;
+      a.run_id = options_.run_id;
+      a.name = options_.name;
+      a.pid = static_cast<std::int32_t>(getpid());
+      a.host = host_name();
+      alive_writer_.write(a);
+      last_heartbeat = now;
+    }
   }
   const bool failed = failed_;
   const bool lost = orchestrator_lost_ && !shutdown_;

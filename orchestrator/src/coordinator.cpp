@@ -22,6 +22,8 @@ LivenessJudge::Options judge_options(const CoordinatorOptions& o) {
   // A participant on another host cannot be probed: five leases of silence (at least 2 s, a
   // loaded host's scheduling hiccup) after a lapse make the verdict.
   j.confirm_window = std::max(std::chrono::milliseconds(2000), 5 * o.lease);
+  // Participants heartbeat every half lease while they step (ParticipantRuntime::run).
+  j.silence_is_lapse = true;
   return j;
 }
 
@@ -71,6 +73,7 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
         topics::alive_qos(
             std::chrono::duration_cast<std::chrono::nanoseconds>(options_.lease).count()));
     orchestrator_alive_writer_.write(self);
+    self_ = self;
   }
   admission_writer_ =
       make_writer<Announcement>(*transport_, topics::kAdmission, topics::admission_qos());
@@ -100,7 +103,12 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
       std::chrono::duration_cast<std::chrono::nanoseconds>(options_.lease).count());
   for (std::size_t i = 0; i < n; ++i)
     alive_readers_.push_back(make_reader<Announcement>(
-        *transport_, topics::alive(expected_[i].name), alive_qos, [](const Announcement&) {},
+        *transport_, topics::alive(expected_[i].name), alive_qos,
+        [this, i](const Announcement&) {
+          // Its heartbeat (see ParticipantRuntime::run): proof of life after a lapse.
+          std::lock_guard<std::mutex> lock(mu_);
+          judge_.on_sample(i, std::chrono::steady_clock::now());
+        },
         [this, i](int alive) {
           // A hint only: the judge confirms it (probe or silence) in drive() before anyone is
           // declared lost. Before stepping, a participant that dies is reported by the launcher
@@ -637,11 +645,14 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
   driving_ = true;
   current_ = 0;
   t_first_grant_ = t_last_done_ = std::chrono::steady_clock::now();
+  // Every participant is ready and heartbeating: silence is counted from here.
+  for (std::size_t i = 0; i < expected_.size(); ++i) judge_.on_sample(i, t_first_grant_);
   grant_locked(0, true);  // swaps start at step 1 at the earliest (scenario and requests)
   StepIndex last_seen = -1;
   auto last_progress_print = std::chrono::steady_clock::now();
   auto last_change = last_progress_print;
   auto last_regrant = last_progress_print;
+  auto last_heartbeat = last_progress_print;
   // The judge probes local processes every quarter lease, so a frozen one is named within
   // about a lease (and every 100 ms at most, for long leases).
   const auto tick = std::clamp<std::chrono::milliseconds>(
@@ -651,6 +662,12 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
     const auto now = std::chrono::steady_clock::now();
     judge_locked(now);
     if (finished_ || !failure_.empty()) break;
+    if (now - last_heartbeat >= options_.lease / 2) {
+      // A sample on our liveliness topic: participants count it as proof of life after a
+      // lapse, whatever their vendor makes of liveliness (see liveness.hpp).
+      orchestrator_alive_writer_.write(self_);
+      last_heartbeat = now;
+    }
     if (completed_ != last_seen || !paused_for_.empty()) {
       if (completed_ != last_seen) last_seen = completed_;
       last_change = last_regrant = now;

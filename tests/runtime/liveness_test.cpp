@@ -161,6 +161,43 @@ TEST(LivenessJudge, AnUnprobeableLapseIsClearedByAnySampleAndLostAfterTheWindow)
   EXPECT_TRUE(k.tick(t0 + 10s, local(code)).empty());
 }
 
+TEST(LivenessJudge, SilenceOfAHeartbeatingUnprobeableOneIsALossWithoutAnyLapse) {
+  auto o = options();
+  o.silence_is_lapse = true;
+  LivenessJudge j(2, o);
+  char code = 'R';
+  const auto t0 = Clock::now();
+  j.on_sample(1, t0);
+  EXPECT_TRUE(j.tick(t0 + 600ms, local(code)).empty());
+  j.on_sample(1, t0 + 700ms);  // a heartbeat
+  EXPECT_TRUE(j.tick(t0 + 1500ms, local(code)).empty());
+  const auto f = j.tick(t0 + 1701ms, local(code));
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].who, 1u);
+  EXPECT_EQ(f[0].kind, LivenessJudge::Kind::lost);
+  EXPECT_NE(f[0].detail.find("not even its heartbeat"), std::string::npos) << f[0].detail;
+  // Without the option, silence alone is no verdict (the orchestrator does not heartbeat
+  // while it waits for participants to join).
+  LivenessJudge k(2, options());
+  k.on_sample(1, t0);
+  EXPECT_TRUE(k.tick(t0 + 10s, local(code)).empty());
+}
+
+TEST(LivenessJudge, ALapseDuringAShortStopSaysSo) {
+  LivenessJudge j(1, options());
+  char code = 'T';
+  const auto t0 = Clock::now();
+  j.on_lapse(0, t0);
+  EXPECT_TRUE(j.tick(t0 + 10ms, local(code)).empty());
+  code = 'S';
+  const auto f = j.tick(t0 + 150ms, local(code));
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].kind, LivenessJudge::Kind::lapsed);
+  EXPECT_NE(f[0].detail.find("was stopped for about 140 ms and runs again (state S)"),
+            std::string::npos)
+      << f[0].detail;
+}
+
 TEST(LivenessJudge, ForgottenParticipantsGetNoVerdicts) {
   LivenessJudge j(1, options());
   char code = '?';

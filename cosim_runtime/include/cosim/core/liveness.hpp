@@ -17,7 +17,8 @@
 //     for longer than `stop_limit` is lost as frozen, a shorter STOP/CONT is harmless;
 //   - a watched process on another host cannot be probed: a lapse opens a confirmation window
 //     (`confirm_window`) in which any sample from it (a done, an announcement, liveliness
-//     regained) clears it; when the window closes with nothing heard, it is lost.
+//     regained) clears it; when the window closes with nothing heard, it is lost. With
+//     `silence_is_lapse` (heartbeating watched ones), silence alone for the window is lost too.
 #include <sys/types.h>
 
 #include <chrono>
@@ -55,6 +56,9 @@ class LivenessJudge {
     std::chrono::milliseconds lease{1000};           // the watched writers' lease (for messages)
     std::chrono::milliseconds stop_limit{1000};      // a stopped process longer than this is lost
     std::chrono::milliseconds confirm_window{5000};  // unprobeable: how long a lapse may last
+    // Unprobeable ones that send heartbeats: silence for confirm_window is a loss even without
+    // a lapse (Fast DDS 2.9 may never report one, see above). Needs on_sample() at the start.
+    bool silence_is_lapse = false;
   };
   enum class Kind {
     lapsed,    // liveliness lapsed but the process is alive: an event, never a loss
@@ -98,6 +102,8 @@ class LivenessJudge {
     std::optional<Clock::time_point> heard_since_lapse;       // the last sample since the lapse
     std::optional<std::chrono::milliseconds> regained_after;  // a lapse ended; not told yet
     char stopped_code = 'T';
+    std::optional<std::chrono::milliseconds> stopped_in_lapse;  // a stop seen during the lapse
+    std::optional<Clock::time_point> last_heard;                // the last sample of any kind
   };
   Options options_;
   std::vector<State> state_;

@@ -187,6 +187,7 @@ class Coordinator {
   std::unique_ptr<Transport> transport_;
   Writer<Announcement> orchestrator_writer_;        // who drives this run id (see refuse_if_...)
   Writer<Announcement> orchestrator_alive_writer_;  // our liveliness, faults.lease
+  Announcement self_;                               // what it carries: our pid and host
   Writer<Announcement> admission_writer_;
   Writer<RunConfig> config_writer_;
   Writer<Roster> roster_writer_;
