@@ -12,6 +12,7 @@
 #include <random>
 
 #include "cosim/core/duration.hpp"
+#include "cosim/core/liveness.hpp"
 #include "cosim/core/participant_runtime.hpp"
 #include "cosim/core/run_id.hpp"
 #include "cosim/core/signal_flag.hpp"
@@ -284,6 +285,10 @@ int execute_run(const RunRequest& rq) {
     // deadline): it is out of the roster and must not linger.
     for (const auto& r : coord->roster().entries)
       if (!r.present) launcher.kill_child(r.name);
+    // A frozen child (SIGSTOP) would sit out both graces of stop_all: it cannot finish.
+    for (const auto& c : launcher.children())
+      if (!c.exited && probe_process(c.pid).state == ProcessState::stopped)
+        launcher.kill_child(c.name);
     if (status == "completed") coord->wait_finished(std::chrono::seconds(10));
     launcher.stop_all(std::chrono::milliseconds(status == "completed" ? 10000 : 3000));
     // Lost data outranks the run's own outcome: a completed run that lost a log line or a

@@ -28,3 +28,7 @@ cosim_add_test(NAME sweep_integration_test LABEL integration TIMEOUT 900
 # Run ids, a second orchestrator, shared run directories, a full disk (issue 17, defects 1-3).
 cosim_add_test(NAME run_isolation_integration_test LABEL integration TIMEOUT 600
   SOURCES run_isolation_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# Truthful fault detection (issue 17, items 4, 5, 8): frozen participants on both vendors, a
+# short STOP/CONT, a stopped orchestrator, a second process under a name in use.
+cosim_add_test(NAME fault_detection_integration_test LABEL integration TIMEOUT 600
+  SOURCES fault_detection_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
