@@ -228,8 +228,9 @@ TEST(Failover, Kill9OfTheActiveControllerAtARandomStepLeavesThePlantRecordingByt
 }
 
 TEST(Failover, AStalledControllerMissesTheStepDeadlineAndTheStandbyTakesOver) {
-  // SIGSTOP keeps the process (and, with a 30 s lease, its liveliness) alive but stalled: only
-  // the step deadline can tell. The plant waits on it too, but the stall's root is blamed.
+  // SIGSTOP keeps the process alive but stalled; with a 30 s lease (a frozen process is lost
+  // after a lease) the step deadline comes first. The plant waits on it too, but the stall's
+  // root is blamed, and the probe says its process is stopped.
   const std::vector<std::string> sets = {"duration=20s"};
   const std::string& ref = reference_run("cmg_failover", sets);
   const std::string dir = scratch_dir("stalled");
@@ -251,6 +252,14 @@ TEST(Failover, AStalledControllerMissesTheStepDeadlineAndTheStandbyTakesOver) {
   EXPECT_NE(fo[0]["detail"].get<std::string>().find("missed the step deadline"), std::string::npos);
   EXPECT_NE(fo[0]["detail"].get<std::string>().find("it waits on the outputs of controller"),
             std::string::npos);
+  // The one really stuck is named: the controller's process is stopped (the deadline came before
+  // the 30 s lease, and the probe says so).
+  EXPECT_NE(fo[0]["detail"].get<std::string>().find("'controller' (pid " + std::to_string(victim) +
+                                                    ", host "),
+            std::string::npos)
+      << fo[0]["detail"];
+  EXPECT_NE(fo[0]["detail"].get<std::string>().find("is stopped (state T)"), std::string::npos)
+      << fo[0]["detail"];
   EXPECT_EQ(read_file(dir + "/plant.state.csv"), read_file(ref + "/plant.state.csv"));
 }
 
