@@ -7,7 +7,10 @@ Usage: scripts/fault_campaign.py [--build build] [--dds fast,cyclone] [--out DIR
 Each trial is one `cosim run`, a fault injected once the plant has recorded 300 steps, and these
 checks, printed as one table row:
   detected   the run ended as expected: aborted (exit 1) for a kill -9 or a freeze, completed
-             (exit 0) for a STOP/CONT the run must ride out
+             (exit 0) for a STOP/CONT the run must ride out; for a killed orchestrator, every
+             participant exited
+Faults: kill9; stop (for good; the orchestrator: 12 s, past the participants' 10 s window, then
+CONT); stopcont_short (CONT after half a lease); stopcont_long (CONT after three leases).
   named      an abort names the right participant and cause ("killed by signal 9", "frozen");
              a completed run has no fault event
   manifest   manifest.json parses and has status, steps and participants (none is expected when
@@ -140,8 +143,8 @@ def trial(bin_dir, scenario, dds, target, fault, base):
             os.kill(pid, signal.SIGSTOP)
             while proc_state(pid) not in ("T", "t", None):
                 time.sleep(0.001)
-            if fault == "stopcont_long":
-                time.sleep(3 * LEASE_S)
+            # Half a lease (harmless) or three (frozen, for a participant) after the stop.
+            time.sleep(3 * LEASE_S if fault == "stopcont_long" else 0.5 * LEASE_S)
             send(pid, signal.SIGCONT)
         try:
             code = proc.wait(timeout=120)
@@ -159,7 +162,6 @@ def trial(bin_dir, scenario, dds, target, fault, base):
         failure = (m or {}).get("failure", "")
         if target == "orchestrator" and fault == "kill9":
             res["manifest"] = "n/a" if m is None else False
-            res["detected"] = code == 128 + 9 or code == -9
             res["named"] = "n/a"
             res["disk"] = csv_complete(run_dir, None)
             outcome = f"killed; participants exit"
@@ -181,6 +183,8 @@ def trial(bin_dir, scenario, dds, target, fault, base):
         while time.time() < end and any(proc_state(p) not in (None, "Z") for p in kids.values()):
             time.sleep(0.05)
         res["noproc"] = all(proc_state(p) in (None, "Z") for p in kids.values())
+        if target == "orchestrator" and fault == "kill9":
+            res["detected"] = res["noproc"]  # the participants noticed, and exited
         return res, outcome
     finally:
         for p in kids.values():  # ours: children of the cosim run we started
