@@ -126,17 +126,25 @@ class Input final : public InputPortBase {
   // The parts of one writer's sample of one step, by part index, as they arrive.
   struct Parts {
     std::vector<Stamped<T>> items;
+    std::vector<char> seen;  // per part: arrived at least once
     std::size_t received = 0;
     bool complete() const { return received != 0 && received == items.size(); }
     void add(const Stamped<T>& s) {
       const std::size_t n = std::max<std::size_t>(s.header.parts, 1);
       if (items.size() != n) {  // first part seen, or a writer that changed its mind
         items.assign(n, Stamped<T>{});
+        seen.assign(n, 0);
         received = 0;
       }
       if (s.header.part >= n) return;  // malformed: never completes, the deadline names it
       items[s.header.part] = s;
-      ++received;
+      // A part may come twice: a standby promoted at a step it computed in shadow republishes
+      // that step's sample unmarked (Output::republish). The copy replaces the first; counted
+      // twice, the sample would never be complete and a recorder of that instance would stall.
+      if (!seen[s.header.part]) {
+        seen[s.header.part] = 1;
+        ++received;
+      }
     }
   };
   std::string source_;        // the wired participant
