@@ -12,6 +12,8 @@
 #include <random>
 
 #include "cosim/core/duration.hpp"
+#include "cosim/core/liveness.hpp"
+#include "cosim/core/participant_runtime.hpp"
 #include "cosim/core/run_id.hpp"
 #include "cosim/core/signal_flag.hpp"
 #include "cosim/core/step_graph.hpp"
@@ -267,8 +269,9 @@ int execute_run(const RunRequest& rq) {
                                              std::to_string(rq.domain),
                                              "--die-with-parent"};
       try {
-        launcher.start(p.name, bin + "/" + svc->executable, args,
-                       (dir / "logs" / (p.name + ".log")).string(), prefix);
+        const ChildProcess& c = launcher.start(p.name, bin + "/" + svc->executable, args,
+                                               (dir / "logs" / (p.name + ".log")).string(), prefix);
+        coord->set_launched(p.name, c.pid);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kRunAborted;
@@ -291,9 +294,14 @@ int execute_run(const RunRequest& rq) {
       return "interrupted by signal " + std::to_string(signal_flag().signal_number());
     for (const auto& c : launcher.poll()) {
       const std::string tail = last_line_of(c.log_path);
-      const std::string how = c.exit_code > 128
-                                  ? "was killed by signal " + std::to_string(c.exit_code - 128)
-                                  : "exited with code " + std::to_string(c.exit_code);
+      // A participant that gave up on the orchestrator is the consequence, not the cause: say
+      // so (the participant confirmed the lapse first, see participant_runtime.cpp).
+      const std::string how =
+          c.exit_code > 128 ? "was killed by signal " + std::to_string(c.exit_code - 128)
+          : c.exit_code == kExitOrchestratorLost
+              ? "exited with code " + std::to_string(c.exit_code) +
+                    " because it lost the orchestrator (it found this orchestrator unresponsive)"
+              : "exited with code " + std::to_string(c.exit_code);
       // The fault policy decides: a failover or a pause goes on, an abort ends the run.
       const std::string abort = coord->participant_lost(
           c.name, "its process " + how + (tail.empty() ? "" : " (its log ends: " + tail + ")"));
@@ -310,6 +318,10 @@ int execute_run(const RunRequest& rq) {
     // deadline): it is out of the roster and must not linger.
     for (const auto& r : coord->roster().entries)
       if (!r.present) launcher.kill_child(r.name);
+    // A frozen child (SIGSTOP) would sit out both graces of stop_all: it cannot finish.
+    for (const auto& c : launcher.children())
+      if (!c.exited && probe_process(c.pid).state == ProcessState::stopped)
+        launcher.kill_child(c.name);
     if (status == "completed") coord->wait_finished(std::chrono::seconds(10));
     launcher.stop_all(std::chrono::milliseconds(status == "completed" ? 10000 : 3000));
     // Lost data outranks the run's own outcome: a completed run that lost a log line or a

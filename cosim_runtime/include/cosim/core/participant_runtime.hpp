@@ -23,11 +23,13 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "cosim/core/liveness.hpp"
 #include "cosim/core/protocol_topics.hpp"
 #include "cosim/core/scenario.hpp"
 #include "cosim/core/service_catalog.hpp"
@@ -51,6 +53,8 @@ enum ExitCode : int {
   kExitBadConfig = 2,
   kExitNoOrchestrator = 3,
   kExitOrchestratorLost = 4,
+  // Refused by the orchestrator: another live process holds this participant's name in the run.
+  kExitNameTaken = 5,
   kExitInterrupted = 130,
 };
 
@@ -122,17 +126,25 @@ class Input final : public InputPortBase {
   // The parts of one writer's sample of one step, by part index, as they arrive.
   struct Parts {
     std::vector<Stamped<T>> items;
+    std::vector<char> seen;  // per part: arrived at least once
     std::size_t received = 0;
     bool complete() const { return received != 0 && received == items.size(); }
     void add(const Stamped<T>& s) {
       const std::size_t n = std::max<std::size_t>(s.header.parts, 1);
       if (items.size() != n) {  // first part seen, or a writer that changed its mind
         items.assign(n, Stamped<T>{});
+        seen.assign(n, 0);
         received = 0;
       }
       if (s.header.part >= n) return;  // malformed: never completes, the deadline names it
       items[s.header.part] = s;
-      ++received;
+      // A part may come twice: a standby promoted at a step it computed in shadow republishes
+      // that step's sample unmarked (Output::republish). The copy replaces the first; counted
+      // twice, the sample would never be complete and a recorder of that instance would stall.
+      if (!seen[s.header.part]) {
+        seen[s.header.part] = 1;
+        ++received;
+      }
     }
   };
   std::string source_;        // the wired participant
@@ -256,6 +268,8 @@ class ParticipantRuntime final : private SourceResolver {
   void progress_locked();
   StepContext context(StepIndex k) const;
   void fail_locked(StepIndex k, const std::string& why);
+  // Confirms a lapse of the orchestrator's liveliness before believing it (see run()).
+  void judge_orchestrator_locked();
   // SourceResolver
   const std::string* source_for(const std::string& wired, bool follow_role,
                                 StepIndex k) const override;
@@ -283,6 +297,8 @@ class ParticipantRuntime final : private SourceResolver {
   Reader<Shutdown> shutdown_reader_;
   Reader<Roster> roster_reader_;
   Writer<Announcement> alive_writer_;  // liveliness toward the orchestrator (scenario's lease)
+  Reader<Announcement> orchestrator_alive_reader_;  // its liveliness, pid and host
+  Reader<Announcement> admission_reader_;
 
   std::vector<std::unique_ptr<InputPortBase>> inputs_;
   std::vector<std::shared_ptr<OutputPortBase>> outputs_;
@@ -310,6 +326,13 @@ class ParticipantRuntime final : private SourceResolver {
   Shutdown shutdown_msg_;
   int alive_orchestrators_ = 0;
   bool orchestrator_lost_ = false;
+  std::string orchestrator_lost_why_;
+  std::optional<Announcement> orchestrator_;  // its pid and host, from kOrchestratorAlive
+  std::unique_ptr<LivenessJudge> orchestrator_judge_;
+  int orchestrator_events_ = 0;  // liveliness events reported (bounded)
+  bool admitted_ = false;
+  bool refused_ = false;
+  std::string refusal_;
 
   // Roster (only with standbys: dynamic_roster_). Every grant names the roster version its step
   // runs under; a step waits until that roster is here.
