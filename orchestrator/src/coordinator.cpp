@@ -37,6 +37,7 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
       judge_(expected_.size(), judge_options(options_)) {
   const std::size_t n = expected_.size();
   launched_pid_.assign(n, 0);
+  remote_.assign(n, 0);
   liveliness_events_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) index_[expected_[i].name] = i;
   done_flags_.assign(n, 0);
@@ -193,7 +194,14 @@ void Coordinator::fail_locked(std::size_t i, const std::string& abort) {
   cv_.notify_all();
 }
 
+void Coordinator::set_remote(const std::string& name) {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = index_.find(name);
+  if (it != index_.end()) remote_[it->second] = 1;
+}
+
 std::optional<ProcessProbe> Coordinator::probe_locked(std::size_t i) const {
+  if (remote_[i]) return std::nullopt;
   pid_t pid = 0;
   auto it = announcements_.find(expected_[i].name);
   if (it != announcements_.end()) {

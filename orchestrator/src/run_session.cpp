@@ -271,7 +271,12 @@ int execute_run(const RunRequest& rq) {
       try {
         const ChildProcess& c = launcher.start(p.name, bin + "/" + svc->executable, args,
                                                (dir / "logs" / (p.name + ".log")).string(), prefix);
-        coord->set_launched(p.name, c.pid);
+        // Behind a launch prefix the pid may be ssh's, not the participant's: such a
+        // participant is judged as remote (the launcher still reports its prefix's exit).
+        if (prefix.empty())
+          coord->set_launched(p.name, c.pid);
+        else
+          coord->set_remote(p.name);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kRunAborted;

@@ -115,6 +115,11 @@ class Coordinator {
   // (with the exit code), and another process announcing itself under `name` is refused even
   // if it comes first.
   void set_launched(const std::string& name, int pid);
+  // `name` runs on another host of the scenario (`host:`, issue 13), even if its process is
+  // visible here (a namespace host of the test bed shares our pids): it is judged as remote —
+  // by silence over the confirmation window, never by a probe of a process that may be alive
+  // but cut off from the run's network.
+  void set_remote(const std::string& name);
 
   // A participant is gone (its process exited, its liveliness lapsed, it missed the deadline).
   // Applies its fault policy; returns the reason to abort the run, or "" when the run goes on
@@ -212,6 +217,7 @@ class Coordinator {
   std::vector<char> ever_alive_;    // liveliness seen at least once
   LivenessJudge judge_;
   std::vector<int> launched_pid_;         // 0: not launched by us
+  std::vector<char> remote_;              // placed on another host: never probed
   std::map<std::string, bool> answered_;  // "name pid host" -> admitted
   std::vector<int> liveliness_events_;    // per participant, to bound the manifest
   std::vector<PendingSwap> swaps_;
