@@ -345,6 +345,15 @@ int execute_run(const RunRequest& rq) {
     manifest["steps_per_s"] = wall_s > 0 ? static_cast<double>(steps) / wall_s : 0.0;
     manifest["total_wall_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    if (placement && !first_cause.empty()) {
+      // Name the host of a placed participant the failure is about (a cut link shows here).
+      for (const auto& p : sc.participants)
+        if (!p.host.empty() && p.host != placement->local_host() &&
+            first_cause.find("'" + p.name + "'") != std::string::npos) {
+          first_cause += " ['" + p.name + "' was on " + placement->where(p) + "]";
+          break;
+        }
+    }
     if (!first_cause.empty()) {
       manifest["failure"] = first_cause;
       if (!failure.empty())

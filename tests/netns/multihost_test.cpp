@@ -229,3 +229,76 @@ TEST(MultiHost, TheTendonMoveWithItsControllerOnAnotherHostIsByteIdentical) {
   for (const char* f : {"plant.state.csv", "controller.command.csv"})
     EXPECT_EQ(read_file(out + "/" + f), read_file(ref + "/" + f)) << f;
 }
+
+namespace {
+
+// cmg_multihost for 30 s on `bed` in the background; the controller's host (3) is cut off once
+// the plant has recorded 1000 steps. Returns the run's exit code.
+int run_and_cut_host_3(const Testbed& bed, const std::string& out,
+                       const std::vector<std::string>& sets) {
+  std::vector<std::string> args = {"netns",
+                                   "exec",
+                                   bed.ns(1),
+                                   bin_dir() + "/cosim",
+                                   "run",
+                                   scenario("cmg_multihost"),
+                                   "--quiet",
+                                   "--set",
+                                   "duration=30s",
+                                   "--set",
+                                   "faults.lease=500ms",
+                                   "--out",
+                                   out};
+  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+  for (int k = 1; k <= 3; ++k)
+    args.insert(args.end(),
+                {"--set", "hosts.h" + std::to_string(k) + ".launch=ip netns exec " + bed.ns(k)});
+  const std::string ip = run_command("sh -c 'command -v ip'").output;
+  const pid_t run = start_background(ip.substr(0, ip.find('\n')), args, out + ".log");
+  EXPECT_TRUE(wait_for_lines(out + "/plant.state.csv", 1000)) << read_file(out + ".log");
+  // The cable of host 3 pulled: its processes live on, unreachable.
+  EXPECT_EQ(run_command("ip -n " + bed.name() + "-sw link set h3 down").exit_code, 0);
+  return wait_exit(run);
+}
+
+}  // namespace
+
+TEST(MultiHost, AHostCutOffMidRunAbortsNamingItsHost) {
+  std::string why;
+  if (!can_make_namespaces(why)) GTEST_SKIP() << why;
+  Testbed bed("mc" + std::to_string(getpid()));
+  ASSERT_EQ(bed.run("up --hosts 3").exit_code, 0);
+  const std::string out = scratch_dir("multihost_cut");
+  EXPECT_NE(run_and_cut_host_3(bed, out, {}), 0) << read_file(out + ".log");
+  const auto m = read_manifest(out);
+  EXPECT_EQ(m["status"], "aborted");
+  const std::string failure = m["failure"];
+  EXPECT_NE(failure.find("'controller'"), std::string::npos) << failure;
+  EXPECT_NE(failure.find("was on host h3 (10.77.0.3)"), std::string::npos) << failure;
+  std::printf("failure: %s\n", failure.c_str());
+  // Every completed step is on disk.
+  EXPECT_GE(lines_of(read_file(out + "/plant.state.csv")).size(), 1000u);
+}
+
+TEST(MultiHost, AHostCutOffMidRunFailsOverToAStandbyOnAnotherHost) {
+  std::string why;
+  if (!can_make_namespaces(why)) GTEST_SKIP() << why;
+  Testbed bed("mf" + std::to_string(getpid()));
+  ASSERT_EQ(bed.run("up --hosts 3").exit_code, 0);
+  const std::string standby =
+      "participants.controller_b={service: cmg_time_optimal, role: controller, standby: true, "
+      "host: h2, inputs: {measurement: sensor.measurement}}";
+  const std::string out = scratch_dir("multihost_cut_failover");
+  ASSERT_EQ(run_and_cut_host_3(bed, out, {standby}), 0) << read_file(out + ".log");
+  const auto m = read_manifest(out);
+  EXPECT_EQ(m["status"], "completed");
+  int failovers = 0;
+  for (const auto& e : m["events"]) failovers += e["kind"] == "failover";
+  EXPECT_EQ(failovers, 1);
+  // The same bytes as the undisturbed run of the same case on one host.
+  const std::string ref = scratch_dir("multihost_cut_reference");
+  const auto r = run_cosim(
+      {"run", scenario("cmg_initial_state"), "--quiet", "--set", "duration=30s", "--out", ref});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_file(out + "/plant.state.csv"), read_file(ref + "/plant.state.csv"));
+}
