@@ -74,16 +74,22 @@ TEST(MultiHost, ADelayedLinkToTheControllerSlowsTheStepsNotTheResults) {
     const std::string duration = delay_ms == 20 ? "1s" : "3s";
     const std::string want =
         one_host_recording("multihost_delay_reference_" + std::to_string(delay_ms), duration);
-    const std::string out = scratch_dir("multihost_delay_" + std::to_string(delay_ms));
-    const auto r = run_placed(bed, "cyclone", out, "--set duration=" + duration);
-    ASSERT_EQ(r.exit_code, 0) << delay_ms << " ms: " << r.output;
-    EXPECT_EQ(read_file(out + "/plant.state.csv"), want) << delay_ms << " ms";
-    const double rate = read_manifest(out)["steps_per_s"];
-    // Two crossings of the delayed link per step (sensor -> controller -> plant).
-    std::printf(
-        "%d ms one way to the controller's host: %.1f steps/s, %.1f ms a step (2 x %d ms "
-        "on the critical path)\n",
-        delay_ms, rate, 1e3 / rate, delay_ms);
+    // Both vendors at 5 ms (a 1 s liveliness lease over a slow link: lapses are confirmed, not
+    // believed); Cyclone at 20 ms.
+    for (const std::string dds : {"cyclone", "fast"}) {
+      if (delay_ms == 20 && dds == "fast") continue;
+      const std::string out =
+          scratch_dir("multihost_delay_" + std::to_string(delay_ms) + "_" + dds);
+      const auto r = run_placed(bed, dds, out, "--set duration=" + duration);
+      ASSERT_EQ(r.exit_code, 0) << delay_ms << " ms, " << dds << ": " << r.output;
+      EXPECT_EQ(read_file(out + "/plant.state.csv"), want) << delay_ms << " ms, " << dds;
+      const double rate = read_manifest(out)["steps_per_s"];
+      // Two crossings of the delayed link per step (sensor -> controller -> plant).
+      std::printf(
+          "%s, %d ms one way to the controller's host: %.1f steps/s, %.1f ms a step (2 x %d "
+          "ms on the critical path)\n",
+          dds.c_str(), delay_ms, rate, 1e3 / rate, delay_ms);
+    }
     ASSERT_EQ(bed.run("down").exit_code, 0);
   }
 }
