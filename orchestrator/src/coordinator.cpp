@@ -631,20 +631,40 @@ void Coordinator::maybe_advance_locked() {
   // Not past a failure: the step a loss names must be the manifest's `steps` (the done
   // listener would otherwise go on granting until the drive loop sees the failure).
   if (!driving_ || finished_ || !paused_for_.empty() || !failure_.empty()) return;
+  if (grant_pending_) return;  // this step is complete; the next one waits for its release
   for (std::size_t i = 0; i < expected_.size(); ++i)
     if (awaited_locked(i)) return;
   completed_ = current_ + 1;
   t_last_done_ = std::chrono::steady_clock::now();
   cv_.notify_all();
+  if (pacer_) pacer_->step_done(current_, t_last_done_);
   if (completed_ >= config_.steps) {
     finished_ = true;
     return;
   }
+  if (pacer_ && t_last_done_ < pacer_->release_time(current_ + 1)) {
+    grant_pending_ = true;  // the drive loop grants it at its release time
+    return;
+  }
+  grant_next_locked();
+}
+
+void Coordinator::grant_next_locked() {
+  grant_pending_ = false;
   ++current_;
   std::fill(done_flags_.begin(), done_flags_.end(), 0);
   const std::uint32_t before = roster_.version;
   apply_swaps_locked(current_);
   grant_locked(current_, roster_.version != before);
+}
+
+nlohmann::json Coordinator::pace_report() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (!pacer_) return nullptr;
+  return {{"factor", pacer_->factor()},
+          {"deadline_misses", pacer_->deadline_misses()},
+          {"worst_lateness_s", pacer_->worst_lateness_s()},
+          {"worst_step", pacer_->worst_step()}};
 }
 
 DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>& on_progress,
@@ -653,6 +673,10 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
   driving_ = true;
   current_ = 0;
   t_first_grant_ = t_last_done_ = std::chrono::steady_clock::now();
+  if (options_.pace > 0) {
+    pacer_.emplace(options_.pace, config_.step_ns);
+    pacer_->start(t_first_grant_);
+  }
   // Every participant is ready and heartbeating: silence is counted from here.
   for (std::size_t i = 0; i < expected_.size(); ++i) judge_.on_sample(i, t_first_grant_);
   grant_locked(0, true);  // swaps start at step 1 at the earliest (scenario and requests)
@@ -666,8 +690,17 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
   const auto tick = std::clamp<std::chrono::milliseconds>(
       options_.lease / 4, std::chrono::milliseconds(20), std::chrono::milliseconds(100));
   while (!finished_ && failure_.empty()) {
-    cv_.wait_for(lock, tick);
-    const auto now = std::chrono::steady_clock::now();
+    if (grant_pending_)
+      cv_.wait_until(lock, std::min(std::chrono::steady_clock::now() + tick,
+                                    pacer_->release_time(current_ + 1)));
+    else
+      cv_.wait_for(lock, tick);
+    auto now = std::chrono::steady_clock::now();
+    if (grant_pending_ && failure_.empty() && paused_for_.empty() &&
+        now >= pacer_->release_time(current_ + 1)) {
+      grant_next_locked();
+      now = std::chrono::steady_clock::now();
+    }
     judge_locked(now);
     if (finished_ || !failure_.empty()) break;
     if (now - last_heartbeat >= options_.lease / 2) {
@@ -676,7 +709,7 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
       orchestrator_alive_writer_.write(self_);
       last_heartbeat = now;
     }
-    if (completed_ != last_seen || !paused_for_.empty()) {
+    if (completed_ != last_seen || !paused_for_.empty() || grant_pending_) {
       if (completed_ != last_seen) last_seen = completed_;
       last_change = last_regrant = now;
     } else if (now - last_regrant > std::chrono::milliseconds(500) && !finished_) {

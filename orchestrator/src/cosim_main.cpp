@@ -4,6 +4,7 @@
 // measures DDS round trips and lock-step rates; `cosim swap` asks a running orchestrator to
 // swap a role's active instance.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 
 #include "cosim/core/command_line.hpp"
@@ -35,6 +36,19 @@ void add_run_options(CLI::App& cmd, cosim::RunRequest& rq, std::vector<std::stri
   cmd.add_option("--join-timeout", rq.join_timeout_s, "seconds to wait for every participant")
       ->capture_default_str();
   cmd.add_flag("--quiet", rq.quiet, "no progress lines");
+  cmd.add_option("--pace", rq.pace,
+                 "REALTIME_FACTOR: release step k no earlier than k*step/FACTOR of wall-clock "
+                 "time (1 = real time); late steps are counted in the manifest")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            try {
+              const double x = std::stod(v);
+              if (x > 0 && std::isfinite(x)) return "";
+            } catch (const std::exception&) {
+            }
+            return "must be a positive number (1 = real time), got '" + v + "'";
+          },
+          "FACTOR"));
 }
 
 }  // namespace

@@ -159,7 +159,8 @@ void RunDirectory::clear_previous_run() const {
     // A run of an older cosim lists no files: its resolved scenario says what it wrote.
     if (!listed && fs::exists(scenario_yaml)) {
       std::ifstream in(scenario_yaml);
-      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const std::string text((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
       files = run_files(parse_scenario(text, scenario_yaml.string(), {}), true);
       listed = true;
     }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -76,6 +77,16 @@ void print_summary(const nlohmann::json& m, const fs::path& dir) {
               format_seconds(m["step_ns"].get<std::int64_t>()).c_str());
   std::printf("wall time    %.3f s, %.0f steps/s\n", m["wall_s"].get<double>(),
               m["steps_per_s"].get<double>());
+  if (m.contains("pace")) {
+    const auto& p = m["pace"];
+    const long long late = p["deadline_misses"].get<long long>();
+    std::printf("pace         %gx real time: %lld steps done late", p["factor"].get<double>(),
+                late);
+    if (late > 0)
+      std::printf(" (worst %.3f ms, step %lld)", p["worst_lateness_s"].get<double>() * 1e3,
+                  p["worst_step"].get<long long>());
+    std::printf("\n");
+  }
   if (m.contains("metrics") && m["metrics"].is_object() && m["metrics"].contains("final_theta_x")) {
     const auto& x = m["metrics"];
     std::printf("final        theta_x = %.3e rad, theta_y = %.3e rad, theta_z = %.3e rad\n",
@@ -174,6 +185,12 @@ int execute_run(const RunRequest& rq) {
   copts.step_deadline = std::chrono::milliseconds(sc.faults.step_deadline_ns / 1'000'000);
   copts.pause_timeout = std::chrono::milliseconds(sc.faults.pause_timeout_ns / 1'000'000);
   for (const auto& w : sc.swaps) copts.swaps.push_back({w.at_step, w.role, w.to, w.strict});
+  if (rq.pace < 0 || !std::isfinite(rq.pace)) {
+    std::fprintf(stderr, "error: --pace must be a positive number (1 = real time), got %g\n",
+                 rq.pace);
+    return kRunBadInput;
+  }
+  copts.pace = rq.pace;
   // A given id may be a live run's (a generated one has this process's pid and 32 random bits).
   if (!rq.run_id.empty()) copts.run_id_check = kRunIdCheck;
   const Vendor own_vendor = rq.dds == "fast" || rq.dds == "mixed" ? Vendor::fast : Vendor::cyclone;
@@ -343,6 +360,7 @@ int execute_run(const RunRequest& rq) {
     manifest["steps"] = steps;
     manifest["wall_s"] = wall_s;
     manifest["steps_per_s"] = wall_s > 0 ? static_cast<double>(steps) / wall_s : 0.0;
+    if (const auto pace = coord->pace_report(); !pace.is_null()) manifest["pace"] = pace;
     manifest["total_wall_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     if (placement && !first_cause.empty()) {

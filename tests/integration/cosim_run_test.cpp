@@ -550,3 +550,30 @@ TEST(CosimOrchestrate, MissingParticipantsAreNamedWhenTheJoinTimesOut) {
   EXPECT_NE(r.output.find("controller (never joined)"), std::string::npos) << r.output;
   EXPECT_EQ(read_manifest(dir)["status"], "aborted");
 }
+
+// --pace (issue 13): grants are held to k h / FACTOR of wall-clock time. The bytes do not
+// change; the run cannot be faster than its pace (the last step's grant is released at
+// 199 x 5 ms / FACTOR: a lower bound by construction, not a timing assumption); late steps are
+// counted in the manifest.
+TEST(CosimRun, APacedRunKeepsItsBytesAndIsNeverFasterThanItsPace) {
+  const std::string free_run = scratch_dir("paced_free"), paced = scratch_dir("paced_1x"),
+                    quick = scratch_dir("paced_4x");
+  ASSERT_EQ(run_cosim({"run", scenario("cmg_initial_state"), "--quiet", "--set", "duration=1s",
+                       "--out", free_run})
+                .exit_code,
+            0);
+  for (const auto& [dir, factor, floor_s] : {std::tuple{paced, "1", 0.995}, {quick, "4", 0.2487}}) {
+    const auto r = run_cosim({"run", scenario("cmg_initial_state"), "--quiet", "--set",
+                              "duration=1s", "--pace", factor, "--out", dir});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("x real time: "), std::string::npos) << r.output;
+    EXPECT_EQ(read_file(dir + "/plant.state.csv"), read_file(free_run + "/plant.state.csv"));
+    const auto m = read_manifest(dir);
+    EXPECT_EQ(m["pace"]["factor"].get<double>(), std::stod(factor));
+    EXPECT_GE(m["wall_s"].get<double>(), floor_s);
+    EXPECT_GE(m["pace"]["deadline_misses"].get<int>(), 0);
+  }
+  const auto bad = run_cosim({"run", scenario("cmg_initial_state"), "--pace", "0"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("--pace: must be a positive number"), std::string::npos) << bad.output;
+}

@@ -41,6 +41,7 @@
 
 #include "cosim/core/liveness.hpp"
 #include "cosim/core/protocol_topics.hpp"
+#include "cosim/orchestrator/step_pacer.hpp"
 #include "cosim/transport/transport.hpp"
 
 namespace cosim {
@@ -73,6 +74,7 @@ struct CoordinatorOptions {
   std::chrono::milliseconds step_deadline{10000};  // a step not done by then is a fault
   std::chrono::milliseconds pause_timeout{60000};  // `pause`: wait this long for a replacement
   std::vector<ScheduledSwapRequest> swaps;         // from the scenario
+  double pace = 0;  // > 0: release step k no earlier than k h / pace after the first grant
 };
 
 struct DriveProgress {
@@ -120,6 +122,8 @@ class Coordinator {
   // by silence over the confirmation window, never by a probe of a process that may be alive
   // but cut off from the run's network.
   void set_remote(const std::string& name);
+  // With `pace`: {"factor", "deadline_misses", "worst_lateness_s", "worst_step"}; else null.
+  nlohmann::json pace_report() const;
 
   // A participant is gone (its process exited, its liveliness lapsed, it missed the deadline).
   // Applies its fault policy; returns the reason to abort the run, or "" when the run goes on
@@ -161,6 +165,7 @@ class Coordinator {
   void grant_locked(StepIndex k, bool to_all);
   void publish_roster_locked(StepIndex effective_step);
   void maybe_advance_locked();
+  void grant_next_locked();  // current_ + 1: swaps applied, granted
   std::string lost_locked(std::size_t i, const std::string& reason);
   // Checks a swap against the roster now; "" when it can be applied.
   std::string check_swap_locked(const PendingSwap& s) const;
@@ -232,6 +237,9 @@ class Coordinator {
   std::string paused_for_;
   std::chrono::steady_clock::time_point pause_since_;
   std::chrono::steady_clock::time_point t_first_grant_;
+  // The paced mode (`--pace`): the next step's grant waits for its release time.
+  std::optional<StepPacer> pacer_;
+  bool grant_pending_ = false;
   std::chrono::steady_clock::time_point t_last_done_;
 };
 

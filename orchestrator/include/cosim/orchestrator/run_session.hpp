@@ -19,6 +19,7 @@ struct RunRequest {
   bool launch = true;
   int join_timeout_s = 30;
   bool quiet = false;  // no progress lines
+  double pace = 0;     // --pace: > 0 releases step k no earlier than k h / pace (1 = real time)
 };
 
 enum RunExit : int {
