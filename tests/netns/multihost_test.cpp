@@ -28,6 +28,29 @@ CommandResult run_placed(const Testbed& bed, const std::string& dds, const std::
   return bed.on_host(1, cmd, 240);
 }
 
+// cmg_multihost for 30 s with `sets`, started on host 1 of `bed` in the background.
+pid_t start_placed(const Testbed& bed, const std::string& out,
+                   const std::vector<std::string>& sets) {
+  std::vector<std::string> args = {"netns",
+                                   "exec",
+                                   bed.ns(1),
+                                   bin_dir() + "/cosim",
+                                   "run",
+                                   scenario("cmg_multihost"),
+                                   "--quiet",
+                                   "--set",
+                                   "duration=30s",
+                                   "--out",
+                                   out};
+  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+  for (int k = 1; k <= 3; ++k)
+    args.insert(args.end(),
+                {"--set", "hosts.h" + std::to_string(k) + ".launch=ip netns exec " + bed.ns(k)});
+  // start_background execs a path: ip from the PATH the test runs with.
+  const std::string ip = run_command("sh -c 'command -v ip'").output;
+  return start_background(ip.substr(0, ip.find('\n')), args, out + ".log");
+}
+
 std::string one_host_recording(const std::string& name, const std::string& duration = "3s") {
   const std::string dir = scratch_dir(name);
   const auto r = run_cosim({"run", scenario("cmg_initial_state"), "--quiet", "--set",
@@ -173,28 +196,7 @@ TEST(MultiHost, ALiveSwapFromAFourthHostLandsAsIfScheduled) {
       "participants.controller_b={service: cmg_time_optimal, role: controller, standby: true, "
       "host: h3, inputs: {measurement: sensor.measurement}}";
   const std::string out = scratch_dir("multihost_swap");
-  std::vector<std::string> args = {"netns",
-                                   "exec",
-                                   bed.ns(1),
-                                   bin_dir() + "/cosim",
-                                   "run",
-                                   scenario("cmg_multihost"),
-                                   "--quiet",
-                                   "--set",
-                                   "duration=30s",
-                                   "--set",
-                                   standby,
-                                   "--set",
-                                   "hosts.h4={address: 10.77.0.4}",
-                                   "--out",
-                                   out};
-  for (int k = 1; k <= 3; ++k) {
-    args.push_back("--set");
-    args.push_back("hosts.h" + std::to_string(k) + ".launch=ip netns exec " + bed.ns(k));
-  }
-  // start_background execs a path: ip from the PATH the test runs with.
-  const std::string ip = run_command("sh -c 'command -v ip'").output;
-  const pid_t run = start_background(ip.substr(0, ip.find('\n')), args, out + ".log");
+  const pid_t run = start_placed(bed, out, {standby, "hosts.h4={address: 10.77.0.4}"});
   ASSERT_FALSE(wait_for_run_id(out).empty()) << read_file(out + ".log");
   // Host 4 runs no participant: the request crosses the network to the orchestrator on host 1.
   const auto swap = bed.on_host(
@@ -242,25 +244,9 @@ namespace {
 // the plant has recorded 1000 steps. Returns the run's exit code.
 int run_and_cut_host_3(const Testbed& bed, const std::string& out,
                        const std::vector<std::string>& sets) {
-  std::vector<std::string> args = {"netns",
-                                   "exec",
-                                   bed.ns(1),
-                                   bin_dir() + "/cosim",
-                                   "run",
-                                   scenario("cmg_multihost"),
-                                   "--quiet",
-                                   "--set",
-                                   "duration=30s",
-                                   "--set",
-                                   "faults.lease=500ms",
-                                   "--out",
-                                   out};
-  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
-  for (int k = 1; k <= 3; ++k)
-    args.insert(args.end(),
-                {"--set", "hosts.h" + std::to_string(k) + ".launch=ip netns exec " + bed.ns(k)});
-  const std::string ip = run_command("sh -c 'command -v ip'").output;
-  const pid_t run = start_background(ip.substr(0, ip.find('\n')), args, out + ".log");
+  std::vector<std::string> all = {"faults.lease=500ms"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  const pid_t run = start_placed(bed, out, all);
   EXPECT_TRUE(wait_for_lines(out + "/plant.state.csv", 1000)) << read_file(out + ".log");
   // The cable of host 3 pulled: its processes live on, unreachable.
   EXPECT_EQ(run_command("ip -n " + bed.name() + "-sw link set h3 down").exit_code, 0);
