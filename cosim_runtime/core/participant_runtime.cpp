@@ -438,14 +438,12 @@ int ParticipantRuntime::run() {
   // refused process never counts as the name's liveliness.
   alive_writer_ = make_writer<Announcement>(*transport_, topics::alive(options_.name),
                                             topics::alive_qos(scenario_.faults.lease_ns));
-  {
-    Announcement a;
-    a.run_id = options_.run_id;
-    a.name = options_.name;
-    a.pid = static_cast<std::int32_t>(getpid());
-    a.host = host_name();
-    alive_writer_.write(a);
-  }
+  Announcement alive;  // what every write on our liveliness topic says
+  alive.run_id = options_.run_id;
+  alive.name = options_.name;
+  alive.pid = static_cast<std::int32_t>(getpid());
+  alive.host = host_name();
+  alive_writer_.write(alive);
   {
     std::lock_guard<std::mutex> lock(mu_);
     stepping_ = true;
@@ -464,12 +462,7 @@ int ParticipantRuntime::run() {
     if (now - last_heartbeat >= heartbeat) {
       // A sample on our liveliness topic every half lease: for the orchestrator, proof of
       // life after a lapse (a participant whose dones are implied sends nothing else).
-      Announcement a;
-      a.run_id = options_.run_id;
-      a.name = options_.name;
-      a.pid = static_cast<std::int32_t>(getpid());
-      a.host = host_name();
-      alive_writer_.write(a);
+      alive_writer_.write(alive);
       last_heartbeat = now;
     }
   }

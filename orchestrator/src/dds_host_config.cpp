@@ -86,6 +86,15 @@ std::vector<std::string> DdsHostFiles::environment() const {
           "FASTDDS_DEFAULT_PROFILES_FILE=" + fastdds};
 }
 
+std::vector<std::string> launch_words(const HostSpec& h, const DdsHostFiles& f) {
+  std::vector<std::string> words;
+  std::istringstream in(h.launch);
+  for (std::string w; in >> w;) words.push_back(w);
+  words.push_back("env");
+  for (const auto& v : f.environment()) words.push_back(v);
+  return words;
+}
+
 namespace {
 
 void write_text(const fs::path& p, const std::string& text) {

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
-#include <sstream>
 #include <thread>
 
 #include "cosim/orchestrator/dds_host_config.hpp"
@@ -18,20 +17,6 @@
 namespace fs = std::filesystem;
 
 namespace cosim {
-namespace {
-
-// `launch` words then `env` with the host's DDS files ({} for a host without launch: here).
-std::vector<std::string> prefix_for(const HostSpec& h, const DdsHostFiles& f) {
-  std::vector<std::string> words;
-  std::istringstream in(h.launch);
-  for (std::string w; in >> w;) words.push_back(w);
-  words.push_back("env");
-  for (const auto& v : f.environment()) words.push_back(v);
-  return words;
-}
-
-}  // namespace
-
 int run_latency(const LatencyRequest& rq) {
   const std::string bin = executable_dir();
   const std::string path =
@@ -79,12 +64,12 @@ int run_latency(const LatencyRequest& rq) {
   ProcessLauncher launcher;
   try {
     launcher.start("echo", pingpong, {"--echo", "--echo-dds", rq.dds, "--partition", partition},
-                   (work / "echo.log").string(), prefix_for(*b, files.at(b->name)));
+                   (work / "echo.log").string(), launch_words(*b, files.at(b->name)));
     launcher.start(
         "ping", pingpong,
         {"--no-spawn", "--ping-dds", rq.dds, "--echo-dds", rq.dds, "--partition", partition,
          "--count", std::to_string(rq.count), "--samples", fs::absolute(rq.out_file).string()},
-        (work / "ping.log").string(), prefix_for(*a, files.at(a->name)));
+        (work / "ping.log").string(), launch_words(*a, files.at(a->name)));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

@@ -1,7 +1,6 @@
 #include "cosim/orchestrator/run_placement.hpp"
 
 #include <cstdlib>
-#include <sstream>
 #include <stdexcept>
 
 namespace cosim {
@@ -33,14 +32,7 @@ std::optional<std::vector<std::string>> RunPlacement::launch_prefix(
   const HostSpec& h = host_of(p);
   if (h.name == local_) return std::vector<std::string>{};
   if (h.launch.empty()) return std::nullopt;
-  // The launch command is split at blanks (no shell quoting): `ssh user@host`,
-  // `ip netns exec NS`.
-  std::vector<std::string> words;
-  std::istringstream in(h.launch);
-  for (std::string w; in >> w;) words.push_back(w);
-  words.push_back("env");
-  for (const auto& var : files_.at(h.name).environment()) words.push_back(var);
-  return words;
+  return launch_words(h, files_.at(h.name));
 }
 
 std::string RunPlacement::where(const ParticipantSpec& p) const {

@@ -147,19 +147,6 @@ class SweepExecutor {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-double mean_of(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? NAN : s / static_cast<double>(v.size());
-}
-double sd_of(const std::vector<double>& v) {
-  if (v.size() < 2) return 0;
-  const double m = mean_of(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
-
 // A grid value as an x coordinate: a duration in seconds, a number as is; NAN otherwise.
 double as_x(const std::string& v) {
   try {

@@ -226,6 +226,20 @@ bool within(const BisectValue& lo, const BisectValue& hi, const BisectValue& tol
   return lo.duration ? hi.ns - lo.ns <= tol.ns : hi.number - lo.number <= tol.number;
 }
 
+double mean_of(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? NAN : s / static_cast<double>(v.size());
+}
+
+double sd_of(const std::vector<double>& v) {
+  if (v.size() < 2) return 0;
+  const double m = mean_of(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
 nlohmann::json result_row(const SweepPoint& point, const std::optional<nlohmann::json>& manifest,
                           const std::string& failure) {
   nlohmann::json row;

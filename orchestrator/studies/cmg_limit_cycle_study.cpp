@@ -38,23 +38,10 @@ struct Stat {
 };
 
 Stat stat_of(const std::vector<double>& v) {
-  Stat s;
   std::vector<double> x;
   for (double d : v)
     if (std::isfinite(d)) x.push_back(d);
-  s.n = static_cast<int>(x.size());
-  if (x.empty()) return s;
-  double sum = 0;
-  for (double d : x) sum += d;
-  s.mean = sum / s.n;
-  if (s.n > 1) {
-    double q = 0;
-    for (double d : x) q += (d - s.mean) * (d - s.mean);
-    s.sd = std::sqrt(q / (s.n - 1));
-  } else {
-    s.sd = 0;
-  }
-  return s;
+  return {mean_of(x), sd_of(x), static_cast<int>(x.size())};
 }
 
 // Per delay (ms): the metric's values over the rows of a sweep whose `key` is that delay (or,

@@ -26,6 +26,10 @@ struct DdsHostFiles {
   std::vector<std::string> environment() const;
 };
 
+// How to start a process on host `h`: its `launch` split at blanks (no shell quoting: `ssh
+// user@host`, `ip netns exec NS`), then `env` with the host's DDS files.
+std::vector<std::string> launch_words(const HostSpec& h, const DdsHostFiles& f);
+
 // Writes both files for every host of the scenario; returns them by host name. Throws
 // std::runtime_error naming the file when one cannot be written.
 std::map<std::string, DdsHostFiles> write_dds_host_configs(const Scenario& sc,

@@ -68,6 +68,11 @@ BisectValue parse_tolerance(const std::string& text, const BisectRange& range); 
 BisectValue midpoint(const BisectValue& a, const BisectValue& b);
 bool within(const BisectValue& lo, const BisectValue& hi, const BisectValue& tol);
 
+// The mean (NAN when empty) and sample standard deviation (0 below two values) of a metric
+// over seeds, as the summary, the plots and the studies report them.
+double mean_of(const std::vector<double>& v);
+double sd_of(const std::vector<double>& v);
+
 // One row of results.csv from a run's manifest (or from a run that left none: status "failed"
 // and the reason). Columns: run, status, one per grid key, seed, every metrics.NAME,
 // steps_per_s, wall_s, failure.
