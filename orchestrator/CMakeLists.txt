@@ -27,7 +27,7 @@ add_library(cosim_orchestrator
   studies/tendon_delay_margin_study.cpp
 )
 target_include_directories(cosim_orchestrator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cosim_orchestrator PUBLIC cosim_core cosim_transport nlohmann_json::nlohmann_json
+target_link_libraries(cosim_orchestrator PUBLIC cosim_core cosim_protocol cosim_transport nlohmann_json::nlohmann_json
   Threads::Threads PRIVATE cosim_cmg_time_optimal_law cosim_cmg_polar_law cosim_tendon_target_settings
   cosim_tendon_lqr
   cosim_warnings)

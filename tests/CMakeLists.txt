@@ -1,1 +1,1 @@
-cosim_add_subdirs(transport runtime integration netns)
+cosim_add_subdirs(protocol transport runtime integration netns)

@@ -153,6 +153,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"fast", "cyclone"}))
       ->capture_default_str();
   latency->add_option("--count", latency_rq.count, "round trips")->capture_default_str();
+  latency
+      ->add_option("--size", latency_rq.size,
+                   "bytes per sample: 64 (the fixed fields) to 1048576; a plan or a camera "
+                   "frame is bigger than a state")
+      ->capture_default_str();
   latency->add_option("--out", latency_rq.out_file, "distribution file (delay_us rows)")
       ->required();
 

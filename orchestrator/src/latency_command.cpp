@@ -42,6 +42,12 @@ int run_latency(const LatencyRequest& rq) {
     std::fprintf(stderr, "error: --count must be >= 1\n");
     return 2;
   }
+  if (rq.size < 64 || rq.size > (1 << 20)) {
+    std::fprintf(stderr,
+                 "error: --size %d: a sample is 64 bytes (its fixed fields) to 1048576 bytes\n",
+                 rq.size);
+    return 2;
+  }
   const fs::path work = fs::path(rq.out_file).parent_path().empty()
                             ? fs::path(rq.out_file + ".d")
                             : fs::path(rq.out_file).parent_path() /
@@ -57,19 +63,19 @@ int run_latency(const LatencyRequest& rq) {
   const std::string partition =
       "latency_" + std::to_string(getpid()) + "_" + std::to_string(rd() % 100000000);
   const std::string pingpong = bin + "/cosim_pingpong";
-  std::printf("cosim latency: %s (%s) -> %s (%s), %s, %d round trips of a 64-byte sample\n",
+  std::printf("cosim latency: %s (%s) -> %s (%s), %s, %d round trips of a %d-byte sample\n",
               a->name.c_str(), a->address.c_str(), b->name.c_str(), b->address.c_str(),
-              rq.dds.c_str(), rq.count);
+              rq.dds.c_str(), rq.count, rq.size);
   std::fflush(stdout);
   ProcessLauncher launcher;
   try {
     launcher.start("echo", pingpong, {"--echo", "--echo-dds", rq.dds, "--partition", partition},
                    (work / "echo.log").string(), launch_words(*b, files.at(b->name)));
-    launcher.start(
-        "ping", pingpong,
-        {"--no-spawn", "--ping-dds", rq.dds, "--echo-dds", rq.dds, "--partition", partition,
-         "--count", std::to_string(rq.count), "--samples", fs::absolute(rq.out_file).string()},
-        (work / "ping.log").string(), launch_words(*a, files.at(a->name)));
+    launcher.start("ping", pingpong,
+                   {"--no-spawn", "--ping-dds", rq.dds, "--echo-dds", rq.dds, "--partition",
+                    partition, "--count", std::to_string(rq.count), "--size",
+                    std::to_string(rq.size), "--samples", fs::absolute(rq.out_file).string()},
+                   (work / "ping.log").string(), launch_words(*a, files.at(a->name)));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

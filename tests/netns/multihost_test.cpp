@@ -141,6 +141,13 @@ TEST(MultiHost, TheOrchestratorMustBeOnOneOfTheHosts) {
       << r.output;
 }
 
+TEST(MultiHost, LatencyRefusesASampleSizeOutOfRange) {
+  const auto r = run_cosim({"latency", "--between", "h1", "h3", "--size", "10", "--out",
+                            scratch_dir("mh_size") + ".csv"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--size 10: a sample is 64 bytes"), std::string::npos) << r.output;
+}
+
 TEST(MultiHost, LatencyBetweenTwoHostsIsMeasuredAndReplayedByAChannel) {
   std::string why;
   if (!can_make_namespaces(why)) GTEST_SKIP() << why;
@@ -167,6 +174,21 @@ TEST(MultiHost, LatencyBetweenTwoHostsIsMeasuredAndReplayedByAChannel) {
     ++n;
   }
   EXPECT_EQ(n, 200u);
+  // A 64 KiB sample (a plan, an image) over the same link: over 40 datagrams each way.
+  const std::string big = dir + "/h1_h3_64k.csv";
+  const auto rb = run_cosim({"latency", "--between", "h1", "h3", "--scenario", hosts, "--count",
+                             "20", "--size", "65536", "--out", big});
+  ASSERT_EQ(rb.exit_code, 0) << rb.output;
+  EXPECT_NE(rb.output.find("20 round trips of a 65536-byte sample"), std::string::npos)
+      << rb.output;
+  std::printf("%s", rb.output.c_str());
+  std::size_t nb = 0;
+  for (const auto& line : lines_of(read_file(big))) {
+    if (line.empty() || line[0] == '#' || line == "delay_us") continue;
+    EXPECT_GE(std::stod(line), 5000.0) << line;
+    ++nb;
+  }
+  EXPECT_EQ(nb, 20u);
   // The measured link as a sensor's jitter: a deterministic experiment with that latency.
   const std::string run = dir + "/replayed";
   const auto replay = run_cosim({"run", scenario("cmg_jitter"), "--quiet", "--set",

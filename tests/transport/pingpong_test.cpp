@@ -33,11 +33,14 @@ std::string run(const std::string& command) {
   return out;
 }
 
-TEST_P(TransportPingPong, PrintsTheSummary) {
+std::string bin_dir() {
   // $COSIM_BIN_DIR overrides the build tree's bin directory (e.g. to test an installed tree).
   const char* env = std::getenv("COSIM_BIN_DIR");
-  const std::string bin = (env != nullptr && *env != '\0') ? env : COSIM_DEFAULT_BIN_DIR;
-  const std::string out = run(bin + "/cosim_pingpong --ping-dds " + GetParam().ping +
+  return (env != nullptr && *env != '\0') ? env : COSIM_DEFAULT_BIN_DIR;
+}
+
+TEST_P(TransportPingPong, PrintsTheSummary) {
+  const std::string out = run(bin_dir() + "/cosim_pingpong --ping-dds " + GetParam().ping +
                               " --echo-dds " + GetParam().echo + " --count 200 --warmup 20");
   const auto j = nlohmann::json::parse(out);
   EXPECT_EQ(j.at("ping_vendor"), GetParam().ping);
@@ -48,8 +51,31 @@ TEST_P(TransportPingPong, PrintsTheSummary) {
   }
 }
 
+// `cosim latency --size` (issue 13): samples far over one UDP datagram (fragmented by both
+// vendors) come back whole, between any pair of vendors.
+TEST_P(TransportPingPong, CarriesA256KiBSampleBothWays) {
+  const std::string out =
+      run(bin_dir() + "/cosim_pingpong --ping-dds " + GetParam().ping + " --echo-dds " +
+          GetParam().echo + " --count 20 --warmup 2 --size 262144");
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("size_bytes"), 262144);
+  EXPECT_EQ(j.at("count"), 20);
+  EXPECT_EQ(j.at("mismatched"), 0);
+}
+
+TEST(TransportPingPongSize, RefusesASizeBelowTheFixedFields) {
+  FILE* pipe = popen((bin_dir() + "/cosim_pingpong --size 10 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
+  EXPECT_NE(pclose(pipe), 0);
+  EXPECT_NE(out.find("--size"), std::string::npos) << out;
+}
+
 INSTANTIATE_TEST_SUITE_P(Vendors, TransportPingPong,
-                         ::testing::Values(Pair{"cyclone", "cyclone"}, Pair{"fast", "cyclone"}),
+                         ::testing::Values(Pair{"cyclone", "cyclone"}, Pair{"fast", "cyclone"},
+                                           Pair{"fast", "fast"}, Pair{"cyclone", "fast"}),
                          pair_name);
 
 }  // namespace

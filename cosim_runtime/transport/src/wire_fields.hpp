@@ -85,7 +85,8 @@
 #define COSIM_WIRE_PING_FIELDS(X) \
   X(seq, num, 0)                  \
   X(sent_ns, num, 0)              \
-  X(payload, arr, 0)
+  X(payload, arr, 0)              \
+  X(padding, str, 0)
 
 // SampleHeader: plain Stamped<T>::header travels as member `hdr` (see idl/sample_header.idl).
 #define COSIM_WIRE_SAMPLE_HEADER_FIELDS(X) \

@@ -1,6 +1,7 @@
 // cosim_pingpong: DDS round trip between two processes, for any pair of vendors.
 //
 //   cosim_pingpong --ping-dds fast|cyclone --echo-dds fast|cyclone [--count N] [--warmup W]
+//                  [--size BYTES]
 //
 // The pinger spawns itself as the echo process (--echo), shakes hands (the first ping is
 // re-sent until an echo comes back: matched status alone does not mean samples get through),
@@ -48,8 +49,15 @@ cosim::TopicQos pingpong_qos() {
   return qos;
 }
 
-cosim::Ping make_ping(std::uint64_t seq) {
+// The fixed fields of a Ping (seq, sent_ns, payload): the smallest --size.
+constexpr std::size_t kFixedPingBytes = 64;
+constexpr std::size_t kMaxPingBytes = 1 << 20;
+
+// `size` bytes of sample content: the fixed fields and size - 64 characters of padding (the
+// serialized sample adds the string's 4-byte length and its terminating NUL).
+cosim::Ping make_ping(std::uint64_t seq, std::size_t size) {
   cosim::Ping p;
+  if (size > kFixedPingBytes) p.padding.assign(size - kFixedPingBytes, 'p');
   p.seq = seq;
   p.sent_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                   std::chrono::system_clock::now().time_since_epoch())
@@ -116,8 +124,8 @@ void reap(pid_t pid) {
 // Listener-driven ping loop: the reply's callback sends the next ping.
 class Pinger {
  public:
-  Pinger(cosim::Transport& t, int warmup, int count)
-      : warmup_(warmup), total_(static_cast<std::uint64_t>(warmup + count)) {
+  Pinger(cosim::Transport& t, int warmup, int count, std::size_t size)
+      : warmup_(warmup), total_(static_cast<std::uint64_t>(warmup + count)), size_(size) {
     ping_ = cosim::make_writer<cosim::Ping>(t, kPingTopic, pingpong_qos());
     pong_ = cosim::make_reader<cosim::Ping>(t, kPongTopic, pingpong_qos(),
                                             [this](const cosim::Ping& p) { on_pong(p); });
@@ -133,7 +141,8 @@ class Pinger {
     while (Clock::now() < deadline) {
       lock.unlock();
       // Matching first (a write before it is lost anyway), then the echo proves the path.
-      if (ping_.matched_readers() > 0 && pong_.matched_writers() > 0) ping_.write(make_ping(seq));
+      if (ping_.matched_readers() > 0 && pong_.matched_writers() > 0)
+        ping_.write(make_ping(seq, size_));
       lock.lock();
       if (cv_.wait_for(lock, std::chrono::milliseconds(100), [&] { return echoed_; })) {
         return true;
@@ -148,12 +157,13 @@ class Pinger {
     finished_ = false;
     sent_at_ = Clock::now();
     lock.unlock();
-    ping_.write(make_ping(1));
+    ping_.write(make_ping(1, size_));
     lock.lock();
     return cv_.wait_for(lock, timeout, [&] { return finished_; });
   }
 
   const std::vector<double>& rtt_us() const { return rtt_us_; }
+  int mismatched() const { return mismatched_; }
 
  private:
   void on_pong(const cosim::Ping& p) {
@@ -165,6 +175,8 @@ class Pinger {
       return;
     }
     if (finished_ || p.seq != expected_) return;  // late handshake echoes, duplicates
+    // The echo sends back what it got: a sample cut short on the way would show here.
+    if (p.padding.size() + kFixedPingBytes != std::max(size_, kFixedPingBytes)) ++mismatched_;
     if (p.seq > static_cast<std::uint64_t>(warmup_)) {
       rtt_us_.push_back(std::chrono::duration<double, std::micro>(now - sent_at_).count());
     }
@@ -175,13 +187,14 @@ class Pinger {
     }
     expected_ = p.seq + 1;
     sent_at_ = Clock::now();
-    const auto next = make_ping(expected_);
+    const auto next = make_ping(expected_, size_);
     lock.unlock();
     ping_.write(next);
   }
 
   const int warmup_;
   const std::uint64_t total_;
+  const std::size_t size_;
   cosim::Writer<cosim::Ping> ping_;
   cosim::Reader<cosim::Ping> pong_;
   std::mutex mutex_;
@@ -192,6 +205,7 @@ class Pinger {
   bool finished_ = false;
   Clock::time_point sent_at_;
   std::vector<double> rtt_us_;
+  int mismatched_ = 0;  // echoes whose size differs from what was sent
 };
 
 nlohmann::json summary(std::vector<double> rtt) {
@@ -220,15 +234,16 @@ std::string random_partition() {
 // latency`) with `--echo --partition P`. `samples`: a file for every measured round trip's
 // half, as `delay_us` rows (the format of a channel's `jitter: {distribution: empirical}`).
 int run_ping(cosim::Vendor ping_vendor, cosim::Vendor echo_vendor, int count, int warmup,
-             std::string partition, bool spawn, const std::string& samples) {
+             std::size_t size, std::string partition, bool spawn, const std::string& samples) {
   if (partition.empty()) partition = random_partition();
   const pid_t echo = spawn ? spawn_echo(echo_vendor, partition) : 0;
   int rc = 1;
   try {
     auto transport = cosim::make_transport(ping_vendor, {partition, 0, ""});
     std::vector<double> rtt;
+    int mismatched = 0;
     {
-      Pinger pinger(*transport, warmup, count);
+      Pinger pinger(*transport, warmup, count, size);
       if (!pinger.exchange_until_echoed(kHandshakeSeq, std::chrono::seconds(30))) {
         throw std::runtime_error("no echo within 30 s (discovery failed?)");
       }
@@ -237,17 +252,21 @@ int run_ping(cosim::Vendor ping_vendor, cosim::Vendor echo_vendor, int count, in
       }
       pinger.exchange_until_echoed(kStopSeq, std::chrono::seconds(2));
       rtt = pinger.rtt_us();
+      mismatched = pinger.mismatched();
     }
     if (!samples.empty()) {
       std::ofstream out(samples);
-      out << "# one-way latency = round trip / 2 (the two hosts' clocks are not compared)\n"
-             "delay_us\n";
+      out << "# one-way latency = round trip / 2 (the two hosts' clocks are not compared), " << size
+          << "-byte samples\n"
+          << "delay_us\n";
       for (double r : rtt) out << r / 2.0 << "\n";
       if (!out) throw std::runtime_error("cannot write " + samples);
     }
     nlohmann::json j = summary(std::move(rtt));
     j["ping_vendor"] = cosim::to_string(ping_vendor);
     j["echo_vendor"] = cosim::to_string(echo_vendor);
+    j["size_bytes"] = size;
+    j["mismatched"] = mismatched;
     std::cout << j.dump() << std::endl;
     rc = 0;
   } catch (const std::exception& e) {
@@ -260,11 +279,14 @@ int run_ping(cosim::Vendor ping_vendor, cosim::Vendor echo_vendor, int count, in
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"DDS round trip (64-byte Ping) between two processes, any pair of vendors"};
+  CLI::App app{
+      "DDS round trip of a Ping sample (64 bytes, or --size) between two processes, any "
+      "pair of vendors"};
   std::string ping_dds = "cyclone";
   std::string echo_dds = "cyclone";
   int count = 2000;
   int warmup = 200;
+  std::size_t size = kFixedPingBytes;
   std::string partition;
   bool echo = false;
   pid_t parent_pid = 0;
@@ -281,6 +303,9 @@ int main(int argc, char** argv) {
   app.add_option("--warmup", warmup, "round trips before measuring")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--size", size, "bytes of sample content (64 = the fixed fields; up to 1 MiB)")
+      ->check(CLI::Range(kFixedPingBytes, kMaxPingBytes))
+      ->capture_default_str();
   app.add_option("--partition", partition, "DDS partition (default: unique per run)");
   bool no_spawn = false;
   std::string samples;
@@ -296,7 +321,7 @@ int main(int argc, char** argv) {
     if (no_spawn && partition.empty())
       throw std::invalid_argument("--no-spawn needs the echo's --partition");
     return run_ping(cosim::parse_vendor(ping_dds), cosim::parse_vendor(echo_dds), count, warmup,
-                    partition, !no_spawn, samples);
+                    size, partition, !no_spawn, samples);
   } catch (const std::exception& e) {
     std::cerr << "cosim_pingpong: " << e.what() << "\n";
     return 1;

@@ -14,6 +14,7 @@ struct LatencyRequest {
   std::string scenario_path;  // whose hosts: (default deploy/scenarios/cmg_multihost.yaml)
   std::string dds = "cyclone";
   int count = 1000;
+  int size = 64;  // bytes of sample content: 64 (the fixed fields) to 1 MiB
   std::string out_file;
 };
 
