@@ -308,6 +308,17 @@ void ParticipantRuntime::fail_locked(StepIndex k, const std::string& why) {
   cv_.notify_all();
 }
 
+bool ParticipantRuntime::done_due_locked(StepIndex k) const {
+  // A window of lookahead (RunConfig::window): a done every window / 2 steps keeps the
+  // orchestrator sliding it ahead of us; one when we have done every granted step (we would
+  // wait for a grant next) and at the last step, so that nobody waits on a done never sent.
+  // A done says every step up to its own is done. Roles with standbys keep a done per step:
+  // it carries the state a swap or failover hands over.
+  if (config_.window <= 1 || dynamic_roster_) return true;
+  const StepIndex every = std::max<StepIndex>(1, config_.window / 2);
+  return k >= granted_ || k + 1 >= config_.steps || (k + 1) % every == 0;
+}
+
 void ParticipantRuntime::progress_locked() {
   if (!stepping_ || !started_ || failed_ || shutdown_ || swapped_out_) return;
   while (next_step_ < config_.steps && granted_ >= next_step_) {
@@ -345,7 +356,7 @@ void ParticipantRuntime::progress_locked() {
       for (const auto& in : inputs_) in->drop_through(k);
       // Done first: it is on the step's critical path (done -> orchestrator -> grant), while
       // the early outputs of step k+1 are needed only once grant k+1 has made that trip.
-      if (role_.reports_done) {
+      if (role_.reports_done && done_due_locked(k)) {
         StepDone d;
         d.step = k;
         d.name = options_.name;

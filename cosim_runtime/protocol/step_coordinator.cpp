@@ -13,7 +13,8 @@ StepCoordinator::StepCoordinator(std::vector<ExpectedParticipant> expected, Coor
   launched_pid_.assign(n, 0);
   state_.assign(n, "");
   handover_.assign(n, Handover{});
-  done_flags_.assign(n, 0);
+  last_done_.assign(n, -1);
+  rules_.window = std::max<StepIndex>(rules_.window, 1);
   for (const auto& s : rules_.swaps)
     swaps_.push_back(PendingSwap{s.at_step, s.role, s.to, s.strict, "scheduled", ""});
   roster_.version = 1;
@@ -127,7 +128,9 @@ bool StepCoordinator::on_announcement(const Announcement& a, Time now, Coordinat
             {"participant", a.name},
             {"detail", "replacement " + describe(i) + " joined; step " + std::to_string(current_) +
                            " granted again"}});
-    done_flags_[i] = 0;
+    last_done_[i] = current_ - 1;
+    // Only the step to redo: the first grant a participant sees is where it starts, so the
+    // window's end reaches the replacement with the next slide (once the step is done).
     grant(current_, true, out);
     return true;
   }
@@ -164,7 +167,7 @@ void StepCoordinator::grant(StepIndex k, bool to_all, CoordinatorActions& out) c
 }
 
 bool StepCoordinator::awaited(std::size_t i) const {
-  return roster_.entries[i].present && expected_[i].reports_done && !done_flags_[i];
+  return roster_.entries[i].present && expected_[i].reports_done && last_done_[i] < current_;
 }
 
 bool StepCoordinator::on_done(const StepDone& d, CoordinatorActions& out) {
@@ -179,10 +182,12 @@ bool StepCoordinator::on_done(const StepDone& d, CoordinatorActions& out) {
     return true;
   }
   if (!d.state.empty()) state_[i] = d.state;
-  if (!driving_ || d.step != current_ || done_flags_[i]) return true;  // duplicate or stale
+  // Participants step in order: a done of step k says every step up to k is done. Dones of
+  // steps not granted yet cannot be real (ignored, like duplicates and stale ones).
+  if (!driving_ || d.step <= last_done_[i] || d.step > granted_end_) return true;
   if (!expected_[i].reports_done) return true;
-  done_flags_[i] = 1;
-  maybe_advance(out);
+  last_done_[i] = d.step;
+  if (d.step >= current_) maybe_advance(out);
   return true;
 }
 
@@ -191,28 +196,44 @@ void StepCoordinator::maybe_advance(CoordinatorActions& out) {
   // listener would otherwise go on granting until the drive loop sees the failure).
   if (!driving_ || finished_ || !paused_for_.empty() || !failure_.empty()) return;
   if (grant_pending_) return;  // this step is complete; the next one waits for its release
-  for (std::size_t i = 0; i < expected_.size(); ++i)
-    if (awaited(i)) return;
-  completed_ = current_ + 1;
-  out.completed_step = current_;
-  if (completed_ >= rules_.steps) {
-    finished_ = true;
-    return;
+  // Inside a window, dones of later steps may be in already: several steps can complete here.
+  bool advanced = false;
+  while (true) {
+    for (std::size_t i = 0; i < expected_.size(); ++i)
+      if (awaited(i)) {
+        if (advanced) slide_window(out);
+        return;
+      }
+    completed_ = current_ + 1;
+    out.completed_step = current_;
+    if (completed_ >= rules_.steps) {
+      finished_ = true;
+      return;
+    }
+    if (rules_.paced) {
+      grant_pending_ = true;  // the adapter releases it at its release time
+      return;
+    }
+    ++current_;
+    advanced = true;
   }
-  if (rules_.paced) {
-    grant_pending_ = true;  // the adapter releases it at its release time
-    return;
-  }
-  grant_next(out);
+}
+
+void StepCoordinator::slide_window(CoordinatorActions& out) {
+  const StepIndex end = std::min<StepIndex>(rules_.steps - 1, current_ + rules_.window - 1);
+  if (end <= granted_end_) return;
+  // Swaps land on the first newly granted step (with a window of 1, every step): the roster is
+  // bumped before its grant, which then goes to everyone under the new version.
+  const std::uint32_t before = roster_.version;
+  apply_swaps(granted_end_ + 1, out);
+  granted_end_ = end;
+  grant(end, roster_.version != before, out);
 }
 
 void StepCoordinator::grant_next(CoordinatorActions& out) {
   grant_pending_ = false;
   ++current_;
-  std::fill(done_flags_.begin(), done_flags_.end(), 0);
-  const std::uint32_t before = roster_.version;
-  apply_swaps(current_, out);
-  grant(current_, roster_.version != before, out);
+  slide_window(out);
 }
 
 void StepCoordinator::release_next(CoordinatorActions& out) {
@@ -223,9 +244,13 @@ void StepCoordinator::release_next(CoordinatorActions& out) {
 void StepCoordinator::start(Time now, CoordinatorActions& out) {
   driving_ = true;
   current_ = 0;
+  granted_end_ = 0;
   last_seen_ = completed_;  // the deadline and re-sends count from the first grant
   last_change_ = last_regrant_ = now;
-  grant(0, true, out);  // swaps start at step 1 at the earliest (scenario and requests)
+  // Step 0 alone, to everyone: a participant starts at the first grant it sees, so the window
+  // opens only once step 0 is done (then every participant has started). Swaps start at step 1
+  // at the earliest (scenario and requests).
+  grant(0, true, out);
 }
 
 void StepCoordinator::fail(const std::string& why, const std::string& participant) {
@@ -250,8 +275,10 @@ void StepCoordinator::tick(Time now, const ProcessCheck& stopped, CoordinatorAct
     last_seen_ = completed_;
     last_change_ = last_regrant_ = now;
   } else if (now - last_regrant_ > rules_.regrant_after) {
-    // No step completed for a while: re-send the grant (idempotent for participants).
+    // No step completed for a while: re-send the grants (idempotent for participants), the
+    // step to do first so that a participant that missed everything starts there.
     grant(current_, true, out);
+    if (granted_end_ > current_) grant(granted_end_, true, out);
     last_regrant_ = now;
   }
   if (!paused_for_.empty() && now - pause_since_ > rules_.pause_timeout) {
@@ -361,7 +388,6 @@ std::string StepCoordinator::lost(std::size_t i, const std::string& reason, Time
               {"detail", who + " lost at step " + std::to_string(k) + ": " + reason + "; '" +
                              expected_[j].name + "' promoted, step " + std::to_string(k) +
                              " granted again"}});
-      done_flags_[i] = 0;
       grant(k, true, out);
       maybe_advance(out);
       return "";
@@ -426,7 +452,8 @@ void StepCoordinator::reply(const PendingSwap& s, bool accepted, StepIndex step,
 
 void StepCoordinator::on_swap_request(const SwapRequest& r, CoordinatorActions& out) {
   PendingSwap s{r.at_step, r.role, r.to, r.strict, "requested", r.request_id};
-  const StepIndex boundary = std::max<StepIndex>(current_ + 1, 1);
+  // The first step not granted yet (with a window of 1, the next one).
+  const StepIndex boundary = std::max<StepIndex>(granted_end_ + 1, 1);
   if (r.at_time_ns >= 0) s.at_step = (r.at_time_ns + rules_.step_ns - 1) / rules_.step_ns;
   if (s.at_step < 0) s.at_step = boundary;
   std::string why;

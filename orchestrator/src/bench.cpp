@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cosim/orchestrator/run_session.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 
 namespace fs = std::filesystem;
@@ -23,9 +24,11 @@ namespace {
 std::optional<nlohmann::json> run_loop(const std::string& bin, const std::string& scenario,
                                        const BenchRequest& rq, const char* vendor,
                                        const std::vector<std::string>& sets, const fs::path& dir,
-                                       const char* label) {
+                                       const char* label,
+                                       const std::vector<std::string>& options = {}) {
   std::string cmd = bin + "/cosim run " + scenario + " --quiet --dds " + vendor + " --out " +
                     dir.string() + " --set duration=" + std::to_string(rq.steps * 5) + "ms";
+  for (const auto& o : options) cmd += " " + o;
   for (const auto& set : sets) cmd += " --set '" + set + "'";
   cmd += " > " + dir.string() + ".out 2>&1";
   fs::create_directories(dir);
@@ -176,6 +179,69 @@ int run_bench(const BenchRequest& rq) {
                 best[i] / best[0], 1e6 / best[i] - 1e6 / best[0]);
     report["channel"][channel_variants[i].label] = {{"steps_per_s", best[i]},
                                                     {"ratio_to_plain", best[i] / best[0]}};
+  }
+  // (e) Issue 12's targets: the shipped CMG initial-state scenario (plant, sensor, controller,
+  // recorder) with recording on, per vendor, in strict lock step (window 1) and with the default
+  // lookahead window, each against the round trip of (a).
+  const std::string initial =
+      (fs::path(bin) / ".." / "deploy" / "scenarios" / "cmg_initial_state.yaml").string();
+  std::printf("(e) CMG initial-state scenario, recording on, window 1 (strict lock step) vs %d\n",
+              kDefaultWindow);
+  std::printf("  %-8s %7s %10s %12s %14s %10s %8s\n", "vendor", "window", "us/step", "steps/s",
+              "round trip us", "vs w=1", "target");
+  const std::map<std::string, double> target = {
+      {"cyclone", 20000}, {"fast", 8000}, {"mixed", 10000}};
+  for (const char* v : {"cyclone", "fast", "mixed"}) {
+    double w1 = 0;
+    for (const int w : {1, kDefaultWindow}) {
+      const auto run = run_loop(bin, initial, rq, v, {},
+                                scratch / ("initial_" + std::string(v) + "_w" + std::to_string(w)),
+                                v, {"--window", std::to_string(w)});
+      if (!run) return 1;
+      const double sps = (*run)["steps_per_s"].get<double>();
+      if (w == 1) w1 = sps;
+      std::printf("  %-8s %7d %10.1f %12.0f %14.1f %9.2fx %8.0f\n", v, w, 1e6 / sps, sps, rtt[v],
+                  sps / w1, target.at(v));
+      report["initial_state"][v]["window_" + std::to_string(w)] = {
+          {"steps_per_s", sps},
+          {"us_per_step", 1e6 / sps},
+          {"round_trips_per_step", 1e6 / sps / rtt[v]}};
+    }
+  }
+  // (f) Scaling: N plant/sensor/controller triples and a recorder in one run (cyclone, default
+  // window); the cost per step per participant should stay flat (linear growth in N).
+  std::printf("(f) scaling (cyclone): N CMG plant/sensor/controller triples + a recorder\n");
+  std::printf("  %-8s %13s %10s %12s %20s\n", "triples", "participants", "us/step", "steps/s",
+              "us/step/participant");
+  for (const int n : {1, 2, 4, 8}) {
+    const fs::path file = scratch / ("triples_" + std::to_string(n) + ".yaml");
+    {
+      std::ofstream y(file);
+      y << "name: triples_" << n << "\nstep: 5ms\nduration: 1s\nparticipants:\n";
+      for (int i = 0; i < n; ++i) {
+        const std::string s = std::to_string(i);
+        y << "  plant" << s << ": {service: cmg_plant, initial_state: {theta_x: 5.0e-4}, inputs: "
+          << "{command: controller" << s << ".command}}\n"
+          << "  sensor" << s << ": {service: cmg_sensor, inputs: {state: plant" << s << ".state}}\n"
+          << "  controller" << s << ": {service: cmg_time_optimal, inputs: {measurement: sensor"
+          << s << ".measurement}}\n";
+      }
+      y << "  recorder: {service: recorder}\n";
+    }
+    // Fewer steps for the bigger runs: the figure is a rate.
+    BenchRequest small = rq;
+    small.steps = std::max(500, rq.steps / n);
+    const auto run = run_loop(bin, file.string(), small, "cyclone", {},
+                              scratch / ("triples_" + std::to_string(n)), "triples", {});
+    if (!run) return 1;
+    const double sps = (*run)["steps_per_s"].get<double>();
+    const int participants = 3 * n + 1;
+    std::printf("  %-8d %13d %10.1f %12.0f %20.1f\n", n, participants, 1e6 / sps, sps,
+                1e6 / sps / participants);
+    report["scaling"][std::to_string(n)] = {
+        {"participants", participants},
+        {"steps_per_s", sps},
+        {"us_per_step_per_participant", 1e6 / sps / participants}};
   }
   std::ofstream(scratch / "bench.json") << report.dump(2) << "\n";
   std::printf("figures written to %s\n", (scratch / "bench.json").c_str());

@@ -35,6 +35,7 @@ protocol::CoordinatorRules rules_of(const RunConfig& config, const CoordinatorOp
   r.pause_timeout = o.pause_timeout;
   r.swaps = o.swaps;
   r.paced = o.pace > 0;
+  r.window = r.paced ? 1 : std::max(1, o.window);
   r.this_host = this_host_name();
   return r;
 }

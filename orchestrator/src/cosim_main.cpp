@@ -36,6 +36,13 @@ void add_run_options(CLI::App& cmd, cosim::RunRequest& rq, std::vector<std::stri
   cmd.add_option("--join-timeout", rq.join_timeout_s, "seconds to wait for every participant")
       ->capture_default_str();
   cmd.add_flag("--quiet", rq.quiet, "no progress lines");
+  cmd.add_option("--window", rq.window,
+                 "STEPS granted at once (lookahead), 1 to " +
+                     std::to_string(cosim::topics::kMaxWindow) +
+                     ": 1 = strict lock step; default " + std::to_string(cosim::kDefaultWindow) +
+                     "; runs with standbys and paced runs always use 1. Results are the same "
+                     "bytes for every window")
+      ->check(CLI::PositiveNumber);
   cmd.add_option("--pace", rq.pace,
                  "REALTIME_FACTOR: release step k no earlier than k*step/FACTOR of wall-clock "
                  "time (1 = real time); late steps are counted in the manifest")

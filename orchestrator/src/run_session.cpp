@@ -191,6 +191,13 @@ int execute_run(const RunRequest& rq) {
     return kRunBadInput;
   }
   copts.pace = rq.pace;
+  if (rq.window < 0 || rq.window > topics::kMaxWindow) {
+    std::fprintf(stderr, "error: --window must be 1 to %d (1 = strict lock step), got %d\n",
+                 topics::kMaxWindow, rq.window);
+    return kRunBadInput;
+  }
+  copts.window = lookahead_window(rq.window, sc.has_standbys(), rq.pace > 0);
+  cfg.window = copts.window;
   // A given id may be a live run's (a generated one has this process's pid and 32 random bits).
   if (!rq.run_id.empty()) copts.run_id_check = kRunIdCheck;
   const Vendor own_vendor = rq.dds == "fast" || rq.dds == "mixed" ? Vendor::fast : Vendor::cyclone;
@@ -203,6 +210,7 @@ int execute_run(const RunRequest& rq) {
   manifest["step_ns"] = sc.step_ns;
   manifest["steps_planned"] = sc.steps;
   manifest["dds"] = rq.dds;
+  manifest["window"] = copts.window;
   manifest["orchestrator"] = {{"pid", getpid()}, {"dds", to_string(own_vendor)}};
   manifest["events"] = nlohmann::json::array();
 

@@ -542,5 +542,100 @@ TEST(StepCoordinatorRoster, VersionsOnlyGrowAndEveryGrantNamesTheCurrentOne) {
   EXPECT_TRUE(c.roster().entries[2].active);
 }
 
+TEST(StepCoordinatorWindow, OpensOnlyAfterStepZeroThenSlidesAheadOfTheDones) {
+  auto r = rules(20);
+  r.window = 4;
+  StepCoordinator c(loop(), r);
+  CoordinatorActions out;
+  c.start(t0, out);
+  EXPECT_EQ(granted_to(c, out, 0).size(), 4u);
+  EXPECT_EQ(out.grants.size(), 4u) << "step 0 alone: a participant starts at its first grant";
+  out.clear();
+  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 0), out);
+  // Step 1 is the first not done; the window grants through 1 + 4 - 1 = 4 in one message each.
+  EXPECT_EQ(granted_to(c, out, 4), (std::vector<std::string>{"plant", "recorder"}));
+  EXPECT_EQ(out.grants.size(), 2u);
+  // Dones run ahead inside the window: the plant and sensor finish 1..3 before the recorder.
+  out.clear();
+  for (StepIndex k = 1; k <= 3; ++k)
+    for (const char* n : {"plant", "sensor"}) c.on_done(done(n, k), out);
+  EXPECT_FALSE(out.completed_step) << "the recorder has not reported step 1";
+  EXPECT_EQ(c.completed(), 1);
+  // A done past the window is not real: ignored.
+  c.on_done(done("plant", 9), out);
+  // The recorder catches up: each of its dones completes a step and slides the window by one.
+  for (StepIndex k = 1; k <= 3; ++k) c.on_done(done("recorder", k), out);
+  ASSERT_TRUE(out.completed_step);
+  EXPECT_EQ(*out.completed_step, 3);
+  EXPECT_EQ(c.completed(), 4);
+  EXPECT_EQ(c.current(), 4);
+  EXPECT_EQ(granted_to(c, out, 7), (std::vector<std::string>{"plant", "recorder"}));
+  EXPECT_EQ(out.grants.size(), 6u);
+  // Dones that arrive together complete several steps in one event, with one grant each.
+  out.clear();
+  for (StepIndex k = 4; k <= 6; ++k)
+    for (const char* n : {"plant", "recorder"}) c.on_done(done(n, k), out);
+  EXPECT_FALSE(out.completed_step);
+  c.on_done(done("sensor", 6), out);
+  EXPECT_EQ(*out.completed_step, 6);
+  EXPECT_EQ(granted_to(c, out, 10), (std::vector<std::string>{"plant", "recorder"}));
+  EXPECT_EQ(out.grants.size(), 2u);
+}
+
+TEST(StepCoordinatorWindow, NeverGrantsPastTheLastStepAndFinishesExactlyThere) {
+  auto r = rules(6);
+  r.window = 4;
+  StepCoordinator c(loop(), r);
+  CoordinatorActions out;
+  c.start(t0, out);
+  StepIndex last_granted = 0;
+  for (StepIndex k = 0; k < 6; ++k) {
+    out.clear();
+    for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, k), out);
+    for (const auto& g : out.grants) last_granted = std::max(last_granted, g.grant.step);
+  }
+  EXPECT_EQ(last_granted, 5);
+  EXPECT_TRUE(c.finished());
+  EXPECT_EQ(c.completed(), 6);
+}
+
+TEST(StepCoordinatorWindow, ResendsStartWithTheStepToDoThenTheWindowEnd) {
+  auto r = rules(20);
+  r.window = 4;
+  StepCoordinator c(loop(), r);
+  CoordinatorActions out;
+  c.start(t0, out);
+  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 0), out);
+  c.tick(t0 + 1s, {}, out);  // sees step 0 completed
+  out.clear();
+  c.tick(t0 + 2s, {}, out);
+  ASSERT_EQ(out.grants.size(), 8u);
+  EXPECT_EQ(out.grants.front().grant.step, 1);
+  EXPECT_EQ(out.grants.back().grant.step, 4);
+}
+
+TEST(StepCoordinatorWindow, APausedParticipantsReplacementRestartsAtTheStepNotDone) {
+  auto v = loop();
+  v[0].fault_policy = "pause";
+  auto r = rules(20);
+  r.window = 4;
+  StepCoordinator c(v, r);
+  CoordinatorActions out;
+  c.on_announcement(announce("plant", 100), t0, out);
+  c.start(t0, out);
+  complete_steps(c, 0, 2);  // granted through 5
+  out.clear();
+  c.on_done(done("plant", 2), out);
+  c.on_lost(0, "exited", t0, out);
+  out.clear();
+  c.on_announcement(announce("plant", 200), t0 + 1s, out);
+  // The replacement is granted the step not done by everyone (2, the sensor's and the
+  // recorder's are missing), nothing past it: its first grant is where it starts.
+  const StepGrant* g = grant_for(c, out, "plant");
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->step, 2);
+  for (const auto& m : out.grants) EXPECT_EQ(m.grant.step, 2);
+}
+
 }  // namespace
 }  // namespace cosim::protocol

@@ -21,6 +21,7 @@ inline RunConfig sample<RunConfig>() {
   c.step_ns = 10'000'000;
   c.steps = 1000;
   c.seed = 0xdeadbeefcafeULL;
+  c.window = 8;
   c.out_dir = "/tmp/" + std::string(300, 'd');
   return c;
 }
@@ -99,6 +100,7 @@ inline Ping sample<Ping>() {
   p.sent_ns = -5;
   for (std::size_t i = 0; i < p.payload.size(); ++i)
     p.payload[i] = static_cast<std::uint8_t>(i * 5);
+  p.padding = std::string(300, 'p');
   return p;
 }
 

@@ -18,7 +18,8 @@
   X(seed, num, 0)                       \
   X(out_dir, str, 0)                    \
   X(scenario_origin, str, 0)            \
-  X(overrides, str, 0)
+  X(overrides, str, 0)                  \
+  X(window, num, 0)
 
 #define COSIM_WIRE_ANNOUNCEMENT_FIELDS(X) \
   X(run_id, str, 64)                      \

@@ -266,6 +266,7 @@ class ParticipantRuntime final : private SourceResolver {
   void announce(ParticipantState state, const std::string& detail);
   void on_grant(const StepGrant& g);
   void progress_locked();
+  bool done_due_locked(StepIndex k) const;  // whether step k's done is sent (see RunConfig::window)
   StepContext context(StepIndex k) const;
   void fail_locked(StepIndex k, const std::string& why);
   // Confirms a lapse of the orchestrator's liveliness before believing it (see run()).

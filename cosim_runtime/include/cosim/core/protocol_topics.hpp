@@ -68,8 +68,14 @@ inline TopicQos alive_qos(SimTimeNs lease_ns) {
   return {true, 1, std::chrono::milliseconds{lease_ns / 1'000'000}};
 }
 // Data is transient-local so that a sample written just before a reader matched still reaches it
-// (the first samples after matching can otherwise be lost across vendors). Deep enough for four
-// steps of samples of kMaxSampleParts parts each (sample_header.hpp).
-inline TopicQos data_qos() { return {true, 64, std::chrono::milliseconds{0}}; }
+// (the first samples after matching can otherwise be lost across vendors). Inside a lookahead
+// window (at most kMaxWindow steps) a producer runs up to window + 1 steps ahead of a consumer,
+// and a reliable writer must still hold every sample a reader has not acknowledged: deep enough
+// for that many steps of kMaxSampleParts parts each (sample_header.hpp).
+inline constexpr int kMaxWindow = 8;
+inline TopicQos data_qos() {
+  return {true, (kMaxWindow + 1) * static_cast<std::int32_t>(kMaxSampleParts),
+          std::chrono::milliseconds{0}};
+}
 
 }  // namespace cosim::topics

@@ -7,8 +7,9 @@
 // (tests/protocol/step_coordinator_test.cpp):
 //
 // Lock step. Step k+1 is granted only when every present participant that reports dones has
-// reported step k done. Grants after step 0 go only to participants whose grant is not implied
-// (StepRole); step 0, re-sends and steps whose roster changed go to everyone present.
+// reported step k done — or, with a window of W steps (CoordinatorRules::window), step k+W.
+// Grants after step 0 go only to participants whose grant is not implied (StepRole); step 0,
+// re-sends and steps whose roster changed go to everyone present.
 //
 // Roster. A role may have one active instance and standbys. The roster is versioned; every
 // grant names the version its step runs under. A swap (scheduled, or requested by `cosim swap`)
@@ -76,6 +77,13 @@ struct CoordinatorRules {
   // the release times; see step_pacer.hpp).
   bool paced = false;
   std::string this_host;  // the orchestrator's host: where launched processes run
+  // Lookahead: steps granted at once, from the first step not yet done by everyone. 1 is strict
+  // lock step (a grant per step, after the last done of the one before). With more, grants
+  // slide ahead of the dones, participants proceed on their data dependencies inside the
+  // window, and the done -> grant round trip leaves the step's critical path. Only where nothing
+  // can change inside it: runs with standbys (the roster can change at any step boundary) and
+  // paced runs keep 1 (CoordinatorOptions, run_session.cpp).
+  StepIndex window = 1;
 };
 
 // Whether participant i's process is not running now (stopped, a zombie, gone): a short
@@ -154,7 +162,9 @@ class StepCoordinator {
   void grant(StepIndex k, bool to_all, CoordinatorActions& out) const;
   void publish_roster(StepIndex effective_step, CoordinatorActions& out);
   void maybe_advance(CoordinatorActions& out);
-  void grant_next(CoordinatorActions& out);  // current_ + 1: swaps applied, granted
+  void grant_next(CoordinatorActions& out);  // paced: current_ + 1, then slide_window
+  // Grants up to current_ + window - 1 (swaps of the first newly granted step applied first).
+  void slide_window(CoordinatorActions& out);
   std::string lost(std::size_t i, const std::string& reason, Time now, CoordinatorActions& out);
   void fail_for(std::size_t i, const std::string& abort);
   // A participant's own report of failure (a failed done or announcement): kept even after the
@@ -185,11 +195,12 @@ class StepCoordinator {
   std::vector<std::string> state_;  // last state blob (hex) reported in a done, per participant
   std::vector<Handover> handover_;  // what the next grant to a participant hands over
   std::vector<PendingSwap> swaps_;
-  std::vector<char> done_flags_;
+  std::vector<StepIndex> last_done_;  // per participant: the last step it reported done
   bool driving_ = false;
   bool finished_ = false;
   bool grant_pending_ = false;
-  StepIndex current_ = -1;
+  StepIndex current_ = -1;      // the first step not done by every reporter
+  StepIndex granted_end_ = -1;  // the last step granted
   StepIndex completed_ = 0;
   std::string failure_;
   std::string failed_participant_;

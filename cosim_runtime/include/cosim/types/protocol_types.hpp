@@ -25,6 +25,11 @@ struct RunConfig {
   std::string out_dir;  // where the recorder writes (on the recorder's host)
   std::string scenario_origin;
   std::string overrides;
+  // Steps the orchestrator grants at once (protocol::CoordinatorRules::window). With more than
+  // one, a participant reports done only every window / 2 steps and whenever it has done every
+  // step granted to it (ParticipantRuntime::progress_locked): half the protocol messages of a
+  // step go away, and nobody ever waits on a done that was not sent.
+  std::int32_t window = 1;
   bool operator==(const RunConfig&) const = default;
 };
 

@@ -45,6 +45,7 @@ struct CoordinatorOptions {
   std::chrono::milliseconds pause_timeout{60000};  // `pause`: wait this long for a replacement
   std::vector<ScheduledSwapRequest> swaps;         // from the scenario
   double pace = 0;  // > 0: release step k no earlier than k h / pace after the first grant
+  int window = 1;   // steps granted at once (protocol::CoordinatorRules::window)
 };
 
 struct DriveProgress {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cosim/core/protocol_topics.hpp"
 #include "cosim/core/scenario.hpp"
 
 namespace cosim {
@@ -20,7 +21,18 @@ struct RunRequest {
   int join_timeout_s = 30;
   bool quiet = false;  // no progress lines
   double pace = 0;     // --pace: > 0 releases step k no earlier than k h / pace (1 = real time)
+  int window = 0;      // --window: steps granted at once; 0 = automatic (lookahead_window)
 };
+
+// Steps granted at once (protocol::CoordinatorRules::window), 1..topics::kMaxWindow (the data
+// topics' depth is sized for it). `requested` 0 picks kDefaultWindow; runs with standbys and paced
+// runs always get 1 — a swap or failover may land on any step boundary, and a paced run releases
+// one step at a time.
+inline constexpr int kDefaultWindow = topics::kMaxWindow;
+inline int lookahead_window(int requested, bool has_standbys, bool paced) {
+  if (has_standbys || paced) return 1;
+  return requested > 0 ? requested : kDefaultWindow;
+}
 
 enum RunExit : int {
   kRunCompleted = 0,
