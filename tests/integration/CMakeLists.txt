@@ -32,3 +32,6 @@ cosim_add_test(NAME run_isolation_integration_test LABEL integration TIMEOUT 600
 # short STOP/CONT, a stopped orchestrator, a second process under a name in use.
 cosim_add_test(NAME fault_detection_integration_test LABEL integration TIMEOUT 600
   SOURCES fault_detection_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# The lookahead window (issue 12): the same bytes for every window, vendor and scenario shape.
+cosim_add_test(NAME lookahead_window_integration_test LABEL integration TIMEOUT 600
+  SOURCES lookahead_window_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)

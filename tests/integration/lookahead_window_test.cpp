@@ -1,0 +1,91 @@
+// The lookahead window (issue 12): grants up to W steps ahead of the dones, dones every W / 2
+// steps. Determinism is not negotiable: every window gives the same bytes as strict lock step,
+// on every vendor, with open producers (a disturbance runs ahead), sub-step sample parts (a
+// jittery sensor) and the tendon arm's two phases; runs that must not get a window do not.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "run_helpers.hpp"
+
+namespace fs = std::filesystem;
+using namespace cosim::testing;
+
+namespace {
+
+// Runs `scenario_name` with --window W into a fresh directory; returns it.
+std::string run_with_window(const std::string& scenario_name, int window, const std::string& dds,
+                            const std::vector<std::string>& extra = {}) {
+  const std::string dir =
+      scratch_dir("window_" + scenario_name + "_" + dds + "_" + std::to_string(window));
+  std::vector<std::string> args = {"run",      scenario(scenario_name), "--out",  dir, "--dds", dds,
+                                   "--window", std::to_string(window),  "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto r = run_cosim(args);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const auto m = read_manifest(dir);
+  EXPECT_EQ(m["status"], "completed");
+  EXPECT_EQ(m["window"], window);
+  return dir;
+}
+
+// Every CSV of `a` exists in `b` with the same bytes (and there is at least one).
+void expect_same_csvs(const std::string& a, const std::string& b) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(a)) {
+    if (e.path().extension() != ".csv") continue;
+    ++n;
+    const std::string other = b + "/" + e.path().filename().string();
+    const auto r = run_command("cmp '" + e.path().string() + "' '" + other + "'");
+    EXPECT_EQ(r.exit_code, 0) << "cmp " << e.path() << " " << other << ": " << r.output;
+  }
+  EXPECT_GT(n, 2) << a;
+}
+
+}  // namespace
+
+TEST(LookaheadWindow, TheDemoIsByteIdenticalForEveryWindowAndVendor) {
+  // cmg_step has a disturbance source with no inputs: inside a window it runs ahead.
+  const std::string strict = run_with_window("cmg_step", 1, "cyclone");
+  for (const char* dds : {"cyclone", "fast", "mixed"})
+    for (const int w : {2, 8}) expect_same_csvs(strict, run_with_window("cmg_step", w, dds));
+}
+
+TEST(LookaheadWindow, SubStepPartsOfAJitterySensorAreByteIdentical) {
+  const std::string strict = run_with_window("cmg_jitter", 1, "cyclone");
+  expect_same_csvs(strict, run_with_window("cmg_jitter", 8, "cyclone"));
+  expect_same_csvs(strict, run_with_window("cmg_jitter", 8, "fast"));
+}
+
+TEST(LookaheadWindow, TheTendonTwoPhaseMoveIsByteIdentical) {
+  const std::string strict = run_with_window("tendon_move", 1, "cyclone");
+  expect_same_csvs(strict, run_with_window("tendon_move", 8, "mixed"));
+}
+
+TEST(LookaheadWindow, RunsWithStandbysAndPacedRunsKeepStrictLockStep) {
+  const std::string swap = scratch_dir("window_swap");
+  auto r = run_cosim({"run", scenario("cmg_swap"), "--out", swap, "--quiet", "--window", "8"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_manifest(swap)["window"], 1) << "a swap may land on any step boundary";
+  const std::string paced = scratch_dir("window_paced");
+  r = run_cosim({"run", scenario("cmg_step"), "--out", paced, "--quiet", "--pace", "50", "--set",
+                 "duration=0.5s"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_manifest(paced)["window"], 1);
+  // The default, where nothing can change inside a window:
+  const std::string plain = scratch_dir("window_default");
+  r = run_cosim({"run", scenario("cmg_step"), "--out", plain, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_manifest(plain)["window"], 8);
+}
+
+TEST(LookaheadWindow, AWindowPastTheDataTopicsDepthIsRefused) {
+  const auto r =
+      run_cosim({"run", scenario("cmg_step"), "--out", scratch_dir("window_9"), "--window", "9"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--window must be 1 to 8 (1 = strict lock step), got 9"),
+            std::string::npos)
+      << r.output;
+}
