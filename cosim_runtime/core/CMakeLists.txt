@@ -17,5 +17,5 @@ target_link_libraries(cosim_core PUBLIC cosim_types yaml-cpp PRIVATE cosim_warni
 
 # The participant side of the protocol (needs a DDS transport).
 add_library(cosim_participant participant_runtime.cpp service_main.cpp)
-target_link_libraries(cosim_participant PUBLIC cosim_core cosim_transport CLI11::CLI11 Threads::Threads
+target_link_libraries(cosim_participant PUBLIC cosim_core cosim_protocol cosim_transport CLI11::CLI11 Threads::Threads
   PRIVATE cosim_warnings)

@@ -104,9 +104,19 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
   role_ = step_roles(scenario_, StepGraph::build(scenario_)).at(options_.name);
   dynamic_roster_ = scenario_.has_standbys();
   multi_instance_ = scenario_.members_of(self_->role).size() > 1;
+  {
+    protocol::StepperConfig sc;
+    sc.name = options_.name;
+    sc.steps = config_.steps;
+    sc.window = config_.window;
+    sc.reports_done = role_.reports_done;
+    sc.dynamic_roster = dynamic_roster_;
+    sc.multi_instance = multi_instance_;
+    sc.initially_active = !self_->standby;
+    sc.initially_shadow = self_->shadow;
+    stepper_ = std::make_unique<protocol::ParticipantStepper>(sc);
+  }
   if (dynamic_roster_) {
-    active_ = !self_->standby;
-    shadow_ = self_->shadow;
     roster_reader_ = make_reader<Roster>(*transport_, topics::kRoster, topics::roster_qos(),
                                          [this](const Roster& r) { on_roster(r); });
   }
@@ -221,18 +231,11 @@ void ParticipantRuntime::report_stray(const std::string& input, const std::strin
                    ": not an instance of the wired role");
 }
 
-const Roster* ParticipantRuntime::roster_for(StepIndex k) const {
-  auto v = step_version_.find(k);
-  if (v == step_version_.end()) return nullptr;
-  auto r = rosters_.find(v->second);
-  return r == rosters_.end() ? nullptr : &r->second;
-}
-
 const std::string* ParticipantRuntime::source_for(const std::string& wired, bool follow_role,
                                                   StepIndex k) const {
   if (!dynamic_roster_) return &wired;
-  const Roster* r = roster_for(k);
-  if (!r) return &wired;  // progress_locked never asks before the roster is here
+  const Roster* r = stepper_->roster_for(k);
+  if (!r) return &wired;  // the stepper never runs a step before its roster is here
   const ParticipantSpec* w = scenario_.find(wired);
   for (const auto& e : r->entries) {
     if (follow_role) {
@@ -244,29 +247,17 @@ const std::string* ParticipantRuntime::source_for(const std::string& wired, bool
   return follow_role ? nullptr : &wired;
 }
 
-void ParticipantRuntime::update_activity_locked(StepIndex k) {
-  const Roster* r = roster_for(k);
-  if (!r) return;
-  for (const auto& e : r->entries) {
-    if (e.name != options_.name) continue;
-    active_ = e.active;
-    shadow_ = e.shadow;
-    swapped_out_ = !e.present;
-  }
-}
-
-void ParticipantRuntime::republish_if_promoted_locked(StepIndex k) {
+void ParticipantRuntime::apply_locked(const protocol::StepperEffects& fx) {
+  if (fx.drop_inputs_through)
+    for (const auto& in : inputs_) in->drop_through(*fx.drop_inputs_through);
   // Promoted at a step already computed as a standby: make that step's outputs count.
-  const bool was_active = active_;
-  update_activity_locked(k);
-  if (active_ && !was_active)
-    for (auto& o : outputs_) o->republish(k);
+  if (fx.republish)
+    for (auto& o : outputs_) o->republish(*fx.republish);
 }
 
 void ParticipantRuntime::on_roster(const Roster& r) {
   std::lock_guard<std::mutex> lock(mu_);
-  rosters_[r.version] = r;
-  if (started_ && next_step_ > 0) republish_if_promoted_locked(next_step_ - 1);
+  apply_locked(stepper_->on_roster(r));
   progress_locked();
   cv_.notify_all();
 }
@@ -274,23 +265,20 @@ void ParticipantRuntime::on_roster(const Roster& r) {
 void ParticipantRuntime::on_grant(const StepGrant& g) {
   std::lock_guard<std::mutex> lock(mu_);
   if (orchestrator_judge_) orchestrator_judge_->on_sample(0, std::chrono::steady_clock::now());
-  if (dynamic_roster_) {
-    auto& v = step_version_[g.step];
-    if (g.roster_version > v) v = g.roster_version;
-    if (!g.handover.empty() && (!started_ || g.step >= next_step_))
-      pending_import_[g.step] = g.handover;
-    if (started_ && g.step < next_step_) republish_if_promoted_locked(g.step);
-  }
-  if (!started_) {
-    // The first explicit grant says where this participant starts: step 0 at the start of a
-    // run, the current step for a replacement that joins a paused run.
-    started_ = true;
-    next_step_ = g.step;
-    if (g.step > 0)
-      for (const auto& in : inputs_) in->drop_through(g.step - 1);
-  }
-  if (g.step > granted_) granted_ = g.step;
+  apply_locked(stepper_->on_grant(g));
   progress_locked();
+}
+
+bool ParticipantRuntime::feedthrough_ready(StepIndex k) const {
+  for (const auto& in : inputs_)
+    if (in->feedthrough() && !in->has(k)) return false;
+  return true;
+}
+
+bool ParticipantRuntime::all_ready(StepIndex k) const {
+  for (const auto& in : inputs_)
+    if (!in->has(k)) return false;
+  return true;
 }
 
 void ParticipantRuntime::fail_locked(StepIndex k, const std::string& why) {
@@ -308,76 +296,61 @@ void ParticipantRuntime::fail_locked(StepIndex k, const std::string& why) {
   cv_.notify_all();
 }
 
-bool ParticipantRuntime::done_due_locked(StepIndex k) const {
-  // A window of lookahead (RunConfig::window): a done every window / 2 steps keeps the
-  // orchestrator sliding it ahead of us; one when we have done every granted step (we would
-  // wait for a grant next) and at the last step, so that nobody waits on a done never sent.
-  // A done says every step up to its own is done. Roles with standbys keep a done per step:
-  // it carries the state a swap or failover hands over.
-  if (config_.window <= 1 || dynamic_roster_) return true;
-  const StepIndex every = std::max<StepIndex>(1, config_.window / 2);
-  return k >= granted_ || k + 1 >= config_.steps || (k + 1) % every == 0;
+void ParticipantRuntime::execute_locked(const protocol::StepAction& a) {
+  using Kind = protocol::StepAction::Kind;
+  switch (a.kind) {
+    case Kind::import_state: {
+      const StateBlob blob = decode_state_blob(a.blob);
+      if (blob.service == service_->name && blob.version == state_version_ && import_fn_) {
+        import_fn_(blob.payload);
+        report_event(a.step, "handover",
+                     "imported " + std::to_string(state_blob_bytes(a.blob)) + " bytes of state");
+      }
+      break;
+    }
+    case Kind::outputs:
+    case Kind::early_outputs:
+      if (outputs_fn_) outputs_fn_(context(a.step));
+      break;
+    case Kind::update:
+      if (update_fn_) update_fn_(context(a.step));
+      for (const auto& in : inputs_) in->drop_through(a.step);
+      break;
+    case Kind::report_done: {
+      // Done before the early outputs of the next step: it is on the step's critical path
+      // (done -> orchestrator -> grant), while those outputs are needed only once the grant
+      // has made that trip.
+      StepDone d;
+      d.step = a.step;
+      d.name = options_.name;
+      d.state = export_state_locked();
+      done_writer_.write(d);
+      break;
+    }
+    case Kind::wait:
+    case Kind::stop:
+      break;
+  }
 }
 
 void ParticipantRuntime::progress_locked() {
-  if (!stepping_ || !started_ || failed_ || shutdown_ || swapped_out_) return;
-  while (next_step_ < config_.steps && granted_ >= next_step_) {
-    const StepIndex k = next_step_;
-    StepIndex at = k;  // the step a failure belongs to
-    try {
-      if (dynamic_roster_) {
-        if (!roster_for(k)) return;  // its grant's roster version has not arrived yet
-        update_activity_locked(k);
-        if (swapped_out_) {
-          cv_.notify_all();
-          return;
-        }
-        auto imp = pending_import_.find(k);
-        if (imp != pending_import_.end() && !outputs_done_ && early_published_ != k) {
-          const StateBlob blob = decode_state_blob(imp->second);
-          if (blob.service == service_->name && blob.version == state_version_ && import_fn_) {
-            import_fn_(blob.payload);
-            report_event(
-                k, "handover",
-                "imported " + std::to_string(state_blob_bytes(imp->second)) + " bytes of state");
-          }
-        }
-        pending_import_.erase(pending_import_.begin(), pending_import_.upper_bound(k));
-      }
-      if (!outputs_done_) {
-        for (const auto& in : inputs_)
-          if (in->feedthrough() && !in->has(k)) return;
-        if (early_published_ != k && outputs_fn_) outputs_fn_(context(k));
-        outputs_done_ = true;
-      }
-      for (const auto& in : inputs_)
-        if (!in->has(k)) return;
-      if (update_fn_) update_fn_(context(k));
-      for (const auto& in : inputs_) in->drop_through(k);
-      // Done first: it is on the step's critical path (done -> orchestrator -> grant), while
-      // the early outputs of step k+1 are needed only once grant k+1 has made that trip.
-      if (role_.reports_done && done_due_locked(k)) {
-        StepDone d;
-        d.step = k;
-        d.name = options_.name;
-        d.state = export_state_locked();
-        done_writer_.write(d);
-      }
-      // An instance of a role with standbys learns whether it is active at k+1 only from
-      // grant k+1, so it cannot publish early.
-      const bool may_publish_early = !(dynamic_roster_ && multi_instance_);
-      if (!any_feedthrough_ && may_publish_early && k + 1 < config_.steps && outputs_fn_) {
-        at = k + 1;
-        outputs_fn_(context(k + 1));
-        early_published_ = k + 1;
-      }
-    } catch (const std::exception& e) {
-      fail_locked(at, options_.name + " at step " + std::to_string(at) +
-                          " (t = " + std::to_string(context(at).t()) + " s): " + e.what());
+  if (!stepping_ || failed_ || shutdown_) return;
+  while (true) {
+    const protocol::StepAction a = stepper_->next(*this);
+    if (a.kind == protocol::StepAction::Kind::wait) return;
+    if (a.kind == protocol::StepAction::Kind::stop) {
+      cv_.notify_all();  // swapped out: run() ends
       return;
     }
-    next_step_ = k + 1;
-    outputs_done_ = false;
+    try {
+      execute_locked(a);
+    } catch (const std::exception& e) {
+      stepper_->fail();
+      fail_locked(a.step, options_.name + " at step " + std::to_string(a.step) +
+                              " (t = " + std::to_string(context(a.step).t()) + " s): " + e.what());
+      return;
+    }
+    stepper_->done(a);
   }
 }
 
@@ -401,7 +374,7 @@ void ParticipantRuntime::judge_orchestrator_locked() {
       continue;
     }
     if (++orchestrator_events_ > kLivelinessEventsKept) continue;
-    report_event(next_step_,
+    report_event(stepper_->next_step(),
                  f.kind == LivenessJudge::Kind::lapsed ? "orchestrator_liveliness_lapsed"
                                                        : "orchestrator_liveliness_regained",
                  who + ": " + f.detail);
@@ -465,7 +438,7 @@ int ParticipantRuntime::run() {
   std::unique_lock<std::mutex> lock(mu_);
   const auto heartbeat = std::chrono::milliseconds(scenario_.faults.lease_ns / 2'000'000);
   auto last_heartbeat = std::chrono::steady_clock::now();
-  while (!shutdown_ && !failed_ && !orchestrator_lost_ && !swapped_out_ &&
+  while (!shutdown_ && !failed_ && !orchestrator_lost_ && !stepper_->swapped_out() &&
          !signal_flag().raised()) {
     cv_.wait_for(lock, std::chrono::milliseconds(100));
     judge_orchestrator_locked();
@@ -479,9 +452,9 @@ int ParticipantRuntime::run() {
   }
   const bool failed = failed_;
   const bool lost = orchestrator_lost_ && !shutdown_;
-  const bool swapped_out = swapped_out_ && !shutdown_ && !failed;
+  const bool swapped_out = stepper_->swapped_out() && !shutdown_ && !failed;
   const bool interrupted = !shutdown_ && !failed && !lost && !swapped_out;
-  const StepIndex at = next_step_;
+  const StepIndex at = stepper_->next_step();
   const std::string failure = failure_;
   stepping_ = false;
   lock.unlock();

@@ -9,7 +9,9 @@
 
 namespace cosim::test {
 
-inline constexpr std::chrono::seconds kDdsTimeout{10};
+// A deadline, not a wait: generous, because a loaded 2-core machine (builds, other runs) can take
+// seconds to discover a peer or to report a lapsed lease.
+inline constexpr std::chrono::seconds kDdsTimeout{30};
 
 template <class T>
 class Inbox {

@@ -34,6 +34,7 @@
 #include "cosim/core/scenario.hpp"
 #include "cosim/core/service_catalog.hpp"
 #include "cosim/core/step_graph.hpp"
+#include "cosim/protocol/participant_stepper.hpp"
 #include "cosim/transport/transport.hpp"
 
 namespace cosim {
@@ -209,7 +210,7 @@ struct ParticipantOptions {
   std::chrono::milliseconds ready_timeout{30000};
 };
 
-class ParticipantRuntime final : private SourceResolver {
+class ParticipantRuntime final : private SourceResolver, private protocol::StepInputs {
  public:
   // Connects and waits for the orchestrator's RunConfig; throws std::runtime_error on timeout,
   // ScenarioError if this participant is not in the scenario.
@@ -265,8 +266,11 @@ class ParticipantRuntime final : private SourceResolver {
                        const std::string& source_port, bool feedthrough, bool follow_role);
   void announce(ParticipantState state, const std::string& detail);
   void on_grant(const StepGrant& g);
+  // Asks the stepper what to do next and does it, until it says wait (or a step fails).
   void progress_locked();
-  bool done_due_locked(StepIndex k) const;  // whether step k's done is sent (see RunConfig::window)
+  // Carries out one action of the stepper (throws what the service's handlers throw).
+  void execute_locked(const protocol::StepAction& a);
+  void apply_locked(const protocol::StepperEffects& fx);
   StepContext context(StepIndex k) const;
   void fail_locked(StepIndex k, const std::string& why);
   // Confirms a lapse of the orchestrator's liveliness before believing it (see run()).
@@ -277,10 +281,11 @@ class ParticipantRuntime final : private SourceResolver {
   void report_stray(const std::string& input, const std::string& source, StepIndex step) override;
   bool accepts_source(const std::string& wired, bool follow_role, const std::string& source) const;
   void on_roster(const Roster& r);
-  const Roster* roster_for(StepIndex k) const;  // the roster that step k runs under
-  void update_activity_locked(StepIndex k);     // active_/shadow_/swapped_out_ for step k
-  void republish_if_promoted_locked(StepIndex k);
   std::string export_state_locked() const;
+  // StepInputs
+  bool feedthrough_ready(StepIndex k) const override;
+  bool all_ready(StepIndex k) const override;
+  bool any_feedthrough() const override { return any_feedthrough_; }
 
   ParticipantOptions options_;
   std::unique_ptr<Transport> transport_;
@@ -317,10 +322,9 @@ class ParticipantRuntime final : private SourceResolver {
   bool have_config_ = false;
   bool stepping_ = false;
   bool any_feedthrough_ = false;
-  StepIndex granted_ = -1;
-  StepIndex next_step_ = 0;
-  StepIndex early_published_ = -1;  // outputs of this step already published after update(k-1)
-  bool outputs_done_ = false;
+  // The participant's side of the protocol (grants, rosters, which phase of which step runs
+  // next): a pure state machine, created once the scenario is known.
+  std::unique_ptr<protocol::ParticipantStepper> stepper_;
   bool failed_ = false;
   std::string failure_;
   bool shutdown_ = false;
@@ -335,17 +339,9 @@ class ParticipantRuntime final : private SourceResolver {
   bool refused_ = false;
   std::string refusal_;
 
-  // Roster (only with standbys: dynamic_roster_). Every grant names the roster version its step
-  // runs under; a step waits until that roster is here.
+  // Roster (only with standbys: dynamic_roster_): see ParticipantStepper.
   bool dynamic_roster_ = false;
   bool multi_instance_ = false;  // this participant's role has several instances
-  bool started_ = false;         // stepping starts at the step of the first explicit grant
-  std::map<std::uint32_t, Roster> rosters_;
-  std::map<StepIndex, std::uint32_t> step_version_;  // grant k -> roster version
-  std::map<StepIndex, std::string> pending_import_;  // grant k -> handover blob (hex)
-  bool active_ = true;
-  bool shadow_ = true;
-  bool swapped_out_ = false;  // the roster removed this instance (after_swap: exit)
   std::set<std::string> strays_reported_;
 };
 
@@ -381,10 +377,9 @@ Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std
           // Without standbys a consumer takes only unmarked samples; with them the roster of
           // the step decides whose sample counts (source_for), so all are kept until then.
           if (!dynamic_roster_ && raw->follow_role_ && s.header.shadow) return;
-          if (started_ && s.header.step < next_step_) return;
+          if (!stepper_->wants_step(s.header.step)) return;
           raw->samples_[s.header.step][s.header.source].add(s);
-          if (raw->implies_grant_ && !s.header.shadow && s.header.step > granted_)
-            granted_ = s.header.step;
+          if (raw->implies_grant_ && !s.header.shadow) stepper_->on_implied_grant(s.header.step);
           progress_locked();
         });
   }
@@ -409,8 +404,8 @@ template <class T>
 Output<T>& ParticipantRuntime::output(const std::string& name) {
   auto out = std::make_shared<Output<T>>();
   out->name_ = &options_.name;  // the runtime outlives its ports
-  out->active_ = &active_;
-  out->shadow_ = &shadow_;
+  out->active_ = stepper_->active_flag();
+  out->shadow_ = stepper_->shadow_flag();
   out->writer_ = make_writer<Stamped<T>>(
       *transport_, topics::data(scenario_.topic_owner(options_.name), name), topics::data_qos());
   outputs_.push_back(out);

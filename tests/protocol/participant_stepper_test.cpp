@@ -1,0 +1,237 @@
+// A participant's protocol state machine (cosim/protocol/participant_stepper.hpp), rule by rule:
+// grants, rosters and input readiness in, one action at a time out. No DDS, no threads.
+#include "cosim/protocol/participant_stepper.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+namespace cosim::protocol {
+namespace {
+
+using Kind = StepAction::Kind;
+
+// Input readiness as plain data: which steps the feedthrough inputs and all inputs hold.
+struct Inputs final : StepInputs {
+  std::set<StepIndex> feedthrough, all;
+  bool has_feedthrough = false;
+  bool feedthrough_ready(StepIndex k) const override {
+    return !has_feedthrough || feedthrough.count(k) > 0;
+  }
+  bool all_ready(StepIndex k) const override { return all.count(k) > 0; }
+  bool any_feedthrough() const override { return has_feedthrough; }
+  void have(StepIndex k) {
+    feedthrough.insert(k);
+    all.insert(k);
+  }
+};
+
+StepGrant grant(StepIndex k, std::uint32_t version = 1, const std::string& handover = "") {
+  StepGrant g;
+  g.step = k;
+  g.roster_version = version;
+  g.handover = handover;
+  return g;
+}
+
+StepperConfig config(StepIndex steps = 10) {
+  StepperConfig c;
+  c.name = "me";
+  c.steps = steps;
+  return c;
+}
+
+// Runs every action the stepper asks for until it waits; returns them as "kind step" strings.
+std::vector<std::string> drain(ParticipantStepper& s, const StepInputs& in) {
+  std::vector<std::string> out;
+  for (int guard = 0; guard < 1000; ++guard) {
+    const StepAction a = s.next(in);
+    if (a.kind == Kind::wait) return out;
+    static const char* names[] = {"wait", "import", "outputs", "update", "done", "early", "stop"};
+    out.push_back(std::string(names[static_cast<int>(a.kind)]) + " " + std::to_string(a.step));
+    if (a.kind == Kind::stop) return out;
+    s.done(a);
+  }
+  ADD_FAILURE() << "the stepper never waits";
+  return out;
+}
+
+using Steps = std::vector<std::string>;
+
+TEST(ParticipantStepper, NothingRunsBeforeTheFirstGrant) {
+  ParticipantStepper s(config());
+  Inputs in;
+  in.have(0);
+  EXPECT_TRUE(drain(s, in).empty());
+  EXPECT_FALSE(s.started());
+}
+
+TEST(ParticipantStepper, AFeedthroughParticipantRunsOutputsOnlyOnceItsInputIsThere) {
+  ParticipantStepper s(config());
+  Inputs in;
+  in.has_feedthrough = true;
+  s.on_grant(grant(0));
+  EXPECT_TRUE(drain(s, in).empty()) << "the measurement of step 0 is missing";
+  in.have(0);
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 0", "update 0", "done 0"}));
+  EXPECT_EQ(s.next_step(), 1);
+  // Step 1 needs its grant (explicit or implied) before anything.
+  in.have(1);
+  EXPECT_TRUE(drain(s, in).empty());
+  s.on_implied_grant(1);
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 1", "update 1", "done 1"}));
+}
+
+TEST(ParticipantStepper, AParticipantWithoutFeedthroughPublishesTheNextStepEarly) {
+  ParticipantStepper s(config(3));
+  Inputs in;
+  s.on_grant(grant(0));
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 0"})) << "a plant's state needs no input";
+  in.have(0);
+  EXPECT_EQ(drain(s, in), (Steps{"update 0", "done 0", "early 1"}));
+  s.on_grant(grant(1));
+  in.have(1);
+  EXPECT_EQ(drain(s, in), (Steps{"update 1", "done 1", "early 2"})) << "outputs 1 already out";
+  s.on_grant(grant(2));
+  in.have(2);
+  EXPECT_EQ(drain(s, in), (Steps{"update 2", "done 2"})) << "no step 3 to publish";
+}
+
+TEST(ParticipantStepper, AReplacementStartsAtItsFirstGrantAndDropsOlderSamples) {
+  ParticipantStepper s(config());
+  EXPECT_TRUE(s.wants_step(2));
+  const StepperEffects fx = s.on_grant(grant(5));
+  ASSERT_TRUE(fx.drop_inputs_through);
+  EXPECT_EQ(*fx.drop_inputs_through, 4);
+  EXPECT_EQ(s.next_step(), 5);
+  EXPECT_FALSE(s.wants_step(4));
+  EXPECT_TRUE(s.wants_step(5));
+}
+
+TEST(ParticipantStepper, WithAWindowDonesComeEveryHalfWindowAndAtTheGrantsEnd) {
+  auto c = config(20);
+  c.window = 8;
+  ParticipantStepper s(c);
+  Inputs in;
+  in.has_feedthrough = true;
+  for (StepIndex k = 0; k < 20; ++k) in.have(k);
+  s.on_grant(grant(0));
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 0", "update 0", "done 0"})) << "end of its grant";
+  s.on_grant(grant(8));
+  std::vector<StepIndex> dones;
+  for (const auto& a : drain(s, in))
+    if (a.rfind("done ", 0) == 0) dones.push_back(std::stoll(a.substr(5)));
+  EXPECT_EQ(dones, (std::vector<StepIndex>{3, 7, 8})) << "every 4 steps, and 8: the grant's end";
+  s.on_grant(grant(19));
+  dones.clear();
+  for (const auto& a : drain(s, in))
+    if (a.rfind("done ", 0) == 0) dones.push_back(std::stoll(a.substr(5)));
+  EXPECT_EQ(dones, (std::vector<StepIndex>{11, 15, 19})) << "and the last step";
+}
+
+TEST(ParticipantStepper, AParticipantWhoseDoneIsImpliedNeverReportsOne) {
+  auto c = config(3);
+  c.reports_done = false;
+  ParticipantStepper s(c);
+  Inputs in;
+  in.has_feedthrough = true;
+  in.have(0);
+  s.on_grant(grant(0));
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 0", "update 0"}));
+}
+
+TEST(ParticipantStepper, AFailedStepStopsEverything) {
+  ParticipantStepper s(config());
+  Inputs in;
+  in.has_feedthrough = true;
+  in.have(0);
+  s.on_grant(grant(3));
+  s.fail();
+  EXPECT_TRUE(drain(s, in).empty());
+  EXPECT_TRUE(s.failed());
+}
+
+// ---- roles with standbys ----
+
+Roster roster(std::uint32_t version, bool me_active, bool me_present = true) {
+  Roster r;
+  r.version = version;
+  r.entries = {RosterEntry{"me", "controller", me_active, !me_active, me_present},
+               RosterEntry{"other", "controller", !me_active, me_active, true}};
+  return r;
+}
+
+StepperConfig standby_config(bool standby) {
+  auto c = config(10);
+  c.dynamic_roster = true;
+  c.multi_instance = true;
+  c.initially_active = !standby;
+  c.initially_shadow = true;
+  return c;
+}
+
+TEST(ParticipantStepperRoster, AStepWaitsForTheRosterItsGrantNames) {
+  ParticipantStepper s(standby_config(false));
+  Inputs in;
+  in.have(0);
+  s.on_grant(grant(0, 2));
+  EXPECT_TRUE(drain(s, in).empty()) << "roster version 2 is not here yet";
+  s.on_roster(roster(2, true));
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 0", "update 0", "done 0"}))
+      << "no early outputs: whether it is active at step 1 comes with grant 1";
+  EXPECT_TRUE(*s.active_flag());
+}
+
+TEST(ParticipantStepperRoster, TheIncomingInstanceImportsTheHandoverBeforeItsOutputs) {
+  ParticipantStepper s(standby_config(true));
+  Inputs in;
+  in.have(0);
+  in.have(1);
+  s.on_roster(roster(1, false));
+  s.on_grant(grant(0, 1));
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 0", "update 0", "done 0"}));
+  EXPECT_FALSE(*s.active_flag());
+  s.on_roster(roster(2, true));
+  s.on_grant(grant(1, 2, "beef"));
+  const StepAction a = s.next(in);
+  ASSERT_EQ(a.kind, Kind::import_state);
+  EXPECT_EQ(a.blob, "beef");
+  s.done(a);
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 1", "update 1", "done 1"})) << "imported once";
+  EXPECT_TRUE(*s.active_flag());
+}
+
+TEST(ParticipantStepperRoster, PromotedAtAStepItComputedAsAStandbyItRepublishesIt) {
+  ParticipantStepper s(standby_config(true));
+  Inputs in;
+  in.have(0);
+  s.on_roster(roster(1, false));
+  s.on_grant(grant(0, 1));
+  drain(s, in);
+  EXPECT_EQ(s.next_step(), 1);
+  // Failover at step 0: the roster makes it active, and step 0 is granted again.
+  const StepperEffects fx = s.on_roster(roster(2, true));
+  EXPECT_FALSE(fx.republish) << "step 0 still runs under version 1";
+  const StepperEffects again = s.on_grant(grant(0, 2));
+  ASSERT_TRUE(again.republish);
+  EXPECT_EQ(*again.republish, 0);
+}
+
+TEST(ParticipantStepperRoster, SwappedOutItStops) {
+  ParticipantStepper s(standby_config(false));
+  Inputs in;
+  in.have(0);
+  in.have(1);
+  s.on_roster(roster(1, true));
+  s.on_grant(grant(0, 1));
+  drain(s, in);
+  s.on_roster(roster(2, false, /*me_present=*/false));
+  s.on_grant(grant(1, 2));
+  EXPECT_EQ(drain(s, in), (Steps{"stop 1"}));
+  EXPECT_TRUE(s.swapped_out());
+}
+
+}  // namespace
+}  // namespace cosim::protocol
