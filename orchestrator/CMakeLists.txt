@@ -13,6 +13,9 @@ add_library(cosim_orchestrator
   src/step_pacer.cpp
   src/study_runner.cpp
   src/shell_command.cpp
+  src/gnuplot.cpp
+  src/plot_command.cpp
+  src/replay_command.cpp
   src/swap_command.cpp
   src/sweep_plan.cpp
   src/sweep_command.cpp

@@ -8,6 +8,11 @@
 namespace cosim {
 namespace {
 
+constexpr TypeId kDataTypes[] = {
+    TypeId::cmg_state,       TypeId::cmg_measurement, TypeId::cmg_command,
+    TypeId::cmg_disturbance, TypeId::cmg_saturation,  TypeId::tendon_state,
+    TypeId::tendon_command,  TypeId::tendon_outputs,  TypeId::channel_draw};
+
 bool never(const Settings&, const std::string&) { return false; }
 bool always(const Settings&, const std::string&) { return true; }
 // A channel holds its first input until the first sample arrives (y[k] = u[0] for k < d, see
@@ -80,6 +85,35 @@ void check_recorder(const Settings& s, const Scenario& sc) {
     s.fail("format", "asks for " + std::string(kMcapRecordingFile) + " in " +
                          std::to_string(writers) +
                          " recorders; only one recorder of a run may write it");
+}
+
+// replay_source (`cosim replay`): `outputs: {PORT: TYPE}` and `files: {PORT: CSV}`, one file
+// per output, every output a data type.
+std::vector<OutputSpec> replay_source_outputs(const Settings& s) {
+  std::vector<OutputSpec> out;
+  const Settings outs = s.child("outputs");
+  if (!s.has("outputs") || !outs.node().IsMap() || outs.keys().empty())
+    s.fail("outputs", "must map each output port to its data type, e.g. {state: CmgState}");
+  for (const auto& port : outs.keys()) {
+    const std::string type = outs.get_string(port, "");
+    const auto t = data_type_named(type);
+    if (!t) {
+      std::string known;
+      for (const TypeId d : kDataTypes)
+        known += (known.empty() ? "" : ", ") + std::string(type_name(d));
+      outs.fail(port, "unknown data type '" + type + "' (known: " + known + ")");
+    }
+    out.push_back({port, *t});
+  }
+  return out;
+}
+
+void check_replay_source(const Settings& s, const Scenario&) {
+  const Settings files = s.child("files");
+  for (const auto& o : replay_source_outputs(s))
+    if (files.get_string(o.name, "").empty())
+      s.fail("files",
+             "has no recorded CSV for output '" + o.name + "' (files: {" + o.name + ": PATH.csv})");
 }
 
 std::vector<ServiceSpec> build_catalog() {
@@ -248,6 +282,19 @@ std::vector<ServiceSpec> build_catalog() {
        false,
        channel_check<TendonArmCommand>(ChannelKind::actuator, tendon_i),
        nullptr},
+      {"replay_source",
+       "cosim_replay_source",
+       "publishes the rows of recorded CSVs as its outputs, one row per step (cosim replay)",
+       {},
+       {},
+       {{"outputs", SettingKind::mapping, "PORT: TYPE for each output, e.g. {state: CmgState}"},
+        {"files", SettingKind::mapping, "PORT: the recorded SOURCE.PORT.csv it publishes"}},
+       never,
+       false,
+       false,
+       check_replay_source,
+       nullptr,
+       replay_source_outputs},
       {"recorder",
        "cosim_recorder",
        "writes every recorded signal to SOURCE.PORT.csv and/or recording.mcap in the run "
@@ -309,6 +356,16 @@ const char* type_name(TypeId t) {
       return "ChannelDraw";
   }
   return "?";
+}
+
+std::vector<OutputSpec> outputs_of(const ServiceSpec& service, const Settings& settings) {
+  return service.outputs_from_settings ? service.outputs_from_settings(settings) : service.outputs;
+}
+
+std::optional<TypeId> data_type_named(const std::string& name) {
+  for (const TypeId t : kDataTypes)
+    if (name == type_name(t)) return t;
+  return std::nullopt;
 }
 
 const std::vector<ServiceSpec>& service_catalog() {

@@ -36,15 +36,15 @@ void check_setting_keys(const ParticipantSpec& p, const ServiceSpec& svc) {
 
 }  // namespace
 
-const OutputSpec* find_output(const Scenario& sc, const std::string& source,
-                              const std::string& port) {
+std::optional<OutputSpec> find_output(const Scenario& sc, const std::string& source,
+                                      const std::string& port) {
   const ParticipantSpec* p = sc.find(source);
-  if (!p) return nullptr;
+  if (!p) return std::nullopt;
   const ServiceSpec* s = find_service(p->service);
-  if (!s) return nullptr;
-  for (const auto& o : s->outputs)
-    if (o.name == port) return &o;
-  return nullptr;
+  if (!s) return std::nullopt;
+  for (const auto& o : outputs_of(*s, p->settings))
+    if (o.name == port) return o;
+  return std::nullopt;
 }
 
 std::vector<std::string> recorded_signals(const Scenario& sc, const ParticipantSpec& rec) {
@@ -53,7 +53,7 @@ std::vector<std::string> recorded_signals(const Scenario& sc, const ParticipantS
     for (const auto& p : sc.participants) {
       const ServiceSpec* s = find_service(p.service);
       if (!s) continue;
-      for (const auto& o : s->outputs) out.push_back(p.name + "." + o.name);
+      for (const auto& o : outputs_of(*s, p.settings)) out.push_back(p.name + "." + o.name);
     }
     return out;
   }
@@ -111,7 +111,7 @@ StepGraph StepGraph::build(const Scenario& sc) {
         throw ScenarioError(w.where, "participant '" + p.name + "': input '" + w.input +
                                          "' reads from '" + w.source +
                                          "', which is not a participant of this scenario");
-      const OutputSpec* out = find_output(sc, w.source, w.port);
+      const std::optional<OutputSpec> out = find_output(sc, w.source, w.port);
       if (!out)
         throw ScenarioError(w.where, "participant '" + p.name + "': input '" + w.input +
                                          "' reads '" + w.signal() + "', but " + w.source +

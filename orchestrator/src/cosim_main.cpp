@@ -16,6 +16,8 @@
 #include "cosim/orchestrator/cmg_studies.hpp"
 #include "cosim/orchestrator/delay_studies.hpp"
 #include "cosim/orchestrator/latency_command.hpp"
+#include "cosim/orchestrator/plot_command.hpp"
+#include "cosim/orchestrator/replay_command.hpp"
 #include "cosim/orchestrator/run_session.hpp"
 #include "cosim/orchestrator/swap_command.hpp"
 #include "cosim/orchestrator/sweep_command.hpp"
@@ -61,6 +63,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> run_sets;
   auto* run = app.add_subcommand("run", "launch every participant of a scenario and run it");
   add_run_options(*run, run_rq, run_sets);
+  run->add_flag("--plot", run_rq.plot,
+                "also write RUN_DIR/plot.png: the plant's state and the events (cosim plot)");
 
   cosim::RunRequest orch_rq;
   orch_rq.launch = false;
@@ -181,6 +185,33 @@ int main(int argc, char** argv) {
       "--jobs", study_opts.jobs,
       "runs at a time in limit_cycle and delay_margin (default: the machine's cores)");
 
+  cosim::PlotRequest plot_rq;
+  auto* plot = app.add_subcommand(
+      "plot",
+      "PNG of a run's recorded fields against time, one panel per field, with its events "
+      "(swaps, failovers, saturation, phase switches) as vertical lines");
+  plot->add_option("run", plot_rq.run_dir, "the run directory")->required();
+  plot->add_option("fields", plot_rq.fields,
+                   "SIGNAL.FIELD (e.g. plant.state.theta_x) or SIGNAL (all its fields); "
+                   "default: the plant's state");
+  plot->add_option("--out", plot_rq.out, "the PNG (default RUN_DIR/plot.png)");
+
+  cosim::ReplayRequest replay_rq;
+  auto* replay = app.add_subcommand(
+      "replay",
+      "run one participant live against the recorded outputs of all the others (open loop), "
+      "in lock step; report the first step where its outputs depart from the recording");
+  replay->add_option("run", replay_rq.run_dir, "the recorded run directory")->required();
+  replay
+      ->add_option("--replace", replay_rq.replace,
+                   "ROLE=SERVICE (e.g. controller=cmg_time_energy) or ROLE={YAML mapping of "
+                   "participant keys over the recorded ones} (e.g. 'controller={k_bar: 0.2}')")
+      ->required();
+  replay->add_option("--out", replay_rq.out_dir,
+                     "the replay's run directory (default RUN_DIR-replay-ROLE)");
+  replay->add_option("--dds", replay_rq.dds, "DDS vendor (default: the recorded run's)")
+      ->check(CLI::IsMember({"fast", "cyclone", "mixed"}));
+
   if (const auto stop = cosim::parse_command_line(app, argc, argv, cosim::kRunBadInput))
     return *stop;
 
@@ -225,6 +256,8 @@ int main(int argc, char** argv) {
       return bench_rq.sweep_runs > 0 ? cosim::run_sweep_bench(bench_rq)
                                      : cosim::run_bench(bench_rq);
     if (*swap) return cosim::run_swap_command(swap_cmd);
+    if (*plot) return cosim::run_plot_command(plot_rq);
+    if (*replay) return cosim::run_replay_command(replay_rq);
     if (*sweep) return cosim::run_sweep(sweep_rq);
     if (*latency) {
       latency_rq.host_a = between.at(0);

@@ -20,6 +20,7 @@
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/cmg_run_metrics.hpp"
 #include "cosim/orchestrator/coordinator.hpp"
+#include "cosim/orchestrator/plot_command.hpp"
 #include "cosim/orchestrator/process_launcher.hpp"
 #include "cosim/orchestrator/run_directory.hpp"
 #include "cosim/orchestrator/run_placement.hpp"
@@ -69,7 +70,22 @@ std::vector<std::string> assign_vendors(const Scenario& sc, const std::string& d
   return v;
 }
 
-void print_summary(const nlohmann::json& m, const fs::path& dir) {
+// Swaps and failovers, step by step: "step 200 (t = 1 s): controller -> controller_b
+// (scheduled)".
+void print_handovers(const nlohmann::json& events) {
+  for (const auto& e : events) {
+    const std::string kind = e.value("kind", "");
+    if (kind != "swap" && kind != "failover") continue;
+    const std::string mode = e.value("mode", "");
+    std::printf("%-12s step %lld (t = %g s): %s -> %s%s\n", kind.c_str(), e.value("step", -1LL),
+                e.value("t", 0.0), e.value("from", "?").c_str(), e.value("to", "?").c_str(),
+                kind == "failover" ? (" (" + e.value("from", "?") + " lost)").c_str()
+                : mode.empty()     ? ""
+                                   : (" (" + mode + ")").c_str());
+  }
+}
+
+void print_summary(const nlohmann::json& m, const fs::path& dir, const std::string& plot) {
   std::printf("\n== %s: %s ==\n", m["scenario"].get<std::string>().c_str(),
               m["status"].get<std::string>().c_str());
   std::printf("steps        %lld of %lld (step %s s)\n", m["steps"].get<long long>(),
@@ -106,9 +122,24 @@ void print_summary(const nlohmann::json& m, const fs::path& dir) {
         x["peak_abs_theta1"].get<double>(), x["peak_abs_theta2"].get<double>());
   }
   if (m.contains("metrics")) print_tendon_summary(m["metrics"]);
+  print_handovers(m["events"]);
   if (m.contains("failure"))
     std::printf("failure      %s\n", m["failure"].get<std::string>().c_str());
   std::printf("results      %s\n", fs::absolute(dir).string().c_str());
+  std::printf("plot         %s\n", plot.c_str());
+}
+
+// `cosim run --plot`: RUN_DIR/plot.png; else the command that draws it. A plot that cannot be
+// drawn (no plant recorded, gnuplot failing) is said in the summary and changes no exit code.
+std::string plot_line(const fs::path& dir, bool draw) {
+  const std::string abs = fs::absolute(dir).string();
+  if (!draw) return "cosim plot " + abs + "   (PNG of the plant's state and the events)";
+  try {
+    return write_run_plot({abs, {}, ""});
+  } catch (const std::exception& e) {
+    std::string why = e.what();
+    return "not drawn: " + why.substr(0, why.find('\n'));
+  }
 }
 
 }  // namespace
@@ -462,7 +493,7 @@ int execute_run(const RunRequest& rq) {
                    manifest["status"].get<std::string>().c_str(), why.c_str());
       code = code == kRunInterrupted ? code : kRunDataLost;
     }
-    print_summary(manifest, dir);
+    print_summary(manifest, dir, plot_line(dir, rq.plot));
     return code;
   };
 

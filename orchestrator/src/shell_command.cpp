@@ -21,6 +21,12 @@ ShellResult run_shell(const std::string& command, bool merge_stderr) {
   return r;
 }
 
+std::string shell_quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 std::string executable_dir() {
   return std::filesystem::canonical("/proc/self/exe").parent_path().string();
 }

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "cosim/orchestrator/gnuplot.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 
 namespace fs = std::filesystem;
@@ -53,10 +54,7 @@ void StudyRunner::write_file(const std::string& file, const std::string& text) c
 }
 
 void StudyRunner::gnuplot(const std::string& script_file, const std::string& script) const {
-  write_file(script_file, script);
-  const ShellResult r = run_shell("gnuplot " + quoted(path(script_file)));
-  if (r.exit_code != 0)
-    throw std::runtime_error("gnuplot failed on " + path(script_file) + ":\n" + r.output);
+  run_gnuplot(path(script_file), script);
 }
 
 }  // namespace cosim

@@ -16,6 +16,7 @@
 #include "cosim/core/duration.hpp"
 #include "cosim/core/scenario.hpp"
 #include "cosim/core/step_graph.hpp"
+#include "cosim/orchestrator/gnuplot.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 #include "cosim/orchestrator/sweep_plan.hpp"
 
@@ -24,11 +25,7 @@ namespace fs = std::filesystem;
 namespace cosim {
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+std::string quoted(const std::string& s) { return shell_quoted(s); }
 
 std::optional<nlohmann::json> read_json(const fs::path& p) {
   std::ifstream in(p);
@@ -232,10 +229,7 @@ void summarize(const SweepRequest& rq, const std::vector<GridAxis>& axes,
                              " (mean and sd over seeds)'\nset xlabel '" + axes[xi].key +
                              "'\nset ylabel '" + metric +
                              "'\nset grid\nset key outside right\nplot " + plot + "\n";
-  const fs::path gp = fs::path(rq.out_dir) / "plot.gp";
-  std::ofstream(gp) << script;
-  const ShellResult r = run_shell("gnuplot " + quoted(gp.string()));
-  if (r.exit_code != 0) throw std::runtime_error("gnuplot failed: " + r.output);
+  run_gnuplot((fs::path(rq.out_dir) / "plot.gp").string(), script);
   std::printf("plot: %s\n", png.c_str());
 }
 

@@ -60,7 +60,7 @@ void configure(cosim::ParticipantRuntime& rt) {
         (dir / cosim::kMcapRecordingFile).string(), rt.scenario(), rt.config(), signals);
   for (const auto& signal : signals) {
     const auto dot = signal.find('.');
-    const cosim::OutputSpec* out =
+    const auto out =
         cosim::find_output(rt.scenario(), signal.substr(0, dot), signal.substr(dot + 1));
     cosim::with_data_type(out->type, [&](auto tag) {
       using T = decltype(tag);

@@ -32,3 +32,6 @@ cosim_add_test(NAME run_isolation_integration_test LABEL integration TIMEOUT 600
 # short STOP/CONT, a stopped orchestrator, a second process under a name in use.
 cosim_add_test(NAME fault_detection_integration_test LABEL integration TIMEOUT 600
   SOURCES fault_detection_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# cosim plot and cosim replay (issue 16): PNGs of real runs, replays against a recording.
+cosim_add_test(NAME replay_plot_integration_test LABEL integration TIMEOUT 600
+  SOURCES replay_plot_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)

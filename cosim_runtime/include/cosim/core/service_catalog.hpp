@@ -4,6 +4,7 @@
 // graph from it; the participant runtime uses the same table to know in which phase of a step
 // each input is needed, so the two can never disagree.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,7 +62,15 @@ struct ServiceSpec {
   std::function<std::vector<SimTimeNs>(const Settings& settings, const std::string& input,
                                        const Scenario& scenario)>
       sample_lags = nullptr;
+  // Outputs that depend on the settings (replay_source: `outputs: {state: CmgState}`), used
+  // instead of `outputs` when set. Throws ScenarioError naming the key.
+  std::function<std::vector<OutputSpec>(const Settings& settings)> outputs_from_settings = nullptr;
 };
+
+// The outputs of a participant of `service` with these settings.
+std::vector<OutputSpec> outputs_of(const ServiceSpec& service, const Settings& settings);
+// The data type called `name` ("CmgState", ...), or nothing.
+std::optional<TypeId> data_type_named(const std::string& name);
 
 const std::vector<ServiceSpec>& service_catalog();
 const ServiceSpec* find_service(const std::string& name);

@@ -6,6 +6,7 @@
 // participant on it could ever start the step.
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -84,8 +85,8 @@ std::map<std::string, StepRole> step_roles(const Scenario& scenario, const StepG
 std::vector<std::string> recorded_signals(const Scenario& scenario,
                                           const ParticipantSpec& recorder);
 
-// The output spec of "source.port", or nullptr.
-const OutputSpec* find_output(const Scenario& scenario, const std::string& source,
-                              const std::string& port);
+// The output spec of "source.port", or nothing.
+std::optional<OutputSpec> find_output(const Scenario& scenario, const std::string& source,
+                                      const std::string& port);
 
 }  // namespace cosim

@@ -20,6 +20,7 @@ struct RunRequest {
   int join_timeout_s = 30;
   bool quiet = false;  // no progress lines
   double pace = 0;     // --pace: > 0 releases step k no earlier than k h / pace (1 = real time)
+  bool plot = false;   // --plot: RUN_DIR/plot.png of the plant's state (plot_command.hpp)
 };
 
 enum RunExit : int {

@@ -14,6 +14,9 @@ struct ShellResult {
 // Throws std::runtime_error when the shell cannot be started.
 ShellResult run_shell(const std::string& command, bool merge_stderr = true);
 
+// `s` quoted for /bin/sh ('...' with every ' written as '\'').
+std::string shell_quoted(const std::string& s);
+
 // The directory of the running executable (<build>/bin).
 std::string executable_dir();
 

@@ -1,0 +1,2 @@
+add_executable(cosim_replay_source service/replay_source_main.cpp)
+target_link_libraries(cosim_replay_source PRIVATE cosim_participant cosim_warnings)
