@@ -16,6 +16,7 @@ add_library(cosim_orchestrator
   src/gnuplot.cpp
   src/plot_command.cpp
   src/replay_command.cpp
+  src/kill_command.cpp
   src/swap_command.cpp
   src/sweep_plan.cpp
   src/sweep_command.cpp

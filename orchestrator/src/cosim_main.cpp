@@ -15,6 +15,7 @@
 #include "cosim/orchestrator/channel_study.hpp"
 #include "cosim/orchestrator/cmg_studies.hpp"
 #include "cosim/orchestrator/delay_studies.hpp"
+#include "cosim/orchestrator/kill_command.hpp"
 #include "cosim/orchestrator/latency_command.hpp"
 #include "cosim/orchestrator/plot_command.hpp"
 #include "cosim/orchestrator/replay_command.hpp"
@@ -212,6 +213,18 @@ int main(int argc, char** argv) {
   replay->add_option("--dds", replay_rq.dds, "DDS vendor (default: the recorded run's)")
       ->check(CLI::IsMember({"fast", "cyclone", "mixed"}));
 
+  cosim::KillCommand kill_cmd;
+  auto* kill = app.add_subcommand(
+      "kill",
+      "signal one participant process of one run (its command line is checked for the run id "
+      "first; other runs' processes are never hit)");
+  kill->add_option("run", kill_cmd.run, "the run directory (its run.json) or the run id")
+      ->required();
+  kill->add_option("--participant", kill_cmd.participant, "the participant's name")->required();
+  kill->add_option("--signal", kill_cmd.signal,
+                   "TERM, KILL, STOP, CONT, INT, HUP, USR1, USR2 or a number")
+      ->capture_default_str();
+
   if (const auto stop = cosim::parse_command_line(app, argc, argv, cosim::kRunBadInput))
     return *stop;
 
@@ -258,6 +271,7 @@ int main(int argc, char** argv) {
     if (*swap) return cosim::run_swap_command(swap_cmd);
     if (*plot) return cosim::run_plot_command(plot_rq);
     if (*replay) return cosim::run_replay_command(replay_rq);
+    if (*kill) return cosim::run_kill_command(kill_cmd);
     if (*sweep) return cosim::run_sweep(sweep_rq);
     if (*latency) {
       latency_rq.host_a = between.at(0);

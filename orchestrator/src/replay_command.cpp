@@ -502,7 +502,7 @@ int run_replay_command(const ReplayRequest& rq) {
                     fmt_t(d.first, r.sc.step_ns).c_str(), d.note.empty() ? "" : "; ",
                     d.note.c_str());
         std::printf("  %-12s %10s %10s %24s %24s %12s %8s %9s\n", "field", "first step", "t (s)",
-                    "recorded", "replayed", "max |diff|", "at step", "steps");
+                    "recorded", "replayed", "max |diff|", "at step", "differing");
         for (const auto& f : d.fields) {
           if (f.first < 0) {
             std::printf("  %-12s %10s\n", f.field.c_str(), "same");

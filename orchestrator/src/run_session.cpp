@@ -270,14 +270,15 @@ int execute_run(const RunRequest& rq) {
   std::vector<std::string> write_failures;
   // Where `cosim swap RUN_DIR` finds the running orchestrator (run id, DDS domain and vendor),
   // and the files this run writes, which the next run in this directory clears.
+  nlohmann::json live;
   try {
-    nlohmann::json live = {{"run_id", cfg.run_id},
-                           {"domain", rq.domain},
-                           {"dds", to_string(own_vendor)},
-                           {"pid", getpid()},
-                           {"scenario", sc.name},
-                           {"step_ns", sc.step_ns},
-                           {"files", run_files(sc, rq.launch)}};
+    live = {{"run_id", cfg.run_id},
+            {"domain", rq.domain},
+            {"dds", to_string(own_vendor)},
+            {"pid", getpid()},
+            {"scenario", sc.name},
+            {"step_ns", sc.step_ns},
+            {"files", run_files(sc, rq.launch)}};
     rundir->write_file("run.json", live.dump(2) + "\n");
   } catch (const RunDirectoryWriteError& e) {
     write_failures.push_back(e.what());
@@ -329,6 +330,16 @@ int execute_run(const RunRequest& rq) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kRunAborted;
       }
+    }
+    // The launched participants' pids, for `cosim kill RUN --participant NAME` (which checks
+    // the process's command line for the run id before it signals it).
+    live["participants"] = nlohmann::json::array();
+    for (const auto& c : launcher.children())
+      live["participants"].push_back({{"name", c.name}, {"pid", c.pid}});
+    try {
+      rundir->write_file("run.json", live.dump(2) + "\n");
+    } catch (const RunDirectoryWriteError& e) {
+      write_failures.push_back(e.what());
     }
   } else {
     std::printf("run id: %s\nstart each participant with:\n", cfg.run_id.c_str());

@@ -35,3 +35,6 @@ cosim_add_test(NAME fault_detection_integration_test LABEL integration TIMEOUT 6
 # cosim plot and cosim replay (issue 16): PNGs of real runs, replays against a recording.
 cosim_add_test(NAME replay_plot_integration_test LABEL integration TIMEOUT 600
   SOURCES replay_plot_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# cosim kill (issue 16, operator safety): signals exactly one run's participant.
+cosim_add_test(NAME kill_command_integration_test LABEL integration TIMEOUT 300
+  SOURCES kill_command_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
