@@ -15,6 +15,7 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox                         # plots
+  python3-pandas python3-matplotlib   # the README's Python snippet (tested: readme_python_test)
   libzstd-dev zlib1g-dev              # recording.mcap: zstd chunks, CRC32
   procps iproute2 coreutils
   ethtool                             # the network test bed (deploy/netns): offload off

@@ -51,13 +51,15 @@ std::optional<nlohmann::json> read_json(const fs::path& p) {
 
 // The pid a run directory lists for `name`: run.json's launched participants, else the
 // manifest's (its pid as announced).
-std::optional<int> listed_pid(const fs::path& dir, const std::string& name) {
-  for (const char* file : {"run.json", "manifest.json"}) {
-    const auto j = read_json(dir / file);
+std::optional<int> listed_pid(const fs::path& dir, const std::string& name, std::string& file) {
+  for (const char* f : {"run.json", "manifest.json"}) {
+    const auto j = read_json(dir / f);
     if (!j || !j->contains("participants") || !(*j)["participants"].is_array()) continue;
     for (const auto& p : (*j)["participants"])
-      if (p.value("name", "") == name && p.contains("pid") && p["pid"].is_number_integer())
+      if (p.value("name", "") == name && p.contains("pid") && p["pid"].is_number_integer()) {
+        file = (dir / f).string();
         return p["pid"].get<int>();
+      }
   }
   return std::nullopt;
 }
@@ -124,8 +126,9 @@ int run_kill_command(const KillCommand& cmd) {
       return 2;
     }
     run_id = (*live)["run_id"].get<std::string>();
-    pid = listed_pid(cmd.run, cmd.participant);
-    where = pid ? "pid listed in " + cmd.run : "";
+    std::string file;
+    pid = listed_pid(cmd.run, cmd.participant, file);
+    where = pid ? "listed in " + file : "";
   } else if (cmd.run.find('/') != std::string::npos) {
     std::fprintf(stderr, "error: %s: no such run directory\n", cmd.run.c_str());
     return 2;

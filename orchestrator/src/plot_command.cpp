@@ -110,7 +110,8 @@ std::vector<PlotMark> event_marks(const nlohmann::json& m) {
 }
 
 void draw_time_plot(const std::string& png, const std::string& title,
-                    const std::vector<PlotPanel>& panels, const std::vector<PlotMark>& marks) {
+                    const std::vector<PlotPanel>& panels, const std::vector<PlotMark>& marks,
+                    double t_end) {
   const std::size_t n = panels.size();
   const std::size_t cols = n > 3 ? 2 : 1;
   const std::size_t rows = (n + cols - 1) / cols;
@@ -121,6 +122,7 @@ void draw_time_plot(const std::string& png, const std::string& title,
      << "set datafile separator ','\n"
      << "set multiplot layout " << rows << "," << cols << " title " << gnuplot_string(title)
      << "\nset grid\nset xlabel 't (s)'\n";
+  if (t_end > 0) gp << "set xrange [0:" << t_end << "]\n";
   for (std::size_t p = 0; p < n; ++p) {
     gp << "unset arrow\nunset label\n";
     for (std::size_t i = 0; i < marks.size(); ++i) {
@@ -210,7 +212,10 @@ std::string write_run_plot(const PlotRequest& rq) {
   const std::string title = m.value("scenario", std::string("run")) + " (" +
                             m.value("status", std::string("?")) + ", " +
                             std::to_string(m.value("steps", 0LL)) + " steps): " + rq.run_dir;
-  draw_time_plot(png, title, panels, event_marks(m));
+  // The planned run (an aborted run's plot shows where it stopped), in seconds.
+  const double t_end =
+      to_seconds(m.value("steps_planned", std::int64_t{0}) * m.value("step_ns", std::int64_t{0}));
+  draw_time_plot(png, title, panels, event_marks(m), t_end);
   return png;
 }
 

@@ -501,14 +501,14 @@ int run_replay_command(const ReplayRequest& rq) {
         std::printf("departs at step %lld (t = %s s)%s%s\n", static_cast<long long>(d.first),
                     fmt_t(d.first, r.sc.step_ns).c_str(), d.note.empty() ? "" : "; ",
                     d.note.c_str());
-        std::printf("  %-12s %10s %10s %24s %24s %12s %8s %9s\n", "field", "first step", "t (s)",
+        std::printf("  %-12s %10s %10s %24s %24s %12s %8s %10s\n", "field", "first step", "t (s)",
                     "recorded", "replayed", "max |diff|", "at step", "differing");
         for (const auto& f : d.fields) {
           if (f.first < 0) {
             std::printf("  %-12s %10s\n", f.field.c_str(), "same");
             continue;
           }
-          std::printf("  %-12s %10lld %10s %24s %24s %12.4g %8lld %9lld\n", f.field.c_str(),
+          std::printf("  %-12s %10lld %10s %24s %24s %12.4g %8lld %10lld\n", f.field.c_str(),
                       static_cast<long long>(f.first), fmt_t(f.first, r.sc.step_ns).c_str(),
                       f.recorded.c_str(), f.replayed.c_str(), f.max_abs,
                       static_cast<long long>(f.max_step), f.differing);
@@ -545,7 +545,7 @@ int run_replay_command(const ReplayRequest& rq) {
         draw_time_plot(png,
                        "replay of " + r.sc.name + ": " + plan.live + " as " + plan.service +
                            " against the recording (open loop)",
-                       panels, marks);
+                       panels, marks, to_seconds(r.steps * r.sc.step_ns));
         plot_note = png;
       } catch (const std::exception& e) {
         plot_note = std::string("not drawn: ") + e.what();

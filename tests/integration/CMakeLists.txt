@@ -38,3 +38,6 @@ cosim_add_test(NAME replay_plot_integration_test LABEL integration TIMEOUT 600
 # cosim kill (issue 16, operator safety): signals exactly one run's participant.
 cosim_add_test(NAME kill_command_integration_test LABEL integration TIMEOUT 300
   SOURCES kill_command_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# The README's Python snippets, run as printed (issue 16).
+cosim_add_test(NAME readme_python_integration_test LABEL integration TIMEOUT 300
+  SOURCES readme_python_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)

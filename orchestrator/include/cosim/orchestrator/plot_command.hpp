@@ -42,10 +42,12 @@ struct PlotMark {
 // fault, paused, resumed, standby_lost, domain_violation), with short labels.
 std::vector<PlotMark> event_marks(const nlohmann::json& manifest);
 
-// Draws the panels stacked (two columns beyond three panels) into `png`; the gnuplot script is
-// written next to it (FILE.gp). Throws std::runtime_error when gnuplot fails.
+// Draws the panels stacked (two columns beyond three panels) into `png`, every panel over
+// [0, t_end] s (t_end <= 0: each its own data's range); the gnuplot script is written next to
+// it (FILE.gp). Throws std::runtime_error when gnuplot fails.
 void draw_time_plot(const std::string& png, const std::string& title,
-                    const std::vector<PlotPanel>& panels, const std::vector<PlotMark>& marks);
+                    const std::vector<PlotPanel>& panels, const std::vector<PlotMark>& marks,
+                    double t_end = 0);
 
 // The panels for `fields` of the run in `run_dir` (default: every field of each plant's state).
 // Throws PlotInputError naming the signals (or the signal's fields) that exist.
