@@ -1,5 +1,5 @@
 # Failover: the CMG initial-state case with a standby controller and the `failover` policy.
-# Kill the active controller (kill -9 the process whose command line has `--name controller`)
+# Kill the active controller (`cosim kill RUN_DIR --participant controller --signal KILL`)
 # at any step: the orchestrator notices (process exit, or DDS liveliness within `lease`),
 # promotes controller_b with the last handed-over state and grants the unfinished step again.
 # The plant had not integrated that step yet, so its recording is byte-identical to a run

@@ -206,7 +206,8 @@ int main(int argc, char** argv) {
   replay
       ->add_option("--replace", replay_rq.replace,
                    "ROLE=SERVICE (e.g. controller=cmg_time_energy) or ROLE={YAML mapping of "
-                   "participant keys over the recorded ones} (e.g. 'controller={k_bar: 0.2}')")
+                   "participant keys over the recorded ones} (e.g. 'controller={service: "
+                   "cmg_time_energy, k_bar: 0.2}')")
       ->required();
   replay->add_option("--out", replay_rq.out_dir,
                      "the replay's run directory (default RUN_DIR-replay-ROLE)");

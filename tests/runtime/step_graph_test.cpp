@@ -146,3 +146,30 @@ participants:
   EXPECT_TRUE(roles.at("disturbance").reports_done);
   EXPECT_TRUE(roles.at("disturbance").needs_grant);
 }
+
+// replay_source (cosim replay): its outputs come from its `outputs:` setting, typed by name,
+// each with a recorded file; consumers are checked against those types like any output.
+TEST(StepGraph, ReplaySourceOutputsAreTheTypesItsSettingsName) {
+  const std::string src = replaced(kDemo, R"(  plant:
+    service: cmg_plant
+    inputs: {command: controller.command, disturbance: disturbance.torque})",
+                                   R"(  plant:
+    service: replay_source
+    outputs: {state: CmgState}
+    files: {state: plant.state.csv})");
+  const auto g = StepGraph::build(parse_scenario(src, "g.yaml"));
+  EXPECT_EQ(g.readers_of("plant.state"), 2);  // sensor + recorder
+  const auto out = cosim::find_output(parse_scenario(src, "g.yaml"), "plant", "state");
+  ASSERT_TRUE(out.has_value());
+  EXPECT_EQ(out->type, cosim::TypeId::cmg_state);
+  EXPECT_FALSE(cosim::find_output(parse_scenario(src, "g.yaml"), "plant", "saturation"));
+  // A wrong type is refused where the consumer reads it, an unknown one where it is named.
+  std::string e = build_error(replaced(src, "{state: CmgState}", "{state: CmgCommand}"));
+  EXPECT_NE(e.find("expects CmgState but plant.state is CmgCommand"), std::string::npos) << e;
+  e = build_error(replaced(src, "{state: CmgState}", "{state: CmgStat}"));
+  EXPECT_NE(e.find("unknown data type 'CmgStat' (known: CmgState, CmgMeasurement"),
+            std::string::npos)
+      << e;
+  e = build_error(replaced(src, "files: {state: plant.state.csv}", "files: {}"));
+  EXPECT_NE(e.find("has no recorded CSV for output 'state'"), std::string::npos) << e;
+}
