@@ -384,9 +384,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         CommandLineCase{"cosim_without_subcommand", "BIN/cosim",
                         "error: A subcommand is required (see cosim --help)"},
-        CommandLineCase{"cosim_unknown_subcommand", "BIN/cosim frobnicate",
-                        "error: 'frobnicate' is not a command (commands: run orchestrate validate "
-                        "services bench swap sweep latency study) (see cosim --help)"},
+        CommandLineCase{
+            "cosim_unknown_subcommand", "BIN/cosim frobnicate",
+            "error: 'frobnicate' is not a command (commands: run orchestrate validate "
+            "services bench swap sweep latency study plot replay kill) (see cosim --help)"},
         CommandLineCase{"run_without_scenario", "BIN/cosim run",
                         "error: scenario is required (see cosim run --help)"},
         CommandLineCase{"run_unknown_option", "BIN/cosim run SCENARIO --bogus",
