@@ -22,6 +22,7 @@ struct RunRequest {
   bool quiet = false;  // no progress lines
   double pace = 0;     // --pace: > 0 releases step k no earlier than k h / pace (1 = real time)
   int window = 0;      // --window: steps granted at once; 0 = automatic (lookahead_window)
+  bool plot = false;   // --plot: RUN_DIR/plot.png of the plant's state (plot_command.hpp)
 };
 
 // Steps granted at once (protocol::CoordinatorRules::window), 1..topics::kMaxWindow (the data
