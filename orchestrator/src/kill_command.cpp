@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "cosim/core/run_id.hpp"
+#include "cosim/orchestrator/run_directory.hpp"
 
 namespace fs = std::filesystem;
 
@@ -39,21 +40,11 @@ std::string signal_name(int sig) {
   return "signal " + std::to_string(sig);
 }
 
-std::optional<nlohmann::json> read_json(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return std::nullopt;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
 // The pid a run directory lists for `name`: run.json's launched participants, else the
 // manifest's (its pid as announced).
 std::optional<int> listed_pid(const fs::path& dir, const std::string& name, std::string& file) {
   for (const char* f : {"run.json", "manifest.json"}) {
-    const auto j = read_json(dir / f);
+    const auto j = read_json_file(dir / f);
     if (!j || !j->contains("participants") || !(*j)["participants"].is_array()) continue;
     for (const auto& p : (*j)["participants"])
       if (p.value("name", "") == name && p.contains("pid") && p["pid"].is_number_integer()) {
@@ -118,7 +109,7 @@ int run_kill_command(const KillCommand& cmd) {
   std::optional<int> pid;
   std::string where;
   if (fs::is_directory(cmd.run)) {
-    const auto live = read_json(fs::path(cmd.run) / "run.json");
+    const auto live = read_json_file(fs::path(cmd.run) / "run.json");
     if (!live || !live->contains("run_id")) {
       std::fprintf(stderr,
                    "error: %s has no readable run.json: is it the directory of a cosim run?\n",

@@ -255,4 +255,14 @@ std::vector<std::string> run_files(const Scenario& scenario, bool launched) {
   return files;
 }
 
+std::optional<nlohmann::json> read_json_file(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  if (!in) return std::nullopt;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 }  // namespace cosim

@@ -17,6 +17,7 @@
 #include "cosim/core/scenario.hpp"
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/gnuplot.hpp"
+#include "cosim/orchestrator/run_directory.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 #include "cosim/orchestrator/sweep_plan.hpp"
 
@@ -26,16 +27,6 @@ namespace cosim {
 namespace {
 
 std::string quoted(const std::string& s) { return shell_quoted(s); }
-
-std::optional<nlohmann::json> read_json(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return std::nullopt;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
 
 // Checks a point's scenario as `cosim run` would, before anything runs.
 void validate_point(const SweepRequest& rq, const std::vector<std::string>& point_sets) {
@@ -56,7 +47,7 @@ class SweepExecutor {
     rows_.assign(points.size(), nlohmann::json());
     std::vector<std::size_t> todo;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const auto m = read_json(run_dir(points[i]) / "manifest.json");
+      const auto m = read_json_file(run_dir(points[i]) / "manifest.json");
       if (m && m->value("status", "") == "completed") {
         rows_[i] = result_row(points[i], m, "");
         ++skipped_;
@@ -110,7 +101,7 @@ class SweepExecutor {
         if (line.rfind("error: ", 0) == 0) last = line.substr(7);
       failure = "exit " + std::to_string(r.exit_code) + (last.empty() ? "" : ": " + last);
     }
-    return result_row(p, read_json(dir / "manifest.json"), failure);
+    return result_row(p, read_json_file(dir / "manifest.json"), failure);
   }
 
   // Every row known so far: earlier batches (a bisection's steps), then this batch's in point

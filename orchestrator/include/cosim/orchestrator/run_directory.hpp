@@ -14,6 +14,8 @@
 //   RunDirectoryWriteError naming the file), and manifest.json is written atomically into space
 //   reserved when the run starts, so a disk the run itself filled still takes the manifest.
 #include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -70,5 +72,9 @@ class RunDirectory {
 // manifest.json), as run.json lists them: every recorder's SIGNAL.csv and, when the
 // orchestrator launches the participants, logs/NAME.log.
 std::vector<std::string> run_files(const Scenario& scenario, bool launched);
+
+// A JSON file of a run directory (manifest.json, run.json): nullopt when it is missing or not
+// JSON (a run that has not written it yet, or one cut off while writing).
+std::optional<nlohmann::json> read_json_file(const std::filesystem::path& p);
 
 }  // namespace cosim
