@@ -1,5 +1,6 @@
 # cosim_transport: the vendor-neutral DDS transport (include/cosim/transport/transport.hpp)
-# with its Fast DDS and Cyclone DDS backends. Generated IDL code stays behind this library.
+# with its Fast DDS and Cyclone DDS backends, and the in-process one (threads of one process).
+# Generated IDL code stays behind this library.
 
 add_library(cosim_transport
   src/vendor.cpp
@@ -12,7 +13,11 @@ add_library(cosim_transport
   src/cyclone/cyclone_domain.cpp
   src/cyclone/cyclone_participant.cpp
   src/cyclone/cyclone_qos.cpp
-  src/cyclone/cyclone_transport.cpp)
+  src/cyclone/cyclone_transport.cpp
+  src/inproc/inproc_bus.cpp
+  src/inproc/inproc_delivery.cpp
+  src/inproc/inproc_topic.cpp
+  src/inproc/inproc_transport.cpp)
 target_include_directories(cosim_transport PRIVATE src)
 target_link_libraries(cosim_transport
   PUBLIC cosim_types

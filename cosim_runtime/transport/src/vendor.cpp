@@ -11,6 +11,8 @@ const char* to_string(Vendor v) {
       return "fast";
     case Vendor::cyclone:
       return "cyclone";
+    case Vendor::inproc:
+      return "inproc";
   }
   return "unknown";
 }
@@ -18,7 +20,8 @@ const char* to_string(Vendor v) {
 Vendor parse_vendor(const std::string& s) {
   if (s == "fast") return Vendor::fast;
   if (s == "cyclone") return Vendor::cyclone;
-  throw std::invalid_argument("unknown DDS vendor '" + s + "' (expected fast or cyclone)");
+  if (s == "inproc") return Vendor::inproc;
+  throw std::invalid_argument("unknown DDS vendor '" + s + "' (expected fast, cyclone or inproc)");
 }
 
 }  // namespace cosim

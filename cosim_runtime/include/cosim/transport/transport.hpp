@@ -21,10 +21,13 @@
 
 namespace cosim {
 
-enum class Vendor { fast, cyclone };
+// `inproc` is no DDS: the Transports of one process on one (domain, partition) reach each other
+// through memory (`cosim run --inproc`), with the semantics of the DDS backends.
+enum class Vendor { fast, cyclone, inproc };
 
 const char* to_string(Vendor v);
-Vendor parse_vendor(const std::string& s);  // "fast" | "cyclone"; throws std::invalid_argument
+// "fast" | "cyclone" | "inproc"; throws std::invalid_argument
+Vendor parse_vendor(const std::string& s);
 
 // Every wire type, one entry each. Data types travel as Stamped<T>.
 enum class TypeId : std::uint8_t {
