@@ -1,5 +1,6 @@
 add_library(cosim_orchestrator
   src/process_launcher.cpp
+  src/inproc_launcher.cpp
   src/coordinator.cpp
   src/cmg_run_metrics.cpp
   src/tendon_run_metrics.cpp
@@ -28,7 +29,7 @@ add_library(cosim_orchestrator
 )
 target_include_directories(cosim_orchestrator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cosim_orchestrator PUBLIC cosim_core cosim_transport nlohmann_json::nlohmann_json
-  Threads::Threads PRIVATE cosim_cmg_time_optimal_law cosim_cmg_polar_law cosim_tendon_target_settings
+  Threads::Threads cosim_service_registry PRIVATE cosim_cmg_time_optimal_law cosim_cmg_polar_law cosim_tendon_target_settings
   cosim_tendon_lqr
   cosim_warnings)
 

@@ -1,19 +1,8 @@
-// tendon_constant_current: a controller that holds constant motor currents [I1, I2, I3, I4]
-// (A) for the whole run: the input of the memo's Table 2-1 (0, 4, 0, 4 A).
+// tendon_constant_current: the tendon_constant_current service
+// (tendon_constant_current_service.cpp) as a process of its own.
 #include "cosim/core/service_main.hpp"
+#include "cosim/service_registry/service_entries.hpp"
 
 int main(int argc, char** argv) {
-  return cosim::service_main(
-      argc, argv, "tendon_constant_current",
-      "tendon_constant_current: constant tendon motor currents (Table 2-1 input)",
-      [](cosim::ParticipantRuntime& rt) {
-        std::vector<double> i = rt.settings().get_double_list("currents");
-        if (i.empty()) i = {0.0, 4.0, 0.0, 4.0};
-        if (i.size() != 4)
-          rt.settings().fail("currents", "must list 4 currents [I1, I2, I3, I4] (A), got " +
-                                             std::to_string(i.size()));
-        const cosim::TendonArmCommand u{i[0], i[1], i[2], i[3]};
-        auto& out = rt.output<cosim::TendonArmCommand>("command");
-        rt.on_outputs([u, &out](const cosim::StepContext& ctx) { out.publish(ctx, u); });
-      });
+  return cosim::service_main(argc, argv, cosim::services::tendon_constant_current());
 }

@@ -16,6 +16,6 @@ target_include_directories(cosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../incl
 target_link_libraries(cosim_core PUBLIC cosim_types yaml-cpp PRIVATE cosim_warnings)
 
 # The participant side of the protocol (needs a DDS transport).
-add_library(cosim_participant participant_runtime.cpp service_main.cpp)
+add_library(cosim_participant participant_runtime.cpp run_service.cpp service_main.cpp)
 target_link_libraries(cosim_participant PUBLIC cosim_core cosim_transport CLI11::CLI11 Threads::Threads
   PRIVATE cosim_warnings)

@@ -10,13 +10,13 @@
 
 #include "cosim/core/command_line.hpp"
 #include "cosim/core/run_id.hpp"
+#include "cosim/core/run_service.hpp"
 #include "cosim/core/signal_flag.hpp"
 
 namespace cosim {
 
-int service_main(int argc, char** argv, const std::string& service, const std::string& about,
-                 const std::function<void(ParticipantRuntime&)>& configure) {
-  CLI::App app{about +
+int service_main(int argc, char** argv, const ServiceEntry& service) {
+  CLI::App app{service.about +
                "\n\nA participant of a cosim run. `cosim run` starts it; to start it by "
                "hand (another host), give the participant name and the run id that "
                "`cosim orchestrate` prints."};
@@ -41,35 +41,30 @@ int service_main(int argc, char** argv, const std::string& service, const std::s
     std::fprintf(stderr, "error: --dds / $COSIM_DDS: %s\n", e.what());
     return kExitBadConfig;
   }
+  if (opts.vendor == Vendor::inproc) {
+    // No other process can reach an in-process bus: this process would wait for nobody.
+    std::fprintf(stderr,
+                 "error: --dds / $COSIM_DDS: inproc runs participants as threads of `cosim run "
+                 "--inproc`, not as processes (expected fast or cyclone)\n");
+    return kExitBadConfig;
+  }
   if (die_with_parent) prctl(PR_SET_PDEATHSIG, SIGTERM);
   signal_flag().install();
   opts.config_timeout = std::chrono::seconds(config_timeout_s);
   if (!check_run_id(opts.run_id)) return kExitBadConfig;
-  try {
-    ParticipantRuntime rt(opts);
-    if (rt.self().service != service) {
-      std::fprintf(stderr, "%s: participant '%s' is service '%s' in the scenario, not '%s'\n",
-                   argv[0], opts.name.c_str(), rt.self().service.c_str(), service.c_str());
-      return kExitBadConfig;
-    }
-    configure(rt);
-    const int code = rt.run();
-    if (code == kExitInterrupted || code == kExitOrchestratorLost) {
-      // The orchestrator is gone (or we were told to stop): tearing down DDS entities would
-      // wait for acknowledgements from readers that will never answer (Cyclone waits on a
-      // killed peer until its lease expires), and the issue wants us gone within a lease.
-      // Files were flushed by the service's finish handler; the kernel closes the sockets.
-      std::fflush(nullptr);
-      std::_Exit(code);
-    }
-    return code;
-  } catch (const ScenarioError& e) {
-    std::fprintf(stderr, "%s: %s\n", opts.name.c_str(), e.what());
-    return kExitBadConfig;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", opts.name.c_str(), e.what());
-    return signal_flag().raised() ? kExitInterrupted : kExitNoOrchestrator;
-  }
+  return run_service(service, opts, argv[0],
+                     [](int code) {
+                       if (code == kExitInterrupted || code == kExitOrchestratorLost) {
+                         // The orchestrator is gone (or we were told to stop): tearing down DDS
+                         // entities would wait for acknowledgements from readers that will never
+                         // answer (Cyclone waits on a killed peer until its lease expires), and the
+                         // issue wants us gone within a lease. Files were flushed by the service's
+                         // finish handler; the kernel closes the sockets.
+                         std::fflush(nullptr);
+                         std::_Exit(code);
+                       }
+                     })
+      .exit_code;
 }
 
 }  // namespace cosim

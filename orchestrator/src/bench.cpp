@@ -24,7 +24,9 @@ std::optional<nlohmann::json> run_loop(const std::string& bin, const std::string
                                        const BenchRequest& rq, const char* vendor,
                                        const std::vector<std::string>& sets, const fs::path& dir,
                                        const char* label) {
-  std::string cmd = bin + "/cosim run " + scenario + " --quiet --dds " + vendor + " --out " +
+  const std::string placement =
+      std::string(vendor) == "inproc" ? " --inproc" : std::string(" --dds ") + vendor;
+  std::string cmd = bin + "/cosim run " + scenario + " --quiet" + placement + " --out " +
                     dir.string() + " --set duration=" + std::to_string(rq.steps * 5) + "ms";
   for (const auto& set : sets) cmd += " --set '" + set + "'";
   cmd += " > " + dir.string() + ".out 2>&1";
@@ -39,6 +41,53 @@ std::optional<nlohmann::json> run_loop(const std::string& bin, const std::string
 }
 
 }  // namespace
+
+int run_inproc_bench(const BenchRequest& rq) {
+  const std::string bin = executable_dir();
+  const fs::path scenarios = fs::path(bin) / ".." / "deploy" / "scenarios";
+  const fs::path scratch =
+      rq.out_dir.empty() ? fs::temp_directory_path() / "cosim_bench" : fs::path(rq.out_dir);
+  fs::create_directories(scratch);
+  // The same scenario as processes over Cyclone and as threads over the in-process transport,
+  // alternated three times, best of each kept (the machine is shared and noisy; the fastest
+  // run is the one least disturbed). Both at 5 ms steps, rq.steps steps.
+  struct Case {
+    const char* label;
+    std::string scenario;
+  };
+  const Case cases[] = {
+      {"loop, recording off", (scenarios / "bench_loop.yaml").string()},
+      {"cmg_initial_state",
+       rq.scenario.empty() ? (scenarios / "cmg_initial_state.yaml").string() : rq.scenario},
+  };
+  std::printf(
+      "cosim bench --inproc: %d lock-step steps per run, best of 3, cyclone processes "
+      "against in-process threads\n",
+      rq.steps);
+  std::printf("  %-22s %14s %14s %8s %16s\n", "scenario", "cyclone st/s", "inproc st/s", "ratio",
+              "us/step saved");
+  nlohmann::json report;
+  for (const auto& c : cases) {
+    double best[2] = {0, 0};
+    const char* vendors[2] = {"cyclone", "inproc"};
+    for (int round = 0; round < 3; ++round)
+      for (int v = 0; v < 2; ++v) {
+        const fs::path dir = scratch / ("inproc_" + std::to_string(&c - cases) + "_" + vendors[v] +
+                                        "_" + std::to_string(round));
+        const auto run = run_loop(bin, c.scenario, rq, vendors[v], {}, dir, c.label);
+        if (!run) return 1;
+        best[v] = std::max(best[v], (*run)["steps_per_s"].get<double>());
+      }
+    std::printf("  %-22s %14.0f %14.0f %7.2fx %16.1f\n", c.label, best[0], best[1],
+                best[1] / best[0], 1e6 / best[0] - 1e6 / best[1]);
+    report["inproc"][c.label] = {{"cyclone_steps_per_s", best[0]},
+                                 {"inproc_steps_per_s", best[1]},
+                                 {"ratio", best[1] / best[0]}};
+  }
+  std::ofstream(scratch / "bench_inproc.json") << report.dump(2) << "\n";
+  std::printf("figures written to %s\n", (scratch / "bench_inproc.json").c_str());
+  return 0;
+}
 
 int run_bench(const BenchRequest& rq) {
   const std::string bin = executable_dir();

@@ -61,6 +61,11 @@ int main(int argc, char** argv) {
   std::vector<std::string> run_sets;
   auto* run = app.add_subcommand("run", "launch every participant of a scenario and run it");
   add_run_options(*run, run_rq, run_sets);
+  run->add_flag("--inproc", run_rq.inproc,
+                "run every participant as a thread of this process over the in-process "
+                "transport (no DDS; overrides --dds and the participants' dds:); for sweeps "
+                "and tests where the distribution is not under test. Not with hosts:")
+      ->excludes("--dds");
 
   cosim::RunRequest orch_rq;
   orch_rq.launch = false;
@@ -87,6 +92,9 @@ int main(int argc, char** argv) {
   bench->add_option("--out", bench_rq.out_dir, "scratch directory");
   bench->add_option("--sweep-runs", bench_rq.sweep_runs,
                     "instead: sweep throughput, N short runs at 1, 2 and 4 jobs (runs/min)");
+  bench->add_flag("--inproc", bench_rq.inproc,
+                  "instead: steps/s of cosim run --inproc against Cyclone processes (the loop, "
+                  "and cmg_initial_state or --scenario with recording on)");
 
   cosim::SwapCommand swap_cmd;
   auto* swap = app.add_subcommand(
@@ -221,9 +229,11 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    if (*bench)
+    if (*bench) {
+      if (bench_rq.inproc) return cosim::run_inproc_bench(bench_rq);
       return bench_rq.sweep_runs > 0 ? cosim::run_sweep_bench(bench_rq)
                                      : cosim::run_bench(bench_rq);
+    }
     if (*swap) return cosim::run_swap_command(swap_cmd);
     if (*sweep) return cosim::run_sweep(sweep_rq);
     if (*latency) {

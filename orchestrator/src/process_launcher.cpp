@@ -221,6 +221,11 @@ void ProcessLauncher::stop_all(std::chrono::milliseconds grace) {
   wait_all(std::chrono::milliseconds(2000));
 }
 
+std::string ProcessLauncher::last_words(const ChildProcess& c) const {
+  const std::string tail = last_line_of(c.log_path);
+  return tail.empty() ? "" : "its log ends: " + tail;
+}
+
 std::string last_line_of(const std::string& path) {
   std::ifstream in(path);
   std::string line, last;

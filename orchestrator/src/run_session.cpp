@@ -20,11 +20,13 @@
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/cmg_run_metrics.hpp"
 #include "cosim/orchestrator/coordinator.hpp"
+#include "cosim/orchestrator/inproc_launcher.hpp"
 #include "cosim/orchestrator/process_launcher.hpp"
 #include "cosim/orchestrator/run_directory.hpp"
 #include "cosim/orchestrator/run_placement.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 #include "cosim/orchestrator/tendon_run_metrics.hpp"
+#include "cosim/service_registry/service_registry.hpp"
 
 namespace fs = std::filesystem;
 
@@ -55,11 +57,14 @@ std::string make_run_id(const std::string& name) {
 
 // Which vendor each participant uses: its own `dds:` if given, else the run's; `mixed`
 // alternates cyclone, fast, cyclone, ... in scenario order (the orchestrator takes fast).
-std::vector<std::string> assign_vendors(const Scenario& sc, const std::string& dds) {
+// In-process, everyone is on the in-process transport, whatever the scenario says.
+std::vector<std::string> assign_vendors(const Scenario& sc, const std::string& dds, bool inproc) {
   std::vector<std::string> v;
   for (std::size_t i = 0; i < sc.participants.size(); ++i) {
     const auto& p = sc.participants[i];
-    if (!p.dds.empty())
+    if (inproc)
+      v.push_back(to_string(Vendor::inproc));
+    else if (!p.dds.empty())
       v.push_back(p.dds);
     else if (dds == "mixed")
       v.push_back(i % 2 == 0 ? "cyclone" : "fast");
@@ -130,6 +135,23 @@ int execute_run(const RunRequest& rq) {
     std::fprintf(stderr, "error: --dds must be fast, cyclone or mixed, got '%s'\n", rq.dds.c_str());
     return kRunBadInput;
   }
+  if (rq.inproc) {
+    // Threads of this process cannot be placed on other hosts.
+    std::string placed;
+    for (const auto& p : sc.participants)
+      if (!p.host.empty()) placed += (placed.empty() ? "" : ", ") + p.name + " on " + p.host;
+    if (!sc.hosts.empty() || !placed.empty()) {
+      std::fprintf(stderr,
+                   "error: --inproc runs every participant as a thread of this process, but the "
+                   "scenario places participants on hosts (%s): run it without --inproc\n",
+                   placed.empty() ? "hosts:" : placed.c_str());
+      return kRunBadInput;
+    }
+    if (!rq.launch) {
+      std::fprintf(stderr, "error: --inproc needs `cosim run`: it starts the participants\n");
+      return kRunBadInput;
+    }
+  }
   RunConfig cfg;
   cfg.run_id = rq.run_id.empty() ? make_run_id(sc.name) : rq.run_id;
   // The id names the DDS partition: a pattern would reach other runs (a generated id carries
@@ -159,7 +181,7 @@ int execute_run(const RunRequest& rq) {
   cfg.seed = sc.seed;
   cfg.out_dir = fs::absolute(dir).string();
 
-  const auto vendors = assign_vendors(sc, rq.dds);
+  const auto vendors = assign_vendors(sc, rq.dds, rq.inproc);
   std::vector<ExpectedParticipant> expected;
   const auto roles = step_roles(sc, graph);
   for (const auto& p : sc.participants) {
@@ -193,7 +215,10 @@ int execute_run(const RunRequest& rq) {
   copts.pace = rq.pace;
   // A given id may be a live run's (a generated one has this process's pid and 32 random bits).
   if (!rq.run_id.empty()) copts.run_id_check = kRunIdCheck;
-  const Vendor own_vendor = rq.dds == "fast" || rq.dds == "mixed" ? Vendor::fast : Vendor::cyclone;
+  const Vendor own_vendor = rq.inproc                               ? Vendor::inproc
+                            : rq.dds == "fast" || rq.dds == "mixed" ? Vendor::fast
+                                                                    : Vendor::cyclone;
+  const std::string dds_label = rq.inproc ? to_string(Vendor::inproc) : rq.dds;
 
   nlohmann::json manifest;
   manifest["scenario"] = sc.name;
@@ -202,7 +227,10 @@ int execute_run(const RunRequest& rq) {
   manifest["seed"] = sc.seed;
   manifest["step_ns"] = sc.step_ns;
   manifest["steps_planned"] = sc.steps;
-  manifest["dds"] = rq.dds;
+  manifest["dds"] = dds_label;
+  // Threads of this process over the in-process transport: their messages are on this
+  // process's stderr, there are no RUN_DIR/logs (README, "In-process runs").
+  if (rq.inproc) manifest["placement"] = "inproc";
   manifest["orchestrator"] = {{"pid", getpid()}, {"dds", to_string(own_vendor)}};
   manifest["events"] = nlohmann::json::array();
 
@@ -246,15 +274,48 @@ int execute_run(const RunRequest& rq) {
                            {"pid", getpid()},
                            {"scenario", sc.name},
                            {"step_ns", sc.step_ns},
-                           {"files", run_files(sc, rq.launch)}};
+                           {"files", run_files(sc, rq.launch && !rq.inproc)}};
     rundir->write_file("run.json", live.dump(2) + "\n");
   } catch (const RunDirectoryWriteError& e) {
     write_failures.push_back(e.what());
   }
 
-  ProcessLauncher launcher;
+  // Processes, or threads of this process (--inproc).
+  ProcessLauncher* processes = nullptr;
+  InprocLauncher* threads = nullptr;
+  std::unique_ptr<ParticipantLauncher> launcher;
+  if (rq.inproc) {
+    auto t = std::make_unique<InprocLauncher>();
+    threads = t.get();
+    launcher = std::move(t);
+  } else {
+    auto p = std::make_unique<ProcessLauncher>();
+    processes = p.get();
+    launcher = std::move(p);
+  }
+  if (threads)
+    for (const auto& p : sc.participants)
+      if (!find_linked_service(p.service)) {
+        std::fprintf(stderr, "error: service '%s' of participant '%s' is not linked into cosim\n",
+                     p.service.c_str(), p.name.c_str());
+        return kRunAborted;
+      }
   if (!write_failures.empty()) {
     // Nothing is started into a directory that cannot be written.
+  } else if (threads) {
+    for (const auto& p : sc.participants) {
+      const ServiceEntry* entry = find_linked_service(p.service);
+      ParticipantOptions po;
+      po.name = p.name;
+      po.run_id = cfg.run_id;
+      po.vendor = Vendor::inproc;
+      po.domain = rq.domain;
+      // Its pid is ours: a probe would look at this process (whose command line has no run
+      // id) and find the participant gone. Judged as remote: by its heartbeats and silence;
+      // its end is reported by the launcher, with its exit code.
+      coord->set_remote(p.name);
+      threads->start(*entry, po);
+    }
   } else if (rq.launch) {
     const std::string bin = executable_dir();
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
@@ -286,8 +347,9 @@ int execute_run(const RunRequest& rq) {
                                              std::to_string(rq.domain),
                                              "--die-with-parent"};
       try {
-        const ChildProcess& c = launcher.start(p.name, bin + "/" + svc->executable, args,
-                                               (dir / "logs" / (p.name + ".log")).string(), prefix);
+        const ChildProcess& c =
+            processes->start(p.name, bin + "/" + svc->executable, args,
+                             (dir / "logs" / (p.name + ".log")).string(), prefix);
         // Behind a launch prefix the pid may be ssh's, not the participant's: such a
         // participant is judged as remote (the launcher still reports its prefix's exit).
         if (prefix.empty())
@@ -314,8 +376,8 @@ int execute_run(const RunRequest& rq) {
   auto abort_check = [&]() -> std::string {
     if (signal_flag().raised())
       return "interrupted by signal " + std::to_string(signal_flag().signal_number());
-    for (const auto& c : launcher.poll()) {
-      const std::string tail = last_line_of(c.log_path);
+    for (const auto& c : launcher->poll()) {
+      const std::string tail = launcher->last_words(c);
       // A participant that gave up on the orchestrator is the consequence, not the cause: say
       // so (the participant confirmed the lapse first, see participant_runtime.cpp).
       const std::string how =
@@ -326,7 +388,7 @@ int execute_run(const RunRequest& rq) {
               : "exited with code " + std::to_string(c.exit_code);
       // The fault policy decides: a failover or a pause goes on, an abort ends the run.
       const std::string abort = coord->participant_lost(
-          c.name, "its process " + how + (tail.empty() ? "" : " (its log ends: " + tail + ")"));
+          c.name, launcher->what_it_is() + " " + how + (tail.empty() ? "" : " (" + tail + ")"));
       if (!abort.empty()) return abort;
     }
     return "";
@@ -339,16 +401,16 @@ int execute_run(const RunRequest& rq) {
     // Fence whoever the run declared lost but still runs (a stalled process past the step
     // deadline): it is out of the roster and must not linger.
     for (const auto& r : coord->roster().entries)
-      if (!r.present) launcher.kill_child(r.name);
+      if (!r.present) launcher->kill_child(r.name);
     // A frozen child (SIGSTOP) would sit out both graces of stop_all: it cannot finish.
-    for (const auto& c : launcher.children())
-      if (!c.exited && probe_process(c.pid).state == ProcessState::stopped)
-        launcher.kill_child(c.name);
+    for (const auto& c : launcher->snapshot())
+      if (!c.exited && c.pid > 0 && probe_process(c.pid).state == ProcessState::stopped)
+        launcher->kill_child(c.name);
     if (status == "completed") coord->wait_finished(std::chrono::seconds(10));
-    launcher.stop_all(std::chrono::milliseconds(status == "completed" ? 10000 : 3000));
+    launcher->stop_all(std::chrono::milliseconds(status == "completed" ? 10000 : 3000));
     // Lost data outranks the run's own outcome: a completed run that lost a log line or a
     // row is not complete on disk. The recorder reports its failed writes as events.
-    for (const auto& e : launcher.write_errors()) write_failures.push_back(e);
+    for (const auto& e : launcher->write_errors()) write_failures.push_back(e);
     bool data_lost = !write_failures.empty();
     for (const auto& e : coord->events()) data_lost = data_lost || e.kind == "write_failed";
     std::string first_cause = failure;
@@ -381,6 +443,7 @@ int execute_run(const RunRequest& rq) {
       manifest["events"].push_back(
           {{"kind", "write_failed"}, {"participant", "orchestrator"}, {"detail", w}});
     auto ann = coord->announcements();
+    const auto children = launcher->snapshot();
     const Roster roster = coord->roster();
     manifest["participants"] = nlohmann::json::array();
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
@@ -393,7 +456,7 @@ int execute_run(const RunRequest& rq) {
         j["host"] = it->second.host;
         j["dds"] = it->second.vendor;
       }
-      for (const auto& c : launcher.children())
+      for (const auto& c : children)
         if (c.name == p.name && c.exited) j["exit_code"] = c.exit_code;
       // Where the scenario placed it (`host` above is the machine's own name, the same for
       // every namespace of the test bed).
@@ -485,7 +548,7 @@ int execute_run(const RunRequest& rq) {
   }
   if (!rq.quiet)
     std::fprintf(stderr, "[cosim] %zu participants ready (%s); stepping %lld steps of %s s\n",
-                 sc.participants.size(), rq.dds.c_str(), static_cast<long long>(sc.steps),
+                 sc.participants.size(), dds_label.c_str(), static_cast<long long>(sc.steps),
                  format_seconds(sc.step_ns).c_str());
   const bool tty = isatty(STDERR_FILENO);
   auto progress = [&](const DriveProgress& p) {

@@ -47,6 +47,15 @@ int run_swap_command(const SwapCommand& cmd) {
       return 2;
     }
   }
+  if (vendor == Vendor::inproc) {
+    // Its participants and orchestrator are threads of one process: no other process reaches
+    // them (schedule the swap in the scenario's swaps: instead).
+    std::fprintf(stderr,
+                 "error: %s is an in-process run (cosim run --inproc): it cannot be asked from "
+                 "another process; schedule the swap with the scenario's swaps:\n",
+                 cmd.run.c_str());
+    return 2;
+  }
   if (run_id == cmd.run && cmd.run.find('/') != std::string::npos) {
     std::fprintf(stderr, "error: %s: no such run directory\n", cmd.run.c_str());
     return 2;

@@ -31,7 +31,11 @@ target_include_directories(cosim_mcap_recording PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(cosim_mcap_recording PUBLIC cosim_mcap_writer cosim_core
                       PRIVATE nlohmann_json::nlohmann_json cosim_warnings)
 
+# The service (its entry, linked by its executable and by `cosim run --inproc`) and its executable.
+add_library(cosim_service_recorder STATIC recorder_service.cpp)
+target_link_libraries(cosim_service_recorder PUBLIC cosim_service_entries
+  PRIVATE cosim_mcap_recording cosim_warnings)
 add_executable(cosim_recorder recorder_main.cpp)
-target_link_libraries(cosim_recorder PRIVATE cosim_participant cosim_mcap_recording cosim_warnings)
+target_link_libraries(cosim_recorder PRIVATE cosim_service_recorder cosim_warnings)
 
 add_subdirectory(tests)

@@ -32,3 +32,6 @@ cosim_add_test(NAME run_isolation_integration_test LABEL integration TIMEOUT 600
 # short STOP/CONT, a stopped orchestrator, a second process under a name in use.
 cosim_add_test(NAME fault_detection_integration_test LABEL integration TIMEOUT 600
   SOURCES fault_detection_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# `cosim run --inproc` against the same runs over Cyclone (issue 12).
+cosim_add_test(NAME inproc_run_integration_test LABEL integration TIMEOUT 900
+  SOURCES inproc_run_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)

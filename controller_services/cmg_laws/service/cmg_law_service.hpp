@@ -1,8 +1,8 @@
 #pragma once
 // The shared shape of every CMG feedback-law service: command of step k from the measurement
 // of step k (direct feedthrough), with a clear error on a non-finite measurement.
+#include "cosim/core/participant_runtime.hpp"
 #include "cosim/core/require_finite.hpp"
-#include "cosim/core/service_main.hpp"
 
 namespace cosim {
 

@@ -17,20 +17,14 @@
 #include <thread>
 #include <vector>
 
+#include "cosim/orchestrator/participant_launcher.hpp"
+
 namespace cosim {
 
-struct ChildProcess {
-  std::string name;
-  pid_t pid = -1;
-  std::string log_path;
-  bool exited = false;
-  int exit_code = 0;  // valid when exited; 128 + signal when killed by a signal
-};
-
-class ProcessLauncher {
+class ProcessLauncher final : public ParticipantLauncher {
  public:
   ProcessLauncher() = default;
-  ~ProcessLauncher();  // terminates whatever is still running
+  ~ProcessLauncher() override;  // terminates whatever is still running
   ProcessLauncher(const ProcessLauncher&) = delete;
   ProcessLauncher& operator=(const ProcessLauncher&) = delete;
 
@@ -43,16 +37,19 @@ class ProcessLauncher {
                             const std::vector<std::string>& prefix = {});
   // Reaps exited children; returns the ones that exited since the last call, each with its log
   // complete (copied up to the child's last write).
-  std::vector<ChildProcess> poll();
+  std::vector<ChildProcess> poll() override;
   // Waits up to `grace` for all to exit, then SIGTERM, then SIGKILL after another grace.
-  void stop_all(std::chrono::milliseconds grace);
+  void stop_all(std::chrono::milliseconds grace) override;
   // SIGKILL to a child that is no longer part of the run (fencing a stalled participant the
   // orchestrator declared lost, so it cannot wake up and publish later).
-  void kill_child(const std::string& name);
+  void kill_child(const std::string& name) override;
   const std::vector<ChildProcess>& children() const { return children_; }
+  std::vector<ChildProcess> snapshot() const override { return children_; }
+  std::string what_it_is() const override { return "its process"; }
+  std::string last_words(const ChildProcess& c) const override;  // "its log ends: LINE"
   bool all_exited() const;
   // One line per log that lost output: "cannot write PATH: REASON".
-  std::vector<std::string> write_errors() const;
+  std::vector<std::string> write_errors() const override;
 
  private:
   struct LogStream {

@@ -20,6 +20,9 @@ struct RunRequest {
   int join_timeout_s = 30;
   bool quiet = false;  // no progress lines
   double pace = 0;     // --pace: > 0 releases step k no earlier than k h / pace (1 = real time)
+  // --inproc: every participant a thread of this process over the in-process transport (no
+  // DDS); overrides `dds` and the participants' own `dds:`. Only with launch.
+  bool inproc = false;
 };
 
 enum RunExit : int {

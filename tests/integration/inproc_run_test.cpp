@@ -1,0 +1,183 @@
+// `cosim run --inproc`: every participant a thread of the orchestrator's process over the
+// in-process transport. Each test runs the same scenario over Cyclone (processes) and in-process
+// and compares what lands on disk byte for byte, and how a failing run ends.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "run_helpers.hpp"
+
+namespace fs = std::filesystem;
+using namespace cosim::testing;
+
+namespace {
+
+struct Run {
+  std::string dir;
+  CommandResult result;
+};
+
+Run run_scenario(const std::string& label, const std::string& name, bool inproc,
+                 const std::vector<std::string>& sets = {}) {
+  Run r;
+  r.dir = scratch_dir("inproc_" + label + (inproc ? "_inproc" : "_cyclone"));
+  std::vector<std::string> args = {"run", scenario(name), "--out", r.dir, "--quiet"};
+  if (inproc) args.push_back("--inproc");
+  for (const auto& s : sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  r.result = run_cosim(args, 300);
+  return r;
+}
+
+// The recordings of a run directory: every *.csv and recording.mcap.
+std::set<std::string> recordings_in(const std::string& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string f = e.path().filename();
+    if (e.path().extension() == ".csv" || f == "recording.mcap") out.insert(f);
+  }
+  return out;
+}
+
+void expect_same_recordings(const std::string& dds, const std::string& inproc) {
+  const auto files = recordings_in(dds);
+  EXPECT_FALSE(files.empty());
+  EXPECT_EQ(recordings_in(inproc), files);
+  for (const auto& f : files) {
+    const auto r = run_command("cmp '" + dds + "/" + f + "' '" + inproc + "/" + f + "'");
+    EXPECT_EQ(r.exit_code, 0) << f << ": " << r.output;
+  }
+}
+
+void expect_inproc_manifest(const nlohmann::json& m) {
+  EXPECT_EQ(m["placement"], "inproc");
+  EXPECT_EQ(m["dds"], "inproc");
+  EXPECT_EQ(m["orchestrator"]["dds"], "inproc");
+  // Threads of the orchestrator: its pid is theirs.
+  for (const auto& p : m["participants"]) {
+    EXPECT_EQ(p["dds"], "inproc") << p.dump();
+    EXPECT_EQ(p["pid"], m["orchestrator"]["pid"]) << p.dump();
+  }
+}
+
+std::vector<nlohmann::json> events_of_kind(const nlohmann::json& m, const std::string& kind) {
+  std::vector<nlohmann::json> out;
+  for (const auto& e : m["events"])
+    if (e["kind"] == kind) out.push_back(e);
+  return out;
+}
+
+}  // namespace
+
+TEST(InprocRun, CmgInitialStateRecordsTheCycloneRunsCsvAndMcapByteForByte) {
+  const std::vector<std::string> both = {"recorder.format=both"};
+  const Run dds = run_scenario("cmg_initial", "cmg_initial_state", false, both);
+  const Run in = run_scenario("cmg_initial", "cmg_initial_state", true, both);
+  ASSERT_EQ(dds.result.exit_code, 0) << dds.result.output;
+  ASSERT_EQ(in.result.exit_code, 0) << in.result.output;
+  expect_same_recordings(dds.dir, in.dir);
+  EXPECT_TRUE(fs::exists(in.dir + "/plant.state.csv"));
+  EXPECT_TRUE(fs::exists(in.dir + "/recording.mcap"));
+  const auto m = read_manifest(in.dir);
+  EXPECT_EQ(m["status"], "completed");
+  EXPECT_EQ(m["steps"], 600);
+  expect_inproc_manifest(m);
+  ASSERT_EQ(m["participants"].size(), 4u);
+  for (const auto& p : m["participants"]) EXPECT_EQ(p["exit_code"], 0) << p.dump();
+  EXPECT_FALSE(read_manifest(dds.dir).contains("placement"));  // the contract is unchanged
+  EXPECT_EQ(read_manifest(dds.dir)["metrics"], m["metrics"]);
+  // No per-participant logs in-process: their lines went to cosim's stderr.
+  EXPECT_TRUE(fs::is_empty(in.dir + "/logs"));
+  EXPECT_FALSE(fs::is_empty(dds.dir + "/logs"));
+
+  // Nothing outside the process reaches an in-process run.
+  const auto swap = run_cosim({"swap", in.dir, "--to", "controller"});
+  EXPECT_EQ(swap.exit_code, 2) << swap.output;
+  EXPECT_NE(swap.output.find("in-process run"), std::string::npos) << swap.output;
+}
+
+TEST(InprocRun, StandbyAndScheduledSwapGiveTheCycloneRunsRecordings) {
+  const Run dds = run_scenario("cmg_swap", "cmg_swap", false);
+  const Run in = run_scenario("cmg_swap", "cmg_swap", true);
+  ASSERT_EQ(dds.result.exit_code, 0) << dds.result.output;
+  ASSERT_EQ(in.result.exit_code, 0) << in.result.output;
+  expect_same_recordings(dds.dir, in.dir);
+  EXPECT_TRUE(fs::exists(in.dir + "/controller_b.command.csv"));  // the standby's shadow
+  const auto m = read_manifest(in.dir);
+  expect_inproc_manifest(m);
+  const auto swaps = events_of_kind(m, "swap");
+  ASSERT_EQ(swaps.size(), 1u) << m["events"].dump(1);
+  EXPECT_EQ(swaps[0]["step"], 200);
+  EXPECT_EQ(swaps[0]["to"], "controller_b");
+  EXPECT_EQ(swaps[0]["handover_bytes"],
+            events_of_kind(read_manifest(dds.dir), "swap")[0]["handover_bytes"]);
+}
+
+TEST(InprocRun, TendonTwoPhaseMoveGivesTheCycloneRunsRecordings) {
+  const Run dds = run_scenario("tendon_move", "tendon_move", false);
+  const Run in = run_scenario("tendon_move", "tendon_move", true);
+  ASSERT_EQ(dds.result.exit_code, 0) << dds.result.output;
+  ASSERT_EQ(in.result.exit_code, 0) << in.result.output;
+  expect_same_recordings(dds.dir, in.dir);
+  expect_inproc_manifest(read_manifest(in.dir));
+  EXPECT_EQ(read_manifest(dds.dir)["metrics"], read_manifest(in.dir)["metrics"]);
+}
+
+TEST(InprocRun, AStepThatFailsMidRunEndsAsOverDdsAndKeepsEveryCompletedStep) {
+  // The tendon plant stops the run at the step where a tendon would have to push.
+  const std::vector<std::string> stop = {"plant.on_domain_violation=stop"};
+  const Run dds = run_scenario("tendon_stop", "tendon_step", false, stop);
+  const Run in = run_scenario("tendon_stop", "tendon_step", true, stop);
+  EXPECT_EQ(dds.result.exit_code, 1) << dds.result.output;
+  EXPECT_EQ(in.result.exit_code, dds.result.exit_code) << in.result.output;
+  const auto md = read_manifest(dds.dir);
+  const auto mi = read_manifest(in.dir);
+  EXPECT_EQ(mi["status"], "aborted");
+  EXPECT_GT(mi["steps"].get<int>(), 0);
+  EXPECT_EQ(mi["steps"], md["steps"]);
+  EXPECT_EQ(mi["failure"], md["failure"]);
+  EXPECT_NE(mi["failure"].get<std::string>().find("would have to push"), std::string::npos)
+      << mi["failure"];
+  // The plant reported its step failed and ended with the same code as its process did.
+  for (std::size_t i = 0; i < md["participants"].size(); ++i)
+    EXPECT_EQ(mi["participants"][i]["exit_code"], md["participants"][i]["exit_code"])
+        << mi["participants"][i].dump();
+  // Every completed step is on disk, the same bytes.
+  expect_same_recordings(dds.dir, in.dir);
+}
+
+TEST(InprocRun, ABadSettingFailsAtStartNamingTheParticipantAndTheSetting) {
+  const std::vector<std::string> bad = {"plant.model=warp_drive"};
+  const Run dds = run_scenario("bad_model", "cmg_step", false, bad);
+  const Run in = run_scenario("bad_model", "cmg_step", true, bad);
+  EXPECT_NE(in.result.exit_code, 0);
+  EXPECT_EQ(in.result.exit_code, dds.result.exit_code) << in.result.output;
+  const auto m = read_manifest(in.dir);
+  EXPECT_EQ(m["status"], "aborted");
+  const std::string failure = m["failure"];
+  EXPECT_NE(failure.find("participant 'plant'"), std::string::npos) << failure;
+  EXPECT_NE(failure.find("--set plant.model"), std::string::npos) << failure;
+  EXPECT_NE(failure.find("its thread exited with code 2"), std::string::npos) << failure;
+  EXPECT_EQ(read_manifest(dds.dir)["status"], "aborted");
+}
+
+TEST(InprocRun, RefusesAScenarioThatPlacesParticipantsOnHosts) {
+  const std::string dir = scratch_dir("inproc_hosts");
+  const auto r = run_cosim({"run", scenario("cmg_multihost"), "--out", dir, "--inproc"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--inproc"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("hosts"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/manifest.json"));
+}
+
+TEST(InprocRun, HelpDocumentsTheFlagAndItExcludesDds) {
+  const auto help = run_cosim({"run", "--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("--inproc"), std::string::npos) << help.output;
+  const auto both =
+      run_cosim({"run", scenario("cmg_step"), "--inproc", "--dds", "fast", "--quiet"});
+  EXPECT_EQ(both.exit_code, 2) << both.output;
+}
