@@ -410,6 +410,9 @@ int ParticipantRuntime::run() {
     std::unique_lock<std::mutex> lock(mu_);
     auto all_matched = [&] {
       if (refused_) return true;
+      // The run ended before this participant was ready (another one failed at its start):
+      // nothing to wait for any more (the shutdown ends run() below).
+      if (shutdown_) return true;
       if (!admitted_) return false;
       if (grant_reader_.matched_writers() < 1 || done_writer_.matched_readers() < 1) return false;
       for (const auto& in : inputs_)

@@ -1,8 +1,10 @@
 #include "cosim/orchestrator/inproc_launcher.hpp"
 
+#include <csignal>
 #include <cstdio>
 
 #include "cosim/core/run_service.hpp"
+#include "cosim/core/signal_flag.hpp"
 
 namespace cosim {
 
@@ -12,25 +14,25 @@ InprocLauncher::~InprocLauncher() {
 }
 
 void InprocLauncher::start(const ServiceEntry& service, const ParticipantOptions& options) {
-  auto p = std::make_unique<Participant>();
+  auto p = std::make_shared<Participant>();
   p->state.name = options.name;
-  Participant* raw = p.get();
   {
-    std::lock_guard lock(mu_);
-    participants_.push_back(std::move(p));
+    std::lock_guard lock(board_->mu);
+    participants_.push_back(p);
   }
-  raw->thread = std::thread([this, raw, &service, options] {
+  // The entry is a function-local static of its service: it outlives every thread.
+  p->thread = std::thread([board = board_, p, &service, options] {
     const ServiceOutcome out = run_service(service, options, "cosim run --inproc");
-    std::lock_guard lock(mu_);
-    raw->state.exited = true;
-    raw->state.exit_code = out.exit_code;
-    raw->message = out.message;
-    ended_.notify_all();
+    std::lock_guard lock(board->mu);
+    p->state.exited = true;
+    p->state.exit_code = out.exit_code;
+    p->message = out.message;
+    board->ended.notify_all();
   });
 }
 
 std::vector<ChildProcess> InprocLauncher::poll() {
-  std::lock_guard lock(mu_);
+  std::lock_guard lock(board_->mu);
   std::vector<ChildProcess> out;
   for (auto& p : participants_)
     if (p->state.exited && !p->reported) {
@@ -41,19 +43,25 @@ std::vector<ChildProcess> InprocLauncher::poll() {
 }
 
 void InprocLauncher::stop_all(std::chrono::milliseconds grace) {
-  std::unique_lock lock(mu_);
+  std::unique_lock lock(board_->mu);
   auto all_ended = [&] {
     for (const auto& p : participants_)
       if (!p->state.exited) return false;
     return true;
   };
-  // Both graces of a process launcher's stop: nothing can be sent to a thread in between.
-  if (!ended_.wait_for(lock, 2 * grace, all_ended)) {
+  // A process would get SIGTERM after the first grace; what its handler does is raise the
+  // signal flag that every wait of the runtime checks, so that is what a thread gets. Only
+  // `cosim run` runs participants in-process, once per process: nothing else runs after it.
+  if (!board_->ended.wait_for(lock, grace, all_ended)) {
+    signal_flag().raise_from_handler(SIGTERM);
+    board_->ended.wait_for(lock, grace, all_ended);
+  }
+  if (!all_ended()) {
     for (auto& p : participants_) {
       if (p->state.exited || !p->thread.joinable()) continue;
       std::fprintf(stderr,
                    "[cosim] participant '%s' (a thread) did not end within %lld ms of the "
-                   "shutdown; it is left running until this process exits\n",
+                   "shutdown and the stop; it is left running until this process exits\n",
                    p->state.name.c_str(), static_cast<long long>(2 * grace.count()));
       p->thread.detach();
     }
@@ -64,14 +72,14 @@ void InprocLauncher::stop_all(std::chrono::milliseconds grace) {
 }
 
 std::vector<ChildProcess> InprocLauncher::snapshot() const {
-  std::lock_guard lock(mu_);
+  std::lock_guard lock(board_->mu);
   std::vector<ChildProcess> out;
   for (const auto& p : participants_) out.push_back(p->state);
   return out;
 }
 
 std::string InprocLauncher::last_words(const ChildProcess& c) const {
-  std::lock_guard lock(mu_);
+  std::lock_guard lock(board_->mu);
   for (const auto& p : participants_)
     if (p->state.name == c.name && !p->message.empty()) return "it said: " + p->message;
   return "";

@@ -13,14 +13,14 @@ using namespace cosim::testing;
 
 namespace {
 
-struct Run {
+struct PlacedRun {
   std::string dir;
   CommandResult result;
 };
 
-Run run_scenario(const std::string& label, const std::string& name, bool inproc,
-                 const std::vector<std::string>& sets = {}) {
-  Run r;
+PlacedRun run_scenario(const std::string& label, const std::string& name, bool inproc,
+                       const std::vector<std::string>& sets = {}) {
+  PlacedRun r;
   r.dir = scratch_dir("inproc_" + label + (inproc ? "_inproc" : "_cyclone"));
   std::vector<std::string> args = {"run", scenario(name), "--out", r.dir, "--quiet"};
   if (inproc) args.push_back("--inproc");
@@ -74,8 +74,8 @@ std::vector<nlohmann::json> events_of_kind(const nlohmann::json& m, const std::s
 
 TEST(InprocRun, CmgInitialStateRecordsTheCycloneRunsCsvAndMcapByteForByte) {
   const std::vector<std::string> both = {"recorder.format=both"};
-  const Run dds = run_scenario("cmg_initial", "cmg_initial_state", false, both);
-  const Run in = run_scenario("cmg_initial", "cmg_initial_state", true, both);
+  const PlacedRun dds = run_scenario("cmg_initial", "cmg_initial_state", false, both);
+  const PlacedRun in = run_scenario("cmg_initial", "cmg_initial_state", true, both);
   ASSERT_EQ(dds.result.exit_code, 0) << dds.result.output;
   ASSERT_EQ(in.result.exit_code, 0) << in.result.output;
   expect_same_recordings(dds.dir, in.dir);
@@ -100,8 +100,8 @@ TEST(InprocRun, CmgInitialStateRecordsTheCycloneRunsCsvAndMcapByteForByte) {
 }
 
 TEST(InprocRun, StandbyAndScheduledSwapGiveTheCycloneRunsRecordings) {
-  const Run dds = run_scenario("cmg_swap", "cmg_swap", false);
-  const Run in = run_scenario("cmg_swap", "cmg_swap", true);
+  const PlacedRun dds = run_scenario("cmg_swap", "cmg_swap", false);
+  const PlacedRun in = run_scenario("cmg_swap", "cmg_swap", true);
   ASSERT_EQ(dds.result.exit_code, 0) << dds.result.output;
   ASSERT_EQ(in.result.exit_code, 0) << in.result.output;
   expect_same_recordings(dds.dir, in.dir);
@@ -117,8 +117,8 @@ TEST(InprocRun, StandbyAndScheduledSwapGiveTheCycloneRunsRecordings) {
 }
 
 TEST(InprocRun, TendonTwoPhaseMoveGivesTheCycloneRunsRecordings) {
-  const Run dds = run_scenario("tendon_move", "tendon_move", false);
-  const Run in = run_scenario("tendon_move", "tendon_move", true);
+  const PlacedRun dds = run_scenario("tendon_move", "tendon_move", false);
+  const PlacedRun in = run_scenario("tendon_move", "tendon_move", true);
   ASSERT_EQ(dds.result.exit_code, 0) << dds.result.output;
   ASSERT_EQ(in.result.exit_code, 0) << in.result.output;
   expect_same_recordings(dds.dir, in.dir);
@@ -129,8 +129,8 @@ TEST(InprocRun, TendonTwoPhaseMoveGivesTheCycloneRunsRecordings) {
 TEST(InprocRun, AStepThatFailsMidRunEndsAsOverDdsAndKeepsEveryCompletedStep) {
   // The tendon plant stops the run at the step where a tendon would have to push.
   const std::vector<std::string> stop = {"plant.on_domain_violation=stop"};
-  const Run dds = run_scenario("tendon_stop", "tendon_step", false, stop);
-  const Run in = run_scenario("tendon_stop", "tendon_step", true, stop);
+  const PlacedRun dds = run_scenario("tendon_stop", "tendon_step", false, stop);
+  const PlacedRun in = run_scenario("tendon_stop", "tendon_step", true, stop);
   EXPECT_EQ(dds.result.exit_code, 1) << dds.result.output;
   EXPECT_EQ(in.result.exit_code, dds.result.exit_code) << in.result.output;
   const auto md = read_manifest(dds.dir);
@@ -151,8 +151,8 @@ TEST(InprocRun, AStepThatFailsMidRunEndsAsOverDdsAndKeepsEveryCompletedStep) {
 
 TEST(InprocRun, ABadSettingFailsAtStartNamingTheParticipantAndTheSetting) {
   const std::vector<std::string> bad = {"plant.model=warp_drive"};
-  const Run dds = run_scenario("bad_model", "cmg_step", false, bad);
-  const Run in = run_scenario("bad_model", "cmg_step", true, bad);
+  const PlacedRun dds = run_scenario("bad_model", "cmg_step", false, bad);
+  const PlacedRun in = run_scenario("bad_model", "cmg_step", true, bad);
   EXPECT_NE(in.result.exit_code, 0);
   EXPECT_EQ(in.result.exit_code, dds.result.exit_code) << in.result.output;
   const auto m = read_manifest(in.dir);

@@ -6,10 +6,12 @@
 // flag they watch is this process's (Ctrl-C stops the run and every participant).
 //
 // A thread cannot be killed: stop_all() waits for the participants to end (they do once the
-// orchestrator publishes the shutdown, or on the signal flag), and one that has not ended after
-// both graces is left running with a message (it ends with the process). Their messages go to
-// this process's stderr: there is no per-participant log (RUN_DIR/logs) in-process.
+// orchestrator publishes the shutdown), then raises the signal flag (what SIGTERM does to a
+// process), and one that has still not ended after the second grace is left running with a
+// message (it ends with the process). Their messages go to this process's stderr: there is no
+// per-participant log in RUN_DIR/logs in-process.
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -48,10 +50,14 @@ class InprocLauncher final : public ParticipantLauncher {
     bool reported = false;
     std::thread thread;
   };
+  // Shared with the threads, so that one left running never touches a destroyed launcher.
+  struct Board {
+    std::mutex mu;
+    std::condition_variable ended;
+  };
 
-  mutable std::mutex mu_;
-  std::condition_variable ended_;
-  std::vector<std::unique_ptr<Participant>> participants_;
+  std::shared_ptr<Board> board_ = std::make_shared<Board>();
+  std::vector<std::shared_ptr<Participant>> participants_;  // under board_->mu
 };
 
 }  // namespace cosim
