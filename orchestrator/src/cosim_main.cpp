@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
   add_run_options(*run, run_rq, run_sets);
   run->add_flag("--inproc", run_rq.inproc,
                 "run every participant as a thread of this process over the in-process "
-                "transport (no DDS; overrides --dds and the participants' dds:); for sweeps "
+                "transport (no DDS; the participants' dds: are ignored); for sweeps "
                 "and tests where the distribution is not under test. Not with hosts:")
       ->excludes("--dds");
 

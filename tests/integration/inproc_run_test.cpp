@@ -117,13 +117,19 @@ TEST(InprocRun, StandbyAndScheduledSwapGiveTheCycloneRunsRecordings) {
 }
 
 TEST(InprocRun, TendonTwoPhaseMoveGivesTheCycloneRunsRecordings) {
-  const PlacedRun dds = run_scenario("tendon_move", "tendon_move", false);
-  const PlacedRun in = run_scenario("tendon_move", "tendon_move", true);
-  ASSERT_EQ(dds.result.exit_code, 0) << dds.result.output;
-  ASSERT_EQ(in.result.exit_code, 0) << in.result.output;
-  expect_same_recordings(dds.dir, in.dir);
-  expect_inproc_manifest(read_manifest(in.dir));
-  EXPECT_EQ(read_manifest(dds.dir)["metrics"], read_manifest(in.dir)["metrics"]);
+  // The move alone, and with the controller swapped mid phase 1 (its state handed over).
+  for (const std::string name : {"tendon_move", "tendon_move_swap"}) {
+    SCOPED_TRACE(name);
+    const PlacedRun dds = run_scenario(name, name, false);
+    const PlacedRun in = run_scenario(name, name, true);
+    ASSERT_EQ(dds.result.exit_code, 0) << dds.result.output;
+    ASSERT_EQ(in.result.exit_code, 0) << in.result.output;
+    expect_same_recordings(dds.dir, in.dir);
+    const auto m = read_manifest(in.dir);
+    expect_inproc_manifest(m);
+    EXPECT_EQ(read_manifest(dds.dir)["metrics"], m["metrics"]);
+    EXPECT_EQ(events_of_kind(m, "swap").size(), name == "tendon_move_swap" ? 1u : 0u);
+  }
 }
 
 TEST(InprocRun, AStepThatFailsMidRunEndsAsOverDdsAndKeepsEveryCompletedStep) {
@@ -161,6 +167,10 @@ TEST(InprocRun, ABadSettingFailsAtStartNamingTheParticipantAndTheSetting) {
   EXPECT_NE(failure.find("participant 'plant'"), std::string::npos) << failure;
   EXPECT_NE(failure.find("--set plant.model"), std::string::npos) << failure;
   EXPECT_NE(failure.find("its thread exited with code 2"), std::string::npos) << failure;
+  // Every thread ended, the others on the shutdown (none was left running or stopped).
+  ASSERT_EQ(m["participants"].size(), 5u);
+  for (const auto& p : m["participants"])
+    EXPECT_EQ(p["exit_code"], p["name"] == "plant" ? 2 : 0) << p.dump();
   EXPECT_EQ(read_manifest(dds.dir)["status"], "aborted");
 }
 
