@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cosim/orchestrator/placement_flags.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 
 namespace fs = std::filesystem;
@@ -24,10 +25,9 @@ std::optional<nlohmann::json> run_loop(const std::string& bin, const std::string
                                        const BenchRequest& rq, const char* vendor,
                                        const std::vector<std::string>& sets, const fs::path& dir,
                                        const char* label) {
-  const std::string placement =
-      std::string(vendor) == "inproc" ? " --inproc" : std::string(" --dds ") + vendor;
-  std::string cmd = bin + "/cosim run " + scenario + " --quiet" + placement + " --out " +
-                    dir.string() + " --set duration=" + std::to_string(rq.steps * 5) + "ms";
+  std::string cmd = bin + "/cosim run " + scenario + " --quiet " + placement_flags(vendor) +
+                    " --out " + dir.string() + " --set duration=" + std::to_string(rq.steps * 5) +
+                    "ms";
   for (const auto& set : sets) cmd += " --set '" + set + "'";
   cmd += " > " + dir.string() + ".out 2>&1";
   fs::create_directories(dir);

@@ -133,8 +133,11 @@ int main(int argc, char** argv) {
   sweep->add_option("--seed-list", sweep_rq.seed_list, "or with these seeds, e.g. 1,5,9");
   sweep->add_option("--set", sweep_rq.sets, "override KEY=VALUE in every run (repeatable)");
   sweep->add_option("--jobs", sweep_rq.jobs, "runs at a time (default: the machine's cores)");
-  sweep->add_option("--dds", sweep_rq.dds, "DDS vendor of the runs: fast | cyclone | mixed")
-      ->check(CLI::IsMember({"fast", "cyclone", "mixed"}))
+  sweep
+      ->add_option("--dds", sweep_rq.dds,
+                   "DDS vendor of the runs: fast | cyclone | mixed, or inproc (each run's "
+                   "participants as threads of its cosim process: cosim run --inproc)")
+      ->check(CLI::IsMember({"fast", "cyclone", "mixed", "inproc"}))
       ->capture_default_str();
   sweep->add_option("--out", sweep_rq.out_dir, "sweep directory (results.csv, runs/)")->required();
   sweep->add_option("--plot", sweep_rq.plot,
@@ -182,8 +185,10 @@ int main(int argc, char** argv) {
                              "channels", "limit_cycle", "delay_margin"}));
   study->add_option("--out", study_opts.out_dir, "directory for the runs and results")
       ->capture_default_str();
-  study->add_option("--dds", study_opts.dds, "DDS vendor of the runs")
-      ->check(CLI::IsMember({"fast", "cyclone", "mixed"}))
+  study
+      ->add_option("--dds", study_opts.dds,
+                   "DDS vendor of the runs, or inproc (cosim run --inproc)")
+      ->check(CLI::IsMember({"fast", "cyclone", "mixed", "inproc"}))
       ->capture_default_str();
   study->add_option(
       "--jobs", study_opts.jobs,

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "cosim/orchestrator/placement_flags.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 
 namespace fs = std::filesystem;
@@ -28,7 +29,7 @@ std::string StudyRunner::run(const std::string& run_name, const std::string& sce
                              const std::vector<std::string>& sets) const {
   const std::string dir = out_dir_ + "/" + run_name;
   std::string cmd = quoted(bin_dir_ + "/cosim") + " run " + quoted(scenario_path(scenario)) +
-                    " --quiet --dds " + dds_ + " --out " + quoted(dir);
+                    " --quiet " + placement_flags(dds_) + " --out " + quoted(dir);
   for (const auto& s : sets) cmd += " --set " + quoted(s);
   std::fprintf(stderr, "[study] %s\n", run_name.c_str());
   const ShellResult r = run_shell(cmd);

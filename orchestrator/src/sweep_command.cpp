@@ -16,6 +16,7 @@
 #include "cosim/core/duration.hpp"
 #include "cosim/core/scenario.hpp"
 #include "cosim/core/step_graph.hpp"
+#include "cosim/orchestrator/placement_flags.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 #include "cosim/orchestrator/sweep_plan.hpp"
 
@@ -100,8 +101,8 @@ class SweepExecutor {
   nlohmann::json run_one(const SweepPoint& p) const {
     const fs::path dir = run_dir(p);
     fs::create_directories(dir.parent_path());
-    std::string cmd = quoted(bin_ + "/cosim") + " run " + quoted(rq_.scenario_path) +
-                      " --quiet --dds " + rq_.dds + " --out " + quoted(dir.string());
+    std::string cmd = quoted(bin_ + "/cosim") + " run " + quoted(rq_.scenario_path) + " --quiet " +
+                      placement_flags(rq_.dds) + " --out " + quoted(dir.string());
     for (const auto& s : rq_.sets) cmd += " --set " + quoted(s);
     for (const auto& s : p.overrides()) cmd += " --set " + quoted(s);
     const ShellResult r = run_shell(cmd + " > " + quoted(dir.string() + ".out") + " 2>&1");

@@ -191,3 +191,32 @@ TEST(InprocRun, HelpDocumentsTheFlagAndItExcludesDds) {
       run_cosim({"run", scenario("cmg_step"), "--inproc", "--dds", "fast", "--quiet"});
   EXPECT_EQ(both.exit_code, 2) << both.output;
 }
+
+TEST(InprocRun, ASweepOfInprocRunsGivesEachPointsCycloneBytes) {
+  const std::string dds = scratch_dir("inproc_sweep_cyclone");
+  const std::string in = scratch_dir("inproc_sweep_inproc");
+  for (const auto& [dir, vendor] : {std::pair{dds, "cyclone"}, std::pair{in, "inproc"}}) {
+    const auto r =
+        run_cosim({"sweep", scenario("cmg_initial_state"), "--grid", "sensor.delay_steps=0,3",
+                   "--set", "duration=1s", "--dds", vendor, "--jobs", "2", "--out", dir, "--quiet"},
+                  300);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  std::set<std::string> points;
+  for (const auto& e : fs::directory_iterator(dds + "/runs"))
+    if (e.is_directory()) points.insert(e.path().filename());
+  ASSERT_EQ(points.size(), 2u);
+  for (const auto& p : points) {
+    SCOPED_TRACE(p);
+    expect_same_recordings(dds + "/runs/" + p, in + "/runs/" + p);
+    EXPECT_EQ(read_manifest(in + "/runs/" + p)["placement"], "inproc");
+  }
+}
+
+TEST(InprocRun, AServiceExecutableRefusesTheInprocTransport) {
+  // No other process can reach an in-process bus: a service started with it would wait for
+  // an orchestrator it can never see.
+  const auto r = run_command("COSIM_DDS=inproc " + bin_dir() + "/cmg_plant --name plant --run x");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("cosim run --inproc"), std::string::npos) << r.output;
+}
