@@ -6,7 +6,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <stdexcept>
 
 #include "cosim/core/command_line.hpp"
 #include "cosim/core/run_id.hpp"
@@ -35,19 +34,21 @@ int service_main(int argc, char** argv, const ServiceEntry& service) {
   app.add_flag("--die-with-parent", die_with_parent,
                "exit when the launching process dies (set by cosim run)");
   if (const auto stop = parse_command_line(app, argc, argv, kExitBadConfig)) return *stop;
-  try {
-    opts.vendor = parse_vendor(vendor);  // $COSIM_DDS is not checked by CLI11
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "error: --dds / $COSIM_DDS: %s\n", e.what());
-    return kExitBadConfig;
-  }
-  if (opts.vendor == Vendor::inproc) {
-    // No other process can reach an in-process bus: this process would wait for nobody.
+  // $COSIM_DDS is not checked by CLI11. A service runs on DDS only: `inproc` is a transport
+  // no other process can reach, so a process on it would wait for an orchestrator it never sees.
+  if (vendor == "inproc") {
     std::fprintf(stderr,
                  "error: --dds / $COSIM_DDS: inproc runs participants as threads of `cosim run "
                  "--inproc`, not as processes (expected fast or cyclone)\n");
     return kExitBadConfig;
   }
+  if (vendor != "fast" && vendor != "cyclone") {
+    std::fprintf(stderr,
+                 "error: --dds / $COSIM_DDS: unknown DDS vendor '%s' (expected fast or cyclone)\n",
+                 vendor.c_str());
+    return kExitBadConfig;
+  }
+  opts.vendor = parse_vendor(vendor);
   if (die_with_parent) prctl(PR_SET_PDEATHSIG, SIGTERM);
   signal_flag().install();
   opts.config_timeout = std::chrono::seconds(config_timeout_s);

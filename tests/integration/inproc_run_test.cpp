@@ -216,7 +216,8 @@ TEST(InprocRun, ASweepOfInprocRunsGivesEachPointsCycloneBytes) {
 TEST(InprocRun, AServiceExecutableRefusesTheInprocTransport) {
   // No other process can reach an in-process bus: a service started with it would wait for
   // an orchestrator it can never see.
-  const auto r = run_command("COSIM_DDS=inproc " + bin_dir() + "/cmg_plant --name plant --run x");
+  const auto r =
+      run_command("env COSIM_DDS=inproc " + bin_dir() + "/cmg_plant --name plant --run x");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("cosim run --inproc"), std::string::npos) << r.output;
 }
