@@ -213,6 +213,13 @@ int execute_run(const RunRequest& rq) {
     return kRunBadInput;
   }
   copts.pace = rq.pace;
+  if (rq.window < 0 || rq.window > topics::kMaxWindow) {
+    std::fprintf(stderr, "error: --window must be 1 to %d (1 = strict lock step), got %d\n",
+                 topics::kMaxWindow, rq.window);
+    return kRunBadInput;
+  }
+  copts.window = lookahead_window(rq.window, sc.has_standbys(), rq.pace > 0);
+  cfg.window = copts.window;
   // A given id may be a live run's (a generated one has this process's pid and 32 random bits).
   if (!rq.run_id.empty()) copts.run_id_check = kRunIdCheck;
   const Vendor own_vendor = rq.inproc                               ? Vendor::inproc
@@ -228,6 +235,7 @@ int execute_run(const RunRequest& rq) {
   manifest["step_ns"] = sc.step_ns;
   manifest["steps_planned"] = sc.steps;
   manifest["dds"] = dds_label;
+  manifest["window"] = copts.window;
   // Threads of this process over the in-process transport: their messages are on this
   // process's stderr, there are no RUN_DIR/logs (README, "In-process runs").
   if (rq.inproc) manifest["placement"] = "inproc";

@@ -18,7 +18,8 @@
   X(seed, num, 0)                       \
   X(out_dir, str, 0)                    \
   X(scenario_origin, str, 0)            \
-  X(overrides, str, 0)
+  X(overrides, str, 0)                  \
+  X(window, num, 0)
 
 #define COSIM_WIRE_ANNOUNCEMENT_FIELDS(X) \
   X(run_id, str, 64)                      \
@@ -85,7 +86,8 @@
 #define COSIM_WIRE_PING_FIELDS(X) \
   X(seq, num, 0)                  \
   X(sent_ns, num, 0)              \
-  X(payload, arr, 0)
+  X(payload, arr, 0)              \
+  X(padding, str, 0)
 
 // SampleHeader: plain Stamped<T>::header travels as member `hdr` (see idl/sample_header.idl).
 #define COSIM_WIRE_SAMPLE_HEADER_FIELDS(X) \
