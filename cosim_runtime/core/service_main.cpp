@@ -6,17 +6,16 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <stdexcept>
 
 #include "cosim/core/command_line.hpp"
 #include "cosim/core/run_id.hpp"
+#include "cosim/core/run_service.hpp"
 #include "cosim/core/signal_flag.hpp"
 
 namespace cosim {
 
-int service_main(int argc, char** argv, const std::string& service, const std::string& about,
-                 const std::function<void(ParticipantRuntime&)>& configure) {
-  CLI::App app{about +
+int service_main(int argc, char** argv, const ServiceEntry& service) {
+  CLI::App app{service.about +
                "\n\nA participant of a cosim run. `cosim run` starts it; to start it by "
                "hand (another host), give the participant name and the run id that "
                "`cosim orchestrate` prints."};
@@ -35,41 +34,38 @@ int service_main(int argc, char** argv, const std::string& service, const std::s
   app.add_flag("--die-with-parent", die_with_parent,
                "exit when the launching process dies (set by cosim run)");
   if (const auto stop = parse_command_line(app, argc, argv, kExitBadConfig)) return *stop;
-  try {
-    opts.vendor = parse_vendor(vendor);  // $COSIM_DDS is not checked by CLI11
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "error: --dds / $COSIM_DDS: %s\n", e.what());
+  // $COSIM_DDS is not checked by CLI11. A service runs on DDS only: `inproc` is a transport
+  // no other process can reach, so a process on it would wait for an orchestrator it never sees.
+  if (vendor == "inproc") {
+    std::fprintf(stderr,
+                 "error: --dds / $COSIM_DDS: inproc runs participants as threads of `cosim run "
+                 "--inproc`, not as processes (expected fast or cyclone)\n");
     return kExitBadConfig;
   }
+  if (vendor != "fast" && vendor != "cyclone") {
+    std::fprintf(stderr,
+                 "error: --dds / $COSIM_DDS: unknown DDS vendor '%s' (expected fast or cyclone)\n",
+                 vendor.c_str());
+    return kExitBadConfig;
+  }
+  opts.vendor = parse_vendor(vendor);
   if (die_with_parent) prctl(PR_SET_PDEATHSIG, SIGTERM);
   signal_flag().install();
   opts.config_timeout = std::chrono::seconds(config_timeout_s);
   if (!check_run_id(opts.run_id)) return kExitBadConfig;
-  try {
-    ParticipantRuntime rt(opts);
-    if (rt.self().service != service) {
-      std::fprintf(stderr, "%s: participant '%s' is service '%s' in the scenario, not '%s'\n",
-                   argv[0], opts.name.c_str(), rt.self().service.c_str(), service.c_str());
-      return kExitBadConfig;
-    }
-    configure(rt);
-    const int code = rt.run();
-    if (code == kExitInterrupted || code == kExitOrchestratorLost) {
-      // The orchestrator is gone (or we were told to stop): tearing down DDS entities would
-      // wait for acknowledgements from readers that will never answer (Cyclone waits on a
-      // killed peer until its lease expires), and the issue wants us gone within a lease.
-      // Files were flushed by the service's finish handler; the kernel closes the sockets.
-      std::fflush(nullptr);
-      std::_Exit(code);
-    }
-    return code;
-  } catch (const ScenarioError& e) {
-    std::fprintf(stderr, "%s: %s\n", opts.name.c_str(), e.what());
-    return kExitBadConfig;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", opts.name.c_str(), e.what());
-    return signal_flag().raised() ? kExitInterrupted : kExitNoOrchestrator;
-  }
+  return run_service(service, opts, argv[0],
+                     [](int code) {
+                       if (code == kExitInterrupted || code == kExitOrchestratorLost) {
+                         // The orchestrator is gone (or we were told to stop): tearing down DDS
+                         // entities would wait for acknowledgements from readers that will never
+                         // answer (Cyclone waits on a killed peer until its lease expires), and the
+                         // issue wants us gone within a lease. Files were flushed by the service's
+                         // finish handler; the kernel closes the sockets.
+                         std::fflush(nullptr);
+                         std::_Exit(code);
+                       }
+                     })
+      .exit_code;
 }
 
 }  // namespace cosim

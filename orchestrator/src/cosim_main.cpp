@@ -73,6 +73,11 @@ int main(int argc, char** argv) {
   add_run_options(*run, run_rq, run_sets);
   run->add_flag("--plot", run_rq.plot,
                 "also write RUN_DIR/plot.png: the plant's state and the events (cosim plot)");
+  run->add_flag("--inproc", run_rq.inproc,
+                "run every participant as a thread of this process over the in-process "
+                "transport (no DDS; the participants' dds: are ignored); for sweeps "
+                "and tests where the distribution is not under test. Not with hosts:")
+      ->excludes("--dds");
 
   cosim::RunRequest orch_rq;
   orch_rq.launch = false;
@@ -99,6 +104,9 @@ int main(int argc, char** argv) {
   bench->add_option("--out", bench_rq.out_dir, "scratch directory");
   bench->add_option("--sweep-runs", bench_rq.sweep_runs,
                     "instead: sweep throughput, N short runs at 1, 2 and 4 jobs (runs/min)");
+  bench->add_flag("--inproc", bench_rq.inproc,
+                  "instead: steps/s of cosim run --inproc against Cyclone processes (the loop, "
+                  "and cmg_initial_state or --scenario with recording on)");
 
   cosim::SwapCommand swap_cmd;
   auto* swap = app.add_subcommand(
@@ -137,8 +145,11 @@ int main(int argc, char** argv) {
   sweep->add_option("--seed-list", sweep_rq.seed_list, "or with these seeds, e.g. 1,5,9");
   sweep->add_option("--set", sweep_rq.sets, "override KEY=VALUE in every run (repeatable)");
   sweep->add_option("--jobs", sweep_rq.jobs, "runs at a time (default: the machine's cores)");
-  sweep->add_option("--dds", sweep_rq.dds, "DDS vendor of the runs: fast | cyclone | mixed")
-      ->check(CLI::IsMember({"fast", "cyclone", "mixed"}))
+  sweep
+      ->add_option("--dds", sweep_rq.dds,
+                   "DDS vendor of the runs: fast | cyclone | mixed, or inproc (each run's "
+                   "participants as threads of its cosim process: cosim run --inproc)")
+      ->check(CLI::IsMember({"fast", "cyclone", "mixed", "inproc"}))
       ->capture_default_str();
   sweep->add_option("--out", sweep_rq.out_dir, "sweep directory (results.csv, runs/)")->required();
   sweep->add_option("--plot", sweep_rq.plot,
@@ -191,8 +202,10 @@ int main(int argc, char** argv) {
                              "channels", "limit_cycle", "delay_margin"}));
   study->add_option("--out", study_opts.out_dir, "directory for the runs and results")
       ->capture_default_str();
-  study->add_option("--dds", study_opts.dds, "DDS vendor of the runs")
-      ->check(CLI::IsMember({"fast", "cyclone", "mixed"}))
+  study
+      ->add_option("--dds", study_opts.dds,
+                   "DDS vendor of the runs, or inproc (cosim run --inproc)")
+      ->check(CLI::IsMember({"fast", "cyclone", "mixed", "inproc"}))
       ->capture_default_str();
   study->add_option(
       "--jobs", study_opts.jobs,
@@ -278,9 +291,11 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    if (*bench)
+    if (*bench) {
+      if (bench_rq.inproc) return cosim::run_inproc_bench(bench_rq);
       return bench_rq.sweep_runs > 0 ? cosim::run_sweep_bench(bench_rq)
                                      : cosim::run_bench(bench_rq);
+    }
     if (*swap) return cosim::run_swap_command(swap_cmd);
     if (*plot) return cosim::run_plot_command(plot_rq);
     if (*replay) return cosim::run_replay_command(replay_rq);

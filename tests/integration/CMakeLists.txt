@@ -44,3 +44,6 @@ cosim_add_test(NAME kill_command_integration_test LABEL integration TIMEOUT 300
 # The README's Python snippets, run as printed (issue 16).
 cosim_add_test(NAME readme_python_integration_test LABEL integration TIMEOUT 300
   SOURCES readme_python_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# `cosim run --inproc` against the same runs over Cyclone (issue 12).
+cosim_add_test(NAME inproc_run_integration_test LABEL integration TIMEOUT 900
+  SOURCES inproc_run_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)

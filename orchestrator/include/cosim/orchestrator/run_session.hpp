@@ -23,6 +23,9 @@ struct RunRequest {
   double pace = 0;     // --pace: > 0 releases step k no earlier than k h / pace (1 = real time)
   int window = 0;      // --window: steps granted at once; 0 = automatic (lookahead_window)
   bool plot = false;   // --plot: RUN_DIR/plot.png of the plant's state (plot_command.hpp)
+  // --inproc: every participant a thread of this process over the in-process transport (no
+  // DDS); overrides `dds` and the participants' own `dds:`. Only with launch.
+  bool inproc = false;
 };
 
 // Steps granted at once (protocol::CoordinatorRules::window), 1..topics::kMaxWindow (the data
