@@ -57,13 +57,6 @@ std::size_t rows_of(const std::string& csv) {
       std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
 }
 
-std::vector<nlohmann::json> events_of_kind(const nlohmann::json& m, const std::string& kind) {
-  std::vector<nlohmann::json> out;
-  for (const auto& e : m["events"])
-    if (e["kind"] == kind) out.push_back(e);
-  return out;
-}
-
 bool wait_state(pid_t pid, ProcessState want) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (std::chrono::steady_clock::now() < deadline) {

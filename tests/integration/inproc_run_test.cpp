@@ -64,13 +64,6 @@ void expect_inproc_manifest(const nlohmann::json& m) {
   }
 }
 
-std::vector<nlohmann::json> events_of_kind(const nlohmann::json& m, const std::string& kind) {
-  std::vector<nlohmann::json> out;
-  for (const auto& e : m["events"])
-    if (e["kind"] == kind) out.push_back(e);
-  return out;
-}
-
 }  // namespace
 
 TEST(InprocRun, CmgInitialStateRecordsTheCycloneRunsCsvAndMcapByteForByte) {

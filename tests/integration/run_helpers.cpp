@@ -89,6 +89,14 @@ std::vector<int> processes_matching(const std::string& needle) {
   return out;
 }
 
+std::vector<nlohmann::json> events_of_kind(const nlohmann::json& manifest,
+                                           const std::string& kind) {
+  std::vector<nlohmann::json> out;
+  for (const auto& e : manifest["events"])
+    if (e["kind"] == kind) out.push_back(e);
+  return out;
+}
+
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream ss(text);

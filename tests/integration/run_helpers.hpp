@@ -26,6 +26,8 @@ nlohmann::json read_manifest(const std::string& run_dir);
 // PIDs of live processes whose command line contains `needle` (e.g. a run id).
 std::vector<int> processes_matching(const std::string& needle);
 std::vector<std::string> lines_of(const std::string& text);
+// The manifest's events of one kind ("swap", "failover", ...), in order.
+std::vector<nlohmann::json> events_of_kind(const nlohmann::json& manifest, const std::string& kind);
 
 // Background processes (for tests that act on a run while it goes on).
 // `exe args...` started in the background, stdout and stderr to `log`, optionally in `cwd`.

@@ -63,13 +63,6 @@ int kill_participant_after(const std::string& dir, std::size_t rows, const std::
   return victim;
 }
 
-std::vector<nlohmann::json> events_of_kind(const nlohmann::json& m, const std::string& kind) {
-  std::vector<nlohmann::json> out;
-  for (const auto& e : m["events"])
-    if (e["kind"] == kind) out.push_back(e);
-  return out;
-}
-
 // Column `shadow` of a per-instance recording, one entry per row.
 std::vector<int> shadow_column(const std::string& csv) {
   std::vector<int> out;
