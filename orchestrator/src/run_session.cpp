@@ -138,6 +138,13 @@ void print_summary(const nlohmann::json& m, const fs::path& dir, const std::stri
 // drawn (no plant recorded, gnuplot failing) is said in the summary and changes no exit code.
 std::string plot_line(const fs::path& dir, bool draw) {
   const std::string abs = fs::absolute(dir).string();
+  bool csv = false;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) csv = csv || e.path().extension() == ".csv";
+  // `cosim plot` reads the CSVs: an MCAP-only recording is for the robotics viewers.
+  if (!csv)
+    return "no CSV recording to plot (recorder.format: mcap): open recording.mcap in Foxglove "
+           "or PlotJuggler";
   if (!draw) return "cosim plot " + abs + "   (PNG of the plant's state and the events)";
   try {
     return write_run_plot({abs, {}, ""});

@@ -121,6 +121,13 @@ TEST(CosimRun, PlotFlagWritesThePlotAndTheSummaryNamesTheSwap) {
   EXPECT_NE(plain.output.find("plot         cosim plot " + dir + "_noplot"), std::string::npos)
       << plain.output;
   EXPECT_FALSE(fs::exists(dir + "_noplot/plot.png"));
+  // An MCAP-only recording has no CSV for `cosim plot`: the summary does not offer it.
+  const auto mcap = run_cosim({"run", scenario("cmg_step"), "--quiet", "--set", "duration=0.1s",
+                               "--set", "recorder.format=mcap", "--out", dir + "_mcap"});
+  ASSERT_EQ(mcap.exit_code, 0) << mcap.output;
+  EXPECT_NE(mcap.output.find("plot         no CSV recording to plot (recorder.format: mcap)"),
+            std::string::npos)
+      << mcap.output;
 }
 
 TEST(CosimReplay, SameControllerIsByteIdenticalWithNoDeparture) {
