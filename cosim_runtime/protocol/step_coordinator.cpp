@@ -14,7 +14,7 @@ StepCoordinator::StepCoordinator(std::vector<ExpectedParticipant> expected, Coor
   state_.assign(n, "");
   handover_.assign(n, Handover{});
   last_done_.assign(n, -1);
-  rules_.window = std::max<StepIndex>(rules_.window, 1);
+  rules_.window = rules_.paced ? 1 : std::max<StepIndex>(rules_.window, 1);
   for (const auto& s : rules_.swaps)
     swaps_.push_back(PendingSwap{s.at_step, s.role, s.to, s.strict, "scheduled", ""});
   roster_.version = 1;
@@ -105,8 +105,7 @@ bool StepCoordinator::admit(std::size_t i, const Announcement& a, CoordinatorAct
   return !taken;
 }
 
-bool StepCoordinator::on_announcement(const Announcement& a, Time now, CoordinatorActions& out) {
-  (void)now;
+bool StepCoordinator::on_announcement(const Announcement& a, CoordinatorActions& out) {
   auto it = index_.find(a.name);
   if (it == index_.end()) {
     // A process on our partition that is not in the roster: reported, never used.

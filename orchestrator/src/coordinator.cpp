@@ -35,7 +35,7 @@ protocol::CoordinatorRules rules_of(const RunConfig& config, const CoordinatorOp
   r.pause_timeout = o.pause_timeout;
   r.swaps = o.swaps;
   r.paced = o.pace > 0;
-  r.window = r.paced ? 1 : std::max(1, o.window);
+  r.window = o.window;
   r.this_host = this_host_name();
   return r;
 }
@@ -255,7 +255,7 @@ void Coordinator::judge_locked(std::chrono::steady_clock::time_point now) {
 void Coordinator::on_announcement(const Announcement& a) {
   std::lock_guard<std::mutex> lock(mu_);
   const auto now = std::chrono::steady_clock::now();
-  if (core_.on_announcement(a, now, out_)) judge_.on_sample(*core_.index_of(a.name), now);
+  if (core_.on_announcement(a, out_)) judge_.on_sample(*core_.index_of(a.name), now);
   send_locked();
   cv_.notify_all();
 }

@@ -388,7 +388,7 @@ TEST(StepCoordinatorFaults, PauseWaitsForAReplacementAndGrantsTheStepAgain) {
   v[0].fault_policy = "pause";
   StepCoordinator c(v, rules());
   CoordinatorActions out;
-  c.on_announcement(announce("plant", 100), t0, out);
+  c.on_announcement(announce("plant", 100), out);
   c.start(t0, out);
   c.on_done(done("plant", 0, "cafe"), out);
   out.clear();
@@ -401,7 +401,7 @@ TEST(StepCoordinatorFaults, PauseWaitsForAReplacementAndGrantsTheStepAgain) {
   EXPECT_TRUE(c.failure().empty());
   // The replacement (another pid) takes the name over and gets step 0 again with the state.
   out.clear();
-  EXPECT_TRUE(c.on_announcement(announce("plant", 200), t0 + 31s, out));
+  EXPECT_TRUE(c.on_announcement(announce("plant", 200), out));
   ASSERT_EQ(out.admissions.size(), 1u);
   EXPECT_EQ(out.admissions[0].state, ParticipantState::ready);
   EXPECT_EQ(c.paused_for(), "");
@@ -478,11 +478,11 @@ TEST(StepCoordinatorDeadline, ProgressKeepsTheDeadlineAway) {
 TEST(StepCoordinatorAdmission, TheFirstProcessHoldsTheNameAndAnIntruderIsRefused) {
   StepCoordinator c(loop(), rules());
   CoordinatorActions out;
-  EXPECT_TRUE(c.on_announcement(announce("plant", 100, ParticipantState::joined), t0, out));
-  EXPECT_TRUE(c.on_announcement(announce("plant", 100), t0, out));
+  EXPECT_TRUE(c.on_announcement(announce("plant", 100, ParticipantState::joined), out));
+  EXPECT_TRUE(c.on_announcement(announce("plant", 100), out));
   ASSERT_EQ(out.admissions.size(), 1u) << "one answer per process";
   out.clear();
-  EXPECT_FALSE(c.on_announcement(announce("plant", 666, ParticipantState::ready, "evil"), t0, out));
+  EXPECT_FALSE(c.on_announcement(announce("plant", 666, ParticipantState::ready, "evil"), out));
   ASSERT_EQ(out.admissions.size(), 1u);
   EXPECT_EQ(out.admissions[0].state, ParticipantState::failed);
   EXPECT_EQ(out.admissions[0].detail,
@@ -495,27 +495,27 @@ TEST(StepCoordinatorAdmission, ALaunchedProcessHoldsItsNameEvenIfAnotherComesFir
   StepCoordinator c(loop(), rules());
   c.set_launched(1, 42);
   CoordinatorActions out;
-  EXPECT_FALSE(c.on_announcement(announce("sensor", 7), t0, out));
+  EXPECT_FALSE(c.on_announcement(announce("sensor", 7), out));
   EXPECT_EQ(out.admissions.at(0).detail,
             "the name 'sensor' in run 't' is held by pid 42 on host here (launched by this "
             "orchestrator)");
   out.clear();
-  EXPECT_TRUE(c.on_announcement(announce("sensor", 42), t0, out));
+  EXPECT_TRUE(c.on_announcement(announce("sensor", 42), out));
   EXPECT_EQ(out.admissions.at(0).state, ParticipantState::ready);
 }
 
 TEST(StepCoordinatorAdmission, StraysAreListedAndReadinessIsReported) {
   StepCoordinator c(loop(), rules());
   CoordinatorActions out;
-  EXPECT_FALSE(c.on_announcement(announce("ghost", 1), t0, out));
+  EXPECT_FALSE(c.on_announcement(announce("ghost", 1), out));
   EXPECT_EQ(c.strays(), (std::vector<std::string>{"ghost"}));
-  c.on_announcement(announce("plant", 1), t0, out);
-  c.on_announcement(announce("sensor", 2, ParticipantState::joined), t0, out);
+  c.on_announcement(announce("plant", 1), out);
+  c.on_announcement(announce("sensor", 2, ParticipantState::joined), out);
   EXPECT_EQ(c.not_ready(),
             (std::vector<std::string>{"sensor (joined, not ready)", "controller (never joined)",
                                       "recorder (never joined)"}));
   // An announcement of failure fails the run (before it starts, too).
-  c.on_announcement(announce("sensor", 2, ParticipantState::failed), t0, out);
+  c.on_announcement(announce("sensor", 2, ParticipantState::failed), out);
   EXPECT_EQ(c.failed_participant(), "sensor");
 }
 
@@ -621,14 +621,14 @@ TEST(StepCoordinatorWindow, APausedParticipantsReplacementRestartsAtTheStepNotDo
   r.window = 4;
   StepCoordinator c(v, r);
   CoordinatorActions out;
-  c.on_announcement(announce("plant", 100), t0, out);
+  c.on_announcement(announce("plant", 100), out);
   c.start(t0, out);
   complete_steps(c, 0, 2);  // granted through 5
   out.clear();
   c.on_done(done("plant", 2), out);
   c.on_lost(0, "exited", t0, out);
   out.clear();
-  c.on_announcement(announce("plant", 200), t0 + 1s, out);
+  c.on_announcement(announce("plant", 200), out);
   // The replacement is granted the step not done by everyone (2, the sensor's and the
   // recorder's are missing), nothing past it: its first grant is where it starts.
   const StepGrant* g = grant_for(c, out, "plant");

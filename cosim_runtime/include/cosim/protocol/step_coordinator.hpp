@@ -81,8 +81,8 @@ struct CoordinatorRules {
   // lock step (a grant per step, after the last done of the one before). With more, grants
   // slide ahead of the dones, participants proceed on their data dependencies inside the
   // window, and the done -> grant round trip leaves the step's critical path. Only where nothing
-  // can change inside it: runs with standbys (the roster can change at any step boundary) and
-  // paced runs keep 1 (CoordinatorOptions, run_session.cpp).
+  // can change inside it: runs with standbys (the roster can change at any step boundary) keep 1
+  // (run_session.cpp), and a paced run is always 1 (it releases one step at a time).
   StepIndex window = 1;
 };
 
@@ -102,7 +102,7 @@ class StepCoordinator {
 
   // An announcement on the run's partition. Returns true when it comes from an admitted process
   // of the roster (a sign of life); strays and refused intruders return false.
-  bool on_announcement(const Announcement& a, Time now, CoordinatorActions& out);
+  bool on_announcement(const Announcement& a, CoordinatorActions& out);
   // A done. Returns true when it comes from a present participant (a sign of life).
   bool on_done(const StepDone& d, CoordinatorActions& out);
   void on_swap_request(const SwapRequest& r, CoordinatorActions& out);
