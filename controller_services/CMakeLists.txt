@@ -8,3 +8,5 @@ cosim_add_subdirs(
 cosim_add_subdirs(tendon_lqr)
 cosim_add_subdirs(tendon_planner)
 cosim_add_subdirs(tendon_two_phase)
+cosim_add_subdirs(tendon_plan_executor)
+cosim_add_subdirs(tendon_target_schedule)

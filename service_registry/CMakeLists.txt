@@ -13,5 +13,6 @@ target_link_libraries(cosim_service_registry
     cosim_service_cmg_time_optimal cosim_service_cmg_outer_gimbal cosim_service_cmg_time_energy
     cosim_service_cmg_polar cosim_service_cmg_disturbance cosim_service_tendon_plant
     cosim_service_tendon_constant_current cosim_service_tendon_lqr_regulator
-    cosim_service_tendon_two_phase cosim_service_tendon_sensor cosim_service_tendon_actuator
+    cosim_service_tendon_two_phase cosim_service_tendon_planner cosim_service_tendon_plan_executor
+    cosim_service_tendon_target_schedule cosim_service_tendon_sensor cosim_service_tendon_actuator
     cosim_service_recorder cosim_service_replay_source cosim_warnings)

@@ -311,6 +311,7 @@ void ParticipantRuntime::execute_locked(const protocol::StepAction& a) {
     case Kind::outputs:
     case Kind::early_outputs:
       if (outputs_fn_) outputs_fn_(context(a.step));
+      for (const auto& out : outputs_) out->cover(a.step);
       break;
     case Kind::update:
       if (update_fn_) update_fn_(context(a.step));

@@ -258,6 +258,46 @@ std::vector<ServiceSpec> build_catalog() {
         {"rho", SettingKind::number, "R = rho I (default 0.2)"},
         {"u_max", SettingKind::number, "current bound (A, default 4.4)"}},
        always},
+      {"tendon_planner",
+       "tendon_planner",
+       "time-optimal planner as a process: a TendonPlan (open loop, then the LQR of eq. 6.3) per "
+       "target, from the arm's state when the target arrives (AI Memo 617 chapters 3-6)",
+       {{"state", TypeId::tendon_state, true}, {"target", TypeId::tendon_target, false}},
+       {{"plan", TypeId::tendon_plan}},
+       {{"target", SettingKind::mapping,
+         "without a target input: the set-point planned at t = 0, {alpha, beta, psi} in deg or "
+         "{theta, phi, psi} in rad"},
+        {"planner", SettingKind::string,
+         "time-optimal planner: fast (Gauss-Newton, default) | memo (the memo's conjugate "
+         "gradient)"},
+        {"planning_delay", SettingKind::duration,
+         "simulated time from a target to its plan (default 0; rounded up to whole steps)"},
+        {"k", SettingKind::number, "sum of the steady-state currents (A, default 7, eq. 5.14)"},
+        {"rho", SettingKind::number, "R = rho I (default 0.2)"},
+        {"u_max", SettingKind::number, "current bound (A, default 4.4)"}},
+       always},
+      {"tendon_plan_executor",
+       "tendon_plan_executor",
+       "runs TendonPlans: phase 1 open loop from the plan's start, then the LQR of eq. (6.3) "
+       "with the plan's u_f and G; holds a target until the first plan (AI Memo 617 6.4)",
+       {{"state", TypeId::tendon_state, true}, {"plan", TypeId::tendon_plan, true}},
+       {{"command", TypeId::tendon_command}},
+       {{"hold", SettingKind::mapping,
+         "target held by the LQR until the first plan arrives (default upright, "
+         "{theta: 0, phi: 0, psi: 0})"},
+        {"k", SettingKind::number, "hold regulator: sum of the steady-state currents (A, default 7)"},
+        {"rho", SettingKind::number, "hold regulator: R = rho I (default 0.2)"},
+        {"u_max", SettingKind::number, "current bound (A, default 4.4)"}},
+       always},
+      {"tendon_target_schedule",
+       "tendon_target_schedule",
+       "set-point commands at given times: a TendonTarget at each `at` (an event port)",
+       {},
+       {{"target", TypeId::tendon_target}},
+       {{"schedule", SettingKind::list,
+         "[{at: 0s, alpha: 30, beta: 45, psi: 0}, {at: 1.5s, ...}] (deg, or theta/phi/psi in "
+         "rad)"}},
+       never},
       {"tendon_sensor",
        "tendon_sensor",
        "tendon arm state -> measurement through an impaired channel; velocities measured or by "
@@ -354,6 +394,10 @@ const char* type_name(TypeId t) {
       return "TendonArmOutputs";
     case TypeId::channel_draw:
       return "ChannelDraw";
+    case TypeId::tendon_target:
+      return "TendonTarget";
+    case TypeId::tendon_plan:
+      return "TendonPlan";
   }
   return "?";
 }

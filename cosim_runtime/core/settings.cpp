@@ -186,6 +186,22 @@ Settings Settings::child(const std::string& key) const {
   return Settings(*n, origin_, owner_);
 }
 
+std::vector<Settings> Settings::child_list(const std::string& key) const {
+  std::vector<Settings> out;
+  auto n = find(key);
+  if (!n || n->IsNull()) return out;
+  if (!n->IsSequence()) fail(key, "must be a list of mappings, e.g. [{at: 0s, ...}, ...]");
+  for (std::size_t i = 0; i < n->size(); ++i) {
+    const YAML::Node& cn = *n;
+    YAML::Node item;
+    item.reset(cn[i]);
+    Settings s(item, origin_, owner_ + " " + key + "[" + std::to_string(i) + "]");
+    if (!item.IsMap()) s.fail("", "must be a mapping of key: value");
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 std::vector<std::string> Settings::keys() const {
   std::vector<std::string> out;
   if (node_.IsMap())

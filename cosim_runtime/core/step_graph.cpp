@@ -91,7 +91,9 @@ StepGraph StepGraph::build(const Scenario& sc) {
                             "participant '" + p.name + "': a recorder takes `record:`, not inputs");
       for (const auto& sig : recorded_signals(sc, p)) {
         const auto dot = sig.find('.');
-        g.edges_.push_back({sig.substr(0, dot), sig.substr(dot + 1), p.name, sig, false});
+        const auto out = find_output(sc, sig.substr(0, dot), sig.substr(dot + 1));
+        g.edges_.push_back({sig.substr(0, dot), sig.substr(dot + 1), p.name, sig, false,
+                            is_event_type(out->type)});
       }
       check_links(p);
       continue;
@@ -121,7 +123,16 @@ StepGraph StepGraph::build(const Scenario& sc) {
         throw ScenarioError(w.where, "participant '" + p.name + "': input '" + w.input +
                                          "' expects " + type_name(it->type) + " but " + w.signal() +
                                          " is " + type_name(out->type));
-      g.edges_.push_back({w.source, w.port, p.name, w.input, svc.feedthrough(p.settings, w.input)});
+      g.edges_.push_back({w.source, w.port, p.name, w.input, svc.feedthrough(p.settings, w.input),
+                          is_event_type(out->type)});
+      // An event port's promises are its writer's alone: a standby would have to make the
+      // same ones, and the handover of a promise is not built yet (issue 18).
+      if (is_event_type(out->type) && sc.members_of(src->role).size() > 1)
+        throw ScenarioError(w.where, "participant '" + p.name + "': input '" + w.input +
+                                         "' reads the event port " + w.signal() + " of role '" +
+                                         src->role +
+                                         "', which has standbys; event ports of a role with "
+                                         "standbys are not supported yet");
     }
     check_links(p);
     for (const auto& i : svc.inputs)
@@ -225,7 +236,8 @@ std::map<std::string, StepRole> step_roles(const Scenario& sc, const StepGraph& 
     r.reports_done = svc->has_update;
     r.needs_grant = true;
     for (const auto& e : g.edges()) {
-      if (e.consumer != p.name || !any_feedthrough[e.source]) continue;
+      // An event port sends nothing at most steps, so its samples cannot stand for grants.
+      if (e.consumer != p.name || !any_feedthrough[e.source] || e.event) continue;
       if (e.feedthrough || !any_feedthrough[p.name]) {
         r.needs_grant = false;
         r.grant_implying_inputs.push_back(e.input);
@@ -240,7 +252,9 @@ std::map<std::string, StepRole> step_roles(const Scenario& sc, const StepGraph& 
   while (changed) {
     changed = false;
     for (const auto& e : g.edges()) {
-      if (done_known[e.source] || !done_known[e.consumer]) continue;
+      // A consumer settles step k of an event port from a promise made at an earlier step:
+      // its done(k) does not prove that the writer has run step k.
+      if (e.event || done_known[e.source] || !done_known[e.consumer]) continue;
       done_known[e.source] = true;
       changed = true;
     }

@@ -110,9 +110,11 @@ std::optional<nlohmann::json> tendon_metrics_for_run(const Scenario& sc,
     try {
       const InputWire* w = p.find_input("command");
       const ParticipantSpec* c = w ? sc.find(w->source) : nullptr;
-      // Through actuator channels (tendon_actuator) to the controller that has the target.
+      // Through actuator channels (tendon_actuator) to the controller that has the target, or
+      // from a plan executor to the planner that has it (tendon_move_planner.yaml).
       for (int hops = 0; c && !c->settings.has("target") && hops < 16; ++hops) {
         const InputWire* up = c->find_input("command");
+        if (!up) up = c->find_input("plan");
         c = up ? sc.find(up->source) : nullptr;
       }
       // A move has a target: without one (constant currents, Table 2-1) there is nothing to

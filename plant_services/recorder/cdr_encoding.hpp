@@ -11,8 +11,8 @@
 // (at most 8) counted from the first byte after the header; a string is a uint32 length that
 // counts its terminating NUL, its bytes and the NUL; a nested struct is its members in order.
 // The option bytes hold the number of padding bytes that bring the payload to a multiple of 4
-// (XTypes 7.6.3.1.2); every data type here ends with a double, so that is 0 and no padding is
-// added.
+// (XTypes 7.6.3.1.2); every data type here ends with a double or a sequence of them, so that
+// is 0 and no padding is added (an empty sequence ends on its 4-byte length: 0 as well).
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -59,16 +59,34 @@ class Xcdr1Writer {
 
 // cosim::wire::SampleHeader hdr, then the value's fields (the X-macro order, which the IDL
 // follows: the vendors' conversions copy fields through the same lists).
+inline void put_header(Xcdr1Writer& w, const SampleHeader& h) {
+  w.put_i64(h.step);
+  w.put_string(h.source);
+  w.put_bool(h.shadow);
+  w.put_i64(h.offset_ns);
+  w.put_u16(h.part);
+  w.put_u16(h.parts);
+  w.put_i64(h.next_step);
+  w.put_bool(h.promise_only);
+}
+
 template <class T>
 std::vector<std::uint8_t> encode(const Stamped<T>& s) {
   Xcdr1Writer w;
-  w.put_i64(s.header.step);
-  w.put_string(s.header.source);
-  w.put_bool(s.header.shadow);
-  w.put_i64(s.header.offset_ns);
-  w.put_u16(s.header.part);
-  w.put_u16(s.header.parts);
+  put_header(w, s.header);
   for (double v : RecordFields<T>::values(s.value)) w.put_double(v);
+  return w.take();
+}
+
+// TendonPlan: its fixed fields, then `sequence<double, 1600> currents` (a uint32 length, then
+// the doubles, each aligned to 8; XTypes 7.4.1.1.3). An empty sequence ends on its 4-byte
+// length, which is 4-aligned too.
+inline std::vector<std::uint8_t> encode(const Stamped<TendonPlan>& s) {
+  Xcdr1Writer w;
+  put_header(w, s.header);
+  for (double v : RecordFields<TendonPlan>::values(s.value)) w.put_double(v);
+  w.put_u32(static_cast<std::uint32_t>(s.value.currents.size()));
+  for (double v : s.value.currents) w.put_double(v);
   return w.take();
 }
 

@@ -22,6 +22,8 @@ IdlSchema idl_schema(TypeId type) {
     case TypeId::tendon_state:
     case TypeId::tendon_command:
     case TypeId::tendon_outputs:
+    case TypeId::tendon_target:
+    case TypeId::tendon_plan:
       return {name, k_tendon_idl};
     case TypeId::channel_draw:
       return {name, k_channel_idl};

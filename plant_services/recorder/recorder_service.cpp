@@ -19,9 +19,13 @@
 // recorded per instance, with a last column `shadow` (1 = published as a standby, not
 // consumed); a step where that instance published nothing (a silent standby, or lost) has no
 // row (and no MCAP message).
+//
+// An event signal (a plan, a target) has one row per new value, at the step it was sent; a
+// plan's currents go to SOURCE.PORT.cells.csv in long form (see RecordedSignal).
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "cosim/core/csv_signal_file.hpp"
@@ -39,7 +43,49 @@ struct RecordedSignal {
   std::function<bool(cosim::StepIndex)> due;
   std::function<std::vector<double>(cosim::StepIndex)> values;
   std::function<void(cosim::StepIndex, cosim::SimTimeNs)> record_mcap;  // empty without mcap
+  // TendonPlan: SOURCE.PORT.cells.csv, its open-loop currents in long form, one row per cell
+  // (plan_id, cell, I1..I4), beside the plan's row in SOURCE.PORT.csv.
+  std::unique_ptr<cosim::CsvSignalFile> cells_file;
+  std::function<std::vector<std::vector<double>>(cosim::StepIndex)> cells;
 };
+
+// An event signal (a plan, a target) has a row only at the steps where a new value was sent
+// (promise-only samples carry no value and are not recorded, in neither format).
+template <class T>
+RecordedSignal record_event_signal(cosim::ParticipantRuntime& rt, const std::string& signal,
+                                   const std::filesystem::path& dir,
+                                   const cosim::RecordingFormats& formats,
+                                   cosim::recording::McapRecording* mcap) {
+  auto& in = rt.event_signal_input<T>(signal);
+  RecordedSignal s;
+  if (formats.csv)
+    s.file = std::make_unique<cosim::CsvSignalFile>((dir / (signal + ".csv")).string(),
+                                                    cosim::RecordFields<T>::names());
+  s.due = [&in](cosim::StepIndex k) { return in.changed(k); };
+  s.values = [&in](cosim::StepIndex k) { return cosim::RecordFields<T>::values(*in.latest(k)); };
+  if constexpr (std::is_same_v<T, cosim::TendonPlan>) {
+    if (formats.csv) {
+      s.cells_file = std::make_unique<cosim::CsvSignalFile>(
+          (dir / (signal + ".cells.csv")).string(),
+          std::vector<std::string>{"plan_id", "cell", "I1", "I2", "I3", "I4"});
+      s.cells = [&in](cosim::StepIndex k) {
+        const cosim::TendonPlan& p = *in.latest(k);
+        std::vector<std::vector<double>> rows;
+        for (std::size_t c = 0; 4 * c + 3 < p.currents.size(); ++c)
+          rows.push_back({p.plan_id, static_cast<double>(c), p.currents[4 * c],
+                          p.currents[4 * c + 1], p.currents[4 * c + 2], p.currents[4 * c + 3]});
+        return rows;
+      };
+    }
+  }
+  if (mcap) {
+    const std::uint16_t channel = mcap->channel_of(signal);
+    s.record_mcap = [&in, mcap, channel](cosim::StepIndex k, cosim::SimTimeNs t_ns) {
+      mcap->write(channel, t_ns, cosim::Stamped<T>{*in.latest_header(k), *in.latest(k)});
+    };
+  }
+  return s;
+}
 
 struct Recorder {
   std::vector<RecordedSignal> signals;
@@ -64,6 +110,10 @@ void configure(cosim::ParticipantRuntime& rt) {
         cosim::find_output(rt.scenario(), signal.substr(0, dot), signal.substr(dot + 1));
     cosim::with_data_type(out->type, [&](auto tag) {
       using T = decltype(tag);
+      if constexpr (cosim::is_event_type(cosim::TypeIdOf<cosim::Stamped<T>>::value)) {
+        rec->signals.push_back(record_event_signal<T>(rt, signal, dir, formats, rec->mcap.get()));
+        return;
+      }
       auto& in = rt.signal_input<T>(signal);
       const std::string source = signal.substr(0, dot);
       const bool per_instance =
@@ -100,16 +150,22 @@ void configure(cosim::ParticipantRuntime& rt) {
       for (auto& s : rec->signals) {
         if (!s.due(ctx.step)) continue;
         if (s.file) s.file->write_row(ctx.step, ctx.t_ns, s.values(ctx.step));
+        if (s.cells_file)
+          for (const auto& row : s.cells(ctx.step)) s.cells_file->write_row(ctx.step, ctx.t_ns, row);
         if (s.record_mcap) s.record_mcap(ctx.step, ctx.t_ns);
       }
       if (rec->mcap) rec->mcap->step_done(ctx.step);
       if (ctx.step == last_step) {
-        for (auto& s : rec->signals)
+        for (auto& s : rec->signals) {
           if (s.file) s.file->sync();
+          if (s.cells_file) s.cells_file->sync();
+        }
         if (rec->mcap) rec->mcap->finish();
       } else if ((ctx.step + 1) % rec->flush_every == 0) {
-        for (auto& s : rec->signals)
+        for (auto& s : rec->signals) {
           if (s.file) s.file->flush();
+          if (s.cells_file) s.cells_file->flush();
+        }
       }
     } catch (const cosim::CsvWriteError& e) {
       rt.report_event(ctx.step, "write_failed", e.what());
@@ -125,6 +181,7 @@ void configure(cosim::ParticipantRuntime& rt) {
     for (auto& s : rec->signals) {
       try {
         if (s.file) s.file->sync();
+        if (s.cells_file) s.cells_file->sync();
       } catch (const cosim::CsvWriteError& e) {
         if (!first) first = e;
       }

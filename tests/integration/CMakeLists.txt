@@ -47,3 +47,6 @@ cosim_add_test(NAME readme_python_integration_test LABEL integration TIMEOUT 300
 # `cosim run --inproc` against the same runs over Cyclone (issue 12).
 cosim_add_test(NAME inproc_run_integration_test LABEL integration TIMEOUT 900
   SOURCES inproc_run_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# Issue 18: the tendon planner and regulator as separate processes (event ports).
+cosim_add_test(NAME tendon_planner_integration_test LABEL integration TIMEOUT 900
+  SOURCES tendon_planner_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)

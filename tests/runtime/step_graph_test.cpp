@@ -173,3 +173,73 @@ TEST(StepGraph, ReplaySourceOutputsAreTheTypesItsSettingsName) {
   e = build_error(replaced(src, "files: {state: plant.state.csv}", "files: {}"));
   EXPECT_NE(e.find("has no recorded CSV for output 'state'"), std::string::npos) << e;
 }
+
+// Issue 18: an event port (a plan, a target) sends nothing at most steps, so its samples never
+// stand for grants and a consumer's done never stands for its writer's: the planner and the
+// target schedule are granted and report their own dones.
+TEST(StepRoles, EventPortsImplyNeitherGrantsNorDones) {
+  const char* text = R"(name: split
+step: 5ms
+duration: 1s
+participants:
+  plant:
+    service: tendon_plant
+    inputs: {command: controller.command}
+  targets:
+    service: tendon_target_schedule
+    schedule: [{at: 0s, alpha: 30, beta: 45, psi: 0}]
+  planner:
+    service: tendon_planner
+    inputs: {state: plant.state, target: targets.target}
+  controller:
+    service: tendon_plan_executor
+    inputs: {state: plant.state, plan: planner.plan}
+  recorder:
+    service: recorder
+)";
+  const auto sc = parse_scenario(text, "g.yaml");
+  const auto g = StepGraph::build(sc);
+  int event_edges = 0;
+  for (const auto& e : g.edges()) event_edges += e.event ? 1 : 0;
+  EXPECT_EQ(event_edges, 4);  // planner <- targets, controller <- planner, and their recordings
+  const auto roles = cosim::step_roles(sc, g);
+  EXPECT_TRUE(roles.at("controller").needs_grant);  // its plan input implies nothing
+  EXPECT_TRUE(roles.at("planner").reports_done);    // nobody's done implies its own
+  EXPECT_TRUE(roles.at("targets").reports_done);
+  const auto& implying = roles.at("recorder").grant_implying_inputs;
+  EXPECT_EQ(std::count(implying.begin(), implying.end(), "planner.plan"), 0);
+  EXPECT_EQ(std::count(implying.begin(), implying.end(), "targets.target"), 0);
+}
+
+TEST(StepGraph, AnEventPortOfARoleWithStandbysIsRefusedForNow) {
+  const char* text = R"(name: split
+step: 5ms
+duration: 1s
+participants:
+  plant:
+    service: tendon_plant
+    inputs: {command: controller.command}
+  planner:
+    service: tendon_planner
+    role: planner
+    target: {alpha: 30, beta: 45, psi: 0}
+    inputs: {state: plant.state}
+  planner_b:
+    service: tendon_planner
+    role: planner
+    standby: true
+    target: {alpha: 30, beta: 45, psi: 0}
+    inputs: {state: plant.state}
+  controller:
+    service: tendon_plan_executor
+    inputs: {state: plant.state, plan: planner.plan}
+)";
+  try {
+    StepGraph::build(parse_scenario(text, "g.yaml"));
+    FAIL() << "accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("event ports of a role with standbys are not supported"),
+              std::string::npos)
+        << e.what();
+  }
+}

@@ -26,9 +26,9 @@ struct Stop {
 };
 
 // Accelerate until t_switch, then decelerate until the rate changes sign.
-Stop run(const PlannerDynamics& dyn, int axis, double sign, int acc, int dec, double u_max,
-         double t_switch, double h) {
-  PlanVec x{};
+Stop run(const PlannerDynamics& dyn, const PlanVec& start, int axis, double sign, int acc,
+         int dec, double u_max, double t_switch, double h) {
+  PlanVec x = start;
   double t = 0.0;
   const std::size_t ia = static_cast<std::size_t>(axis), ir = ia + 2;
   // The switch falls exactly on a step boundary: a short first step lands on it.
@@ -47,7 +47,7 @@ Stop run(const PlannerDynamics& dyn, int axis, double sign, int acc, int dec, do
     if (sign * xn[ir] <= 0.0) {
       // Linear interpolation of the rate's zero crossing inside the step.
       const double f = x[ir] / (x[ir] - xn[ir]);
-      return {t + f * h, sign * (x[ia] + f * (xn[ia] - x[ia]))};
+      return {t + f * h, sign * (x[ia] + f * (xn[ia] - x[ia]) - start[ia])};
     }
     x = xn, t += h;
   }
@@ -57,33 +57,34 @@ Stop run(const PlannerDynamics& dyn, int axis, double sign, int acc, int dec, do
 }  // namespace
 
 AxisBangBang axis_bang_bang(const PlannerDynamics& dyn, int axis, double target, double u_max,
-                            double dt, double h, double switch_tolerance) {
+                            double dt, double h, double switch_tolerance, const PlanVec& start) {
   AxisBangBang r;
   r.pair = axis == 0 ? TendonPair::k12 : TendonPair::k34;
   const int first = axis == 0 ? 0 : 2;
-  const PlanMat b = dyn.dfdu(PlanVec{});
+  const PlanMat b = dyn.dfdu(start);
   const std::size_t row = static_cast<std::size_t>(axis + 2);
   // The tendon whose current accelerates the axis toward the target (header comment).
-  const double sign = target >= 0.0 ? 1.0 : -1.0;
+  const double travel = target - start[static_cast<std::size_t>(axis)];
+  const double sign = travel >= 0.0 ? 1.0 : -1.0;
   const bool second_drives = sign * b[row][static_cast<std::size_t>(first + 1)] > 0.0;
   r.accelerating = second_drives ? first + 1 : first;
   r.decelerating = second_drives ? first : first + 1;
-  const double goal = std::abs(target);
+  const double goal = std::abs(travel);
   if (goal == 0.0) return r;
   // Bracket the switch time, then bisect: the stop angle increases with the switch time.
   double lo = 0.0, hi = 0.02;
-  while (run(dyn, axis, sign, r.accelerating, r.decelerating, u_max, hi, h).angle < goal) {
+  while (run(dyn, start, axis, sign, r.accelerating, r.decelerating, u_max, hi, h).angle < goal) {
     lo = hi;
     hi += 0.02;
     if (hi > 10.0) throw std::runtime_error("axis_bang_bang: target not reachable");
   }
   for (int k = 0; k < 60 && hi - lo > switch_tolerance; ++k) {
     const double mid = 0.5 * (lo + hi);
-    (run(dyn, axis, sign, r.accelerating, r.decelerating, u_max, mid, h).angle < goal ? lo : hi) =
+    (run(dyn, start, axis, sign, r.accelerating, r.decelerating, u_max, mid, h).angle < goal ? lo : hi) =
         mid;
   }
   r.t_switch = 0.5 * (lo + hi);
-  r.t_final = run(dyn, axis, sign, r.accelerating, r.decelerating, u_max, r.t_switch, h).t;
+  r.t_final = run(dyn, start, axis, sign, r.accelerating, r.decelerating, u_max, r.t_switch, h).t;
   r.steps = static_cast<int>(std::ceil(r.t_final / dt - 1e-9));
   return r;
 }

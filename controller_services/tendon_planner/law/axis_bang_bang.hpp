@@ -28,7 +28,11 @@ struct AxisBangBang {
 // axis 0 = theta, 1 = phi; target in rad (either sign, |target| < pi/2). `h` is the RK4 step
 // of the (continuous-switch) simulation; the stop time is interpolated between steps.
 // `switch_tolerance` (s) ends the bisection on the switch time.
+// `start` (ours, for planning from where the arm is, issue 18): the move begins at that state
+// instead of upright rest, the other axis held at its angle there; `target` stays absolute and
+// the tendon that accelerates is read off B at `start`. The default, rest at 0, is the memo's.
 AxisBangBang axis_bang_bang(const PlannerDynamics& dyn, int axis, double target, double u_max,
-                            double dt, double h = 1e-4, double switch_tolerance = 1e-10);
+                            double dt, double h = 1e-4, double switch_tolerance = 1e-10,
+                            const PlanVec& start = PlanVec{});
 
 }  // namespace cosim

@@ -163,10 +163,20 @@ void search_fast(const Problem& p, const PlannerOptions& options, PlanResult& r,
 }  // namespace
 
 PlanResult plan_time_optimal(double theta_f, double phi_f, const PlannerOptions& options) {
+  return plan_time_optimal(PlanVec{}, theta_f, phi_f, options);
+}
+
+PlanResult plan_time_optimal(const PlanVec& x0, double theta_f, double phi_f,
+                             const PlannerOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   const double half_pi = 0.5 * std::numbers::pi;
   if (!(std::abs(theta_f) < half_pi) || !(std::abs(phi_f) < half_pi)) {
     throw std::invalid_argument("plan_time_optimal: |theta_f|, |phi_f| must be < pi/2");
+  }
+  if (!(std::abs(x0[0]) < half_pi) || !(std::abs(x0[1]) < half_pi) || !std::isfinite(x0[2]) ||
+      !std::isfinite(x0[3])) {
+    throw std::invalid_argument(
+        "plan_time_optimal: the start state must be finite with |theta|, |phi| < pi/2");
   }
   if (!(options.u_max > 0.0) || !(options.dt > 0.0) || options.substeps < 1) {
     throw std::invalid_argument("plan_time_optimal: u_max, dt, substeps must be positive");
@@ -182,8 +192,9 @@ PlanResult plan_time_optimal(double theta_f, double phi_f, const PlannerOptions&
   // Section 4.3, "Choice of t_f": the one-axis bang-bang estimates.
   const double h_est = fast ? options.fast_estimate_step : options.memo_estimate_step;
   const double sw_tol = fast ? 1e-6 : 1e-10;
-  r.estimate_theta = axis_bang_bang(dyn, 0, theta_f, options.u_max, options.dt, h_est, sw_tol);
-  r.estimate_phi = axis_bang_bang(dyn, 1, phi_f, options.u_max, options.dt, h_est, sw_tol);
+  r.estimate_theta =
+      axis_bang_bang(dyn, 0, theta_f, options.u_max, options.dt, h_est, sw_tol, x0);
+  r.estimate_phi = axis_bang_bang(dyn, 1, phi_f, options.u_max, options.dt, h_est, sw_tol, x0);
   const bool phi_limits = r.estimate_phi.steps >= r.estimate_theta.steps;
   r.estimated_steps = std::max(r.estimate_theta.steps, r.estimate_phi.steps);
   r.estimated_bang_bang_pair = phi_limits ? TendonPair::k34 : TendonPair::k12;
@@ -191,8 +202,8 @@ PlanResult plan_time_optimal(double theta_f, double phi_f, const PlannerOptions&
   r.q_diag.fill(options.q);
   r.q_diag[phi_limits ? 1 : 0] = options.bang_bang_weight * options.q;
 
-  const Problem p{dyn,       PlannerGrid{options.dt, options.substeps}, cg,
-                  PlanVec{}, PlanVec{theta_f, phi_f, 0.0, 0.0},         r.q_diag};
+  const Problem p{dyn, PlannerGrid{options.dt, options.substeps}, cg,
+                  x0,  PlanVec{theta_f, phi_f, 0.0, 0.0},         r.q_diag};
   ConjugateGradientResult best;
   if (fast) {
     search_fast(p, options, r, best);

@@ -115,4 +115,12 @@ struct PlanResult {
 // for |theta_f| or |phi_f| >= pi/2 or non-positive u_max / dt.
 PlanResult plan_time_optimal(double theta_f, double phi_f, const PlannerOptions& options = {});
 
+// The same move from the state x0 = (theta, phi, theta_dot, phi_dot) of the reduced model
+// (ours, issue 18: a planner process plans from where the arm is when a target arrives, e.g.
+// at rest at the previous target). The one-axis estimates start there too (axis_bang_bang's
+// `start`); x0 = 0 is exactly the function above. Throws std::invalid_argument for a start
+// outside |theta|, |phi| < pi/2 or not finite.
+PlanResult plan_time_optimal(const PlanVec& x0, double theta_f, double phi_f,
+                             const PlannerOptions& options = {});
+
 }  // namespace cosim

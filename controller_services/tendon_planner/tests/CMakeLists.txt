@@ -21,3 +21,5 @@ if(IPOPT_FOUND)
 else()
   message(STATUS "Ipopt not found: tendon_planner_ipopt_test (T_min cross-check) not built")
 endif()
+cosim_add_test(NAME plan_queue_unit_test LABEL unit
+  SOURCES plan_queue_test.cpp LIBS cosim_tendon_planner cosim_protocol)

@@ -2,7 +2,7 @@
 # sources: online (planner + LQR design for the exact target) and, with the chapter 6 tables
 # library (cosim_tendon_tables), table mode. SI units, time in ns.
 add_library(cosim_tendon_two_phase
-  two_phase_supervisor.cpp online_plan_source.cpp)
+  two_phase_supervisor.cpp online_plan_source.cpp plan_message.cpp)
 target_include_directories(cosim_tendon_two_phase PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cosim_tendon_two_phase PUBLIC cosim_tendon_lqr cosim_tendon_planner
                                              cosim_types PRIVATE cosim_warnings)

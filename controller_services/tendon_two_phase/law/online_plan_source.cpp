@@ -12,6 +12,11 @@ OnlinePlanSource::OnlinePlanSource(PlannerOptions planner, TendonLqrOptions lqr)
     : planner_(std::move(planner)), lqr_(std::move(lqr)) {}
 
 TwoPhasePlan OnlinePlanSource::plan(const TendonJointSetpoint& target) const {
+  return plan_from(TendonState{}, target);
+}
+
+TwoPhasePlan OnlinePlanSource::plan_from(const TendonState& x0,
+                                         const TendonJointSetpoint& target) const {
   require_in_working_space(target);
   const auto t0 = std::chrono::steady_clock::now();
   TwoPhasePlan p;
@@ -27,9 +32,10 @@ TwoPhasePlan OnlinePlanSource::plan(const TendonJointSetpoint& target) const {
   }
   p.u_f = d.steady.u_f;
   p.G = d.G;
-  // Phase 1: the time-optimal control from upright rest (x0 = 0, section 4.3) to (theta_f,
-  // phi_f) at rest; psi is not part of the reduced model.
-  const PlanResult r = plan_time_optimal(target.theta, target.phi, planner_);
+  // Phase 1: the time-optimal control from x0 (upright rest in section 4.3) to (theta_f, phi_f)
+  // at rest; psi is not part of the reduced model.
+  const PlanResult r = plan_time_optimal(PlanVec{x0.theta, x0.phi, x0.theta_dot, x0.phi_dot},
+                                         target.theta, target.phi, planner_);
   if (!r.reached) {
     char msg[256];
     std::snprintf(msg, sizeof(msg),

@@ -22,6 +22,9 @@ class OnlinePlanSource final : public TwoPhasePlanSource {
   // Throws std::invalid_argument: target outside eq. (6.1), no steady state with u_f >= 0, or a
   // plan that does not reach the target within the planner's tolerance.
   TwoPhasePlan plan(const TendonJointSetpoint& target) const override;
+  // The same from the state x0 (a planner process planning from where the arm is; ours, issue
+  // 18): phase 1 starts at x0's (theta, phi, theta_dot, phi_dot); x0 at upright rest is plan().
+  TwoPhasePlan plan_from(const TendonState& x0, const TendonJointSetpoint& target) const;
 
   const PlannerOptions& planner_options() const noexcept { return planner_; }
 

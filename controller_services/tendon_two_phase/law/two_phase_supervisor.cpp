@@ -100,8 +100,17 @@ TwoPhaseSupervisor::TwoPhaseSupervisor(std::shared_ptr<const TwoPhasePlanSource>
   if (!(u_max_ > 0.0)) throw std::invalid_argument("TwoPhaseSupervisor: u_max must be > 0 A");
 }
 
+TwoPhaseSupervisor::TwoPhaseSupervisor(double u_max) : u_max_(u_max) {
+  if (!(u_max_ > 0.0)) throw std::invalid_argument("TwoPhaseSupervisor: u_max must be > 0 A");
+}
+
 const TwoPhasePlan& TwoPhaseSupervisor::command(const TendonJointSetpoint& target, SimTimeNs t_ns) {
-  TwoPhasePlan p = source_->plan(target);  // throws: nothing changed
+  if (!source_) throw std::logic_error("TwoPhaseSupervisor: no plan source (plans are given)");
+  return execute(source_->plan(target), t_ns);  // plan() throws: nothing changed
+}
+
+const TwoPhasePlan& TwoPhaseSupervisor::execute(TwoPhasePlan p, SimTimeNs t_ns) {
+  const TendonJointSetpoint target = p.target;
   const SimTimeNs dt_ns = std::llround(p.profile.dt * 1e9);
   if (dt_ns <= 0) throw std::invalid_argument("plan with a non-positive control cell");
   TendonState x_f{target.theta, target.phi, target.psi, 0.0, 0.0, 0.0};
@@ -158,7 +167,7 @@ std::vector<std::uint8_t> TwoPhaseSupervisor::export_state() const {
   b.reserve(kBlobSize);
   b.insert(b.end(), kMagic, kMagic + 4);
   put<std::uint16_t>(b, kStateVersion);
-  put<std::uint8_t>(b, mode_byte(source_->mode()));
+  put<std::uint8_t>(b, mode_byte(source_ ? source_->mode() : "online"));
   put<std::uint8_t>(b, static_cast<std::uint8_t>(phase_));
   put<std::int64_t>(b, t_command_ns_);
   put<std::int64_t>(b, last_t_ns_);
@@ -200,6 +209,8 @@ void TwoPhaseSupervisor::import_state(const std::vector<std::uint8_t>& b) {
     last_cell_ = -1;
     return;
   }
+  if (!source_)
+    throw std::logic_error("TwoPhaseSupervisor: a plan executor takes no state handover yet");
   if (phase == TwoPhasePhase::kOpenLoop && mode != mode_byte(source_->mode()))
     throw std::invalid_argument(std::string("two-phase state blob: from a ") + mode_name(mode) +
                                 "-mode supervisor in phase 1; this one is " + source_->mode() +

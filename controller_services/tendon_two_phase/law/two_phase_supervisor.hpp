@@ -46,11 +46,18 @@ class TwoPhaseSupervisor {
  public:
   // Throws std::invalid_argument for a null source or u_max <= 0.
   TwoPhaseSupervisor(std::shared_ptr<const TwoPhasePlanSource> source, double u_max = 4.4);
+  // A supervisor that only executes plans given to it (execute()): command() and importing a
+  // state for another target throw std::logic_error.
+  explicit TwoPhaseSupervisor(double u_max);
 
   // A set-point command arriving at t_ns. Plans (may take long: online mode), then starts phase
   // 1. Throws what the source throws (std::invalid_argument for a target it cannot reach); the
   // supervisor is unchanged then.
   const TwoPhasePlan& command(const TendonJointSetpoint& target, SimTimeNs t_ns);
+  // A plan made elsewhere (a planner process, plan_message.hpp) taking over at t_ns: phase 1
+  // of `plan` from t_ns, then its regulator; a plan in progress is dropped. Throws
+  // std::invalid_argument for a non-positive cell (the supervisor is unchanged then).
+  const TwoPhasePlan& execute(TwoPhasePlan plan, SimTimeNs t_ns);
 
   // The control for the step starting at t_ns >= the command time, from the state x(t_ns).
   // Throws std::logic_error before the first command or for t_ns earlier than the last step.

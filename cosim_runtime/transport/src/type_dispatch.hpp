@@ -50,6 +50,10 @@ decltype(auto) visit_type(TypeId id, F&& f) {
       return f(std::type_identity<Stamped<TendonArmOutputs>>{});
     case TypeId::channel_draw:
       return f(std::type_identity<Stamped<ChannelDraw>>{});
+    case TypeId::tendon_target:
+      return f(std::type_identity<Stamped<TendonTarget>>{});
+    case TypeId::tendon_plan:
+      return f(std::type_identity<Stamped<TendonPlan>>{});
   }
   throw std::invalid_argument("unknown cosim::TypeId " + std::to_string(static_cast<int>(id)));
 }

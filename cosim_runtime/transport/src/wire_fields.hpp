@@ -96,10 +96,14 @@
   X(shadow, num, 0)                        \
   X(offset_ns, num, 0)                     \
   X(part, num, 0)                          \
-  X(parts, num, 0)
+  X(parts, num, 0)                         \
+  X(next_step, num, 0)                     \
+  X(promise_only, num, 0)
 
 namespace cosim::wire_fields {
 
 inline constexpr std::size_t kRosterEntriesBound = 256;
+// TendonPlan.currents: sequence<double, 1600> = 4 x kMaxPlanCells (tendon_types.hpp).
+inline constexpr std::size_t kPlanCurrentsBound = 1600;
 
 }  // namespace cosim::wire_fields

@@ -38,6 +38,12 @@ void with_data_type(TypeId t, F&& f) {
     case TypeId::channel_draw:
       f(ChannelDraw{});
       return;
+    case TypeId::tendon_target:
+      f(TendonTarget{});
+      return;
+    case TypeId::tendon_plan:
+      f(TendonPlan{});
+      return;
     default:
       break;
   }

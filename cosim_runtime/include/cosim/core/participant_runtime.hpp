@@ -34,6 +34,7 @@
 #include "cosim/core/scenario.hpp"
 #include "cosim/core/service_catalog.hpp"
 #include "cosim/core/step_graph.hpp"
+#include "cosim/protocol/event_timeline.hpp"
 #include "cosim/protocol/participant_stepper.hpp"
 #include "cosim/transport/transport.hpp"
 
@@ -155,12 +156,81 @@ class Input final : public InputPortBase {
   Reader<Stamped<T>> reader_;
 };
 
+// An input of an event type (is_event_type: a plan, a target): a value only when it changes.
+// At step k it is there once the writer's promises settle k (protocol::EventTimeline); then
+// latest(k) is the value that holds (the last one sent at a step <= k), or nullptr before the
+// first one.
+template <class T>
+class EventInput final : public InputPortBase {
+ public:
+  const T* latest(StepIndex k) const {
+    const Stream* s = stream_at(k);
+    if (!s) return nullptr;
+    const auto at = s->timeline.value_step(k);
+    return at ? &s->values.at(*at).value : nullptr;
+  }
+  const SampleHeader* latest_header(StepIndex k) const {
+    const Stream* s = stream_at(k);
+    if (!s) return nullptr;
+    const auto at = s->timeline.value_step(k);
+    return at ? &s->values.at(*at).header : nullptr;
+  }
+  // A new value was sent at step k (then latest(k) is it).
+  bool changed(StepIndex k) const {
+    const Stream* s = stream_at(k);
+    return s && s->timeline.changed_at(k);
+  }
+  // The writer's promise as far as it is known: nothing new before this step.
+  StepIndex promised(StepIndex k) const {
+    if (!wired_) return protocol::kNoMoreEvents;
+    const Stream* s = stream_at(k);
+    return s ? s->timeline.promised() : 0;
+  }
+  bool has(StepIndex k) const override {
+    if (!wired_) return true;
+    const std::string* src = resolver_->source_for(source_, follow_role_, k);
+    if (!src) return true;
+    auto it = streams_.find(*src);
+    return it != streams_.end() && it->second.timeline.known(k);
+  }
+  void drop_through(StepIndex k) override {
+    for (auto& [source, s] : streams_) {
+      s.timeline.drop_before(k + 1);
+      std::erase_if(s.values, [&](const auto& v) { return !s.timeline.values().count(v.first); });
+    }
+  }
+  int matched_writers() const override { return reader_ ? reader_.matched_writers() : 0; }
+
+ private:
+  friend class ParticipantRuntime;
+  struct Stream {
+    protocol::EventTimeline timeline;
+    std::map<StepIndex, Stamped<T>> values;  // the samples with a value, by step
+  };
+  const Stream* stream_at(StepIndex k) const {
+    if (!wired_) return nullptr;
+    const std::string* src = resolver_->source_for(source_, follow_role_, k);
+    if (!src) return nullptr;
+    auto it = streams_.find(*src);
+    return it == streams_.end() ? nullptr : &it->second;
+  }
+  std::string source_;
+  bool follow_role_ = false;
+  SourceResolver* resolver_ = nullptr;
+  std::map<std::string, Stream> streams_;  // per writing instance
+  Reader<Stamped<T>> reader_;
+};
+
 class OutputPortBase {
  public:
   virtual ~OutputPortBase() = default;
   // Writes the last sample again, unmarked: a standby promoted at a step it had already
   // computed (in shadow, or silently) makes that step's output count.
   virtual void republish(StepIndex k) = 0;
+  // After outputs(k): an event port whose promises do not reach past k sends a promise-only
+  // sample {k, k + 1}, so that its consumers can settle step k (EventPromise). Periodic ports
+  // have nothing to do.
+  virtual void cover(StepIndex /*k*/) {}
 };
 
 template <class T>
@@ -201,6 +271,42 @@ class Output final : public OutputPortBase {
   std::vector<Stamped<T>> last_;  // the parts of the last sample published
 };
 
+// An output of an event type: publish() sends a new value (in outputs(k): consumers of step k
+// take it), with the promise that the port sends nothing more before `next_step`; promise()
+// extends the promise without a value. A step that no promise covers gets a promise-only
+// sample {k, k + 1} from the runtime (cover), so a writer that cannot see ahead still works,
+// at the cost of one small sample per step. Breaking a promise throws std::logic_error (the
+// step fails, named).
+template <class T>
+class EventOutput final : public OutputPortBase {
+ public:
+  void publish(const StepContext& ctx, const T& value, StepIndex next_step) {
+    send(ctx.step, next_step, false, value);
+  }
+  void promise(const StepContext& ctx, StepIndex next_step) {
+    send(ctx.step, next_step, true, T{});
+  }
+  StepIndex promised() const { return promise_.promised(); }
+  void republish(StepIndex) override {}  // event producers have no standbys (StepGraph)
+  void cover(StepIndex k) override {
+    if (promise_.needs_promise(k)) send(k, k + 1, true, T{});
+  }
+
+ private:
+  friend class ParticipantRuntime;
+  void send(StepIndex step, StepIndex next_step, bool promise_only, const T& value) {
+    promise_.check(step, next_step);
+    Stamped<T> s{SampleHeader{step, *name_, !*active_, 0, 0, 1, next_step, promise_only}, value};
+    if (*active_ || *shadow_) writer_.write(s);  // throws WireBoundError: nothing promised
+    promise_.sent(step, next_step);
+  }
+  const std::string* name_ = nullptr;
+  const bool* active_ = nullptr;
+  const bool* shadow_ = nullptr;
+  Writer<Stamped<T>> writer_;
+  protocol::EventPromise promise_;
+};
+
 struct ParticipantOptions {
   std::string name;
   std::string run_id;
@@ -236,6 +342,13 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   Input<T>& signal_input(const std::string& signal);
   template <class T>
   Output<T>& output(const std::string& name);
+  // The same for ports of an event type (is_event_type): EventInput / EventOutput above.
+  template <class T>
+  EventInput<T>& event_input(const std::string& name);
+  template <class T>
+  EventInput<T>& event_signal_input(const std::string& signal);
+  template <class T>
+  EventOutput<T>& event_output(const std::string& name);
   // The sampling lags (ns, each in (0, step)) that this participant's consumers need on output
   // `port`: for each lag f, the sample of step k should carry the value at t_k - f as a part
   // with offset -f (see SampleHeader). Empty for almost every port; delayed sensor channels ask
@@ -264,6 +377,10 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   template <class T>
   Input<T>& make_input(const std::string& port_name, const std::string& source,
                        const std::string& source_port, bool feedthrough, bool follow_role);
+  template <class T>
+  EventInput<T>& make_event_input(const std::string& port_name, const std::string& source,
+                                  const std::string& source_port, bool feedthrough,
+                                  bool follow_role);
   void announce(ParticipantState state, const std::string& detail);
   void on_grant(const StepGrant& g);
   // Asks the stepper what to do next and does it, until it says wait (or a step fails).
@@ -385,6 +502,77 @@ Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std
   }
   inputs_.push_back(std::move(port));
   return *raw;
+}
+
+template <class T>
+EventInput<T>& ParticipantRuntime::make_event_input(const std::string& port_name,
+                                                    const std::string& source,
+                                                    const std::string& source_port,
+                                                    bool feedthrough, bool follow_role) {
+  auto port = std::make_unique<EventInput<T>>();
+  EventInput<T>* raw = port.get();
+  raw->name_ = port_name;
+  raw->feedthrough_ = feedthrough;
+  raw->wired_ = !source.empty();
+  raw->source_ = source;
+  raw->follow_role_ = follow_role;
+  raw->resolver_ = this;
+  if (feedthrough) any_feedthrough_ = true;
+  if (raw->wired_) {
+    raw->reader_ = make_reader<Stamped<T>>(
+        *transport_, topics::data(scenario_.topic_owner(source), source_port), topics::data_qos(),
+        [this, raw](const Stamped<T>& s) {
+          std::lock_guard<std::mutex> lock(mu_);
+          if (!accepts_source(raw->source_, raw->follow_role_, s.header.source)) {
+            if (!accepts_source(raw->source_, true, s.header.source))
+              report_stray(raw->name_, s.header.source, s.header.step);
+            return;
+          }
+          if (!dynamic_roster_ && raw->follow_role_ && s.header.shadow) return;
+          auto& stream = raw->streams_[s.header.source];
+          const auto added =
+              stream.timeline.add(s.header.step, s.header.next_step, !s.header.promise_only);
+          if (added != protocol::EventTimeline::Added::accepted) {
+            report_event(s.header.step, "event_refused",
+                         "input '" + raw->name_ + "': sample of step " +
+                             std::to_string(s.header.step) + " from '" + s.header.source +
+                             (added == protocol::EventTimeline::Added::broke_promise
+                                  ? "' breaks its promise of nothing before step " +
+                                        std::to_string(stream.timeline.promised())
+                                  : "' promises nothing after itself"));
+            return;
+          }
+          if (!s.header.promise_only) stream.values[s.header.step] = s;
+          progress_locked();
+        });
+  }
+  inputs_.push_back(std::move(port));
+  return *raw;
+}
+
+template <class T>
+EventInput<T>& ParticipantRuntime::event_input(const std::string& name) {
+  const InputWire* w = self_->find_input(name);
+  const bool ft = w && service_->feedthrough(self_->settings, name);
+  return make_event_input<T>(name, w ? w->source : "", w ? w->port : "", ft, true);
+}
+
+template <class T>
+EventInput<T>& ParticipantRuntime::event_signal_input(const std::string& signal) {
+  const auto dot = signal.find('.');
+  return make_event_input<T>(signal, signal.substr(0, dot), signal.substr(dot + 1), false, false);
+}
+
+template <class T>
+EventOutput<T>& ParticipantRuntime::event_output(const std::string& name) {
+  auto out = std::make_shared<EventOutput<T>>();
+  out->name_ = &options_.name;
+  out->active_ = stepper_->active_flag();
+  out->shadow_ = stepper_->shadow_flag();
+  out->writer_ = make_writer<Stamped<T>>(
+      *transport_, topics::data(scenario_.topic_owner(options_.name), name), topics::data_qos());
+  outputs_.push_back(out);
+  return *out;
 }
 
 template <class T>

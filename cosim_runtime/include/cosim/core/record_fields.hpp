@@ -1,6 +1,7 @@
 #pragma once
 // Field names and values of each data type, in the order of the CSV columns (after step, t).
-// Built from the same X-macros as the structs and the wire conversions.
+// Built from the same X-macros as the structs and the wire conversions. For a type with a
+// sequence (TendonPlan), the fields before it.
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ COSIM_RECORD_FIELDS(TendonArmState, COSIM_TENDON_STATE_FIELDS)
 COSIM_RECORD_FIELDS(TendonArmCommand, COSIM_TENDON_COMMAND_FIELDS)
 COSIM_RECORD_FIELDS(TendonArmOutputs, COSIM_TENDON_OUTPUT_FIELDS)
 COSIM_RECORD_FIELDS(ChannelDraw, COSIM_CHANNEL_DRAW_FIELDS)
+COSIM_RECORD_FIELDS(TendonTarget, COSIM_TENDON_TARGET_FIELDS)
+// The plan's fixed fields only: its currents are a sequence, recorded in long form beside it
+// (recorder_service.cpp) and encoded after them (cdr_encoding.hpp).
+COSIM_RECORD_FIELDS(TendonPlan, COSIM_TENDON_PLAN_FIXED_FIELDS)
 
 #undef COSIM_RECORD_FIELDS
 #undef COSIM_FIELD_FROM

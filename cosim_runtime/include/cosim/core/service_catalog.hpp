@@ -16,6 +16,12 @@ namespace cosim {
 struct Scenario;
 
 const char* type_name(TypeId t);  // "CmgState", ...
+// An event type is carried only when its value changes (a plan, a target), with a promise of
+// the writer's next step in every sample (SampleHeader); every other data type is periodic: one
+// sample per step. An event port never implies a grant or a done (step_roles).
+constexpr bool is_event_type(TypeId t) {
+  return t == TypeId::tendon_target || t == TypeId::tendon_plan;
+}
 
 struct InputSpec {
   std::string name;

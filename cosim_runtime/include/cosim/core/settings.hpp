@@ -28,6 +28,9 @@ class Settings {
   std::vector<double> get_double_list(const std::string& key) const;       // empty if absent
   SimTimeNs get_duration(const std::string& key, SimTimeNs fallback) const;
   Settings child(const std::string& key) const;  // empty Settings when absent
+  // The mappings of a list (`schedule: [{at: 0s, ...}, ...]`), each owned as "KEY[i]" in
+  // messages; empty when absent. Fails when it is not a list of mappings.
+  std::vector<Settings> child_list(const std::string& key) const;
   std::vector<std::string> keys() const;         // keys of this mapping, in file order
 
   SourceLocation where(const std::string& key = "") const;

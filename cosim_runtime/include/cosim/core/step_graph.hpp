@@ -22,6 +22,7 @@ struct StepEdge {
   std::string consumer;  // participant reading it
   std::string input;     // consumer's input name
   bool feedthrough = false;
+  bool event = false;  // the signal is of an event type (is_event_type): sent only on change
 };
 
 // The most links (wired inputs plus recorded signals) a scenario may have: every link is a DDS

@@ -50,6 +50,8 @@ enum class TypeId : std::uint8_t {
   tendon_command,
   tendon_outputs,
   channel_draw,
+  tendon_target,  // event type
+  tendon_plan,    // event type
 };
 
 template <class T>
@@ -79,6 +81,8 @@ COSIM_TYPE_ID(Stamped<TendonArmState>, tendon_state)
 COSIM_TYPE_ID(Stamped<TendonArmCommand>, tendon_command)
 COSIM_TYPE_ID(Stamped<TendonArmOutputs>, tendon_outputs)
 COSIM_TYPE_ID(Stamped<ChannelDraw>, channel_draw)
+COSIM_TYPE_ID(Stamped<TendonTarget>, tendon_target)
+COSIM_TYPE_ID(Stamped<TendonPlan>, tendon_plan)
 #undef COSIM_TYPE_ID
 
 // QoS is always RELIABLE. Durability and history depth vary per topic kind.

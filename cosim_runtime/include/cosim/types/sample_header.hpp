@@ -16,6 +16,14 @@ namespace cosim {
 // command switches that fall inside a step (positive offsets), a plant the states that delayed
 // sensors sample between steps (negative offsets). A reader has the step's sample only once it
 // holds all `parts`, so the lock step stays exact. Almost every sample is a single part.
+//
+// Event ports (a plan, a target: types for which is_event_type() holds) carry a value only when
+// it changes, and every sample promises when the next one can come: `next_step` says that this
+// writer's next sample on the port has a step >= next_step (> step). A consumer therefore
+// knows at step k, from the last sample it holds, whether a new value can still come for k;
+// if not, it holds the last value. A sample that only extends the promise has `promise_only`
+// set and no value (EventTimeline, cosim/protocol/event_timeline.hpp). Periodic ports leave
+// both at 0 / false.
 struct SampleHeader {
   StepIndex step = 0;
   std::string source;  // participant name, at most 63 characters on the wire
@@ -23,6 +31,8 @@ struct SampleHeader {
   SimTimeNs offset_ns = 0;
   std::uint16_t part = 0;
   std::uint16_t parts = 1;
+  StepIndex next_step = 0;    // event ports only
+  bool promise_only = false;  // event ports only
 };
 
 // The most parts one step's sample may have: 1 + 15 sub-step values. The data topics' history

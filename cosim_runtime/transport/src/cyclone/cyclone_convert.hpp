@@ -143,6 +143,27 @@ COSIM_CYC_STAMPED_CONVERSION(CmgState, COSIM_CMG_STATE_FIELDS)
                             COSIM_CYC_STAMPED_CONVERSION(TendonArmOutputs,
                                                          COSIM_TENDON_OUTPUT_FIELDS)
                                 COSIM_CYC_STAMPED_CONVERSION(ChannelDraw, COSIM_CHANNEL_DRAW_FIELDS)
+                                    COSIM_CYC_STAMPED_CONVERSION(TendonTarget,
+                                                                 COSIM_TENDON_TARGET_FIELDS)
+
+// TendonPlan: the fixed fields, then the currents (borrowed from the plain value's vector).
+inline void to_wire(const Stamped<TendonPlan>& in, cosim_wire_TendonPlan& out, Scratch&) {
+  static_assert(kMaxPlanCells * 4 == wire_fields::kPlanCurrentsBound);
+  header_to_wire("TendonPlan", in.header, out.hdr);
+  COSIM_TENDON_PLAN_FIXED_FIELDS(COSIM_CYC_TO_DOUBLE)
+  wire_bounds::check_sequence("TendonPlan", "currents", in.value.currents.size(),
+                              wire_fields::kPlanCurrentsBound);
+  out.currents._length = static_cast<std::uint32_t>(in.value.currents.size());
+  out.currents._maximum = out.currents._length;
+  // Cyclone only reads the sample on write; the const_cast never leads to a write.
+  out.currents._buffer = const_cast<double*>(in.value.currents.data());
+  out.currents._release = false;
+}
+inline void from_wire(const cosim_wire_TendonPlan& in, Stamped<TendonPlan>& out) {
+  header_from_wire(in.hdr, out.header);
+  COSIM_TENDON_PLAN_FIXED_FIELDS(COSIM_CYC_FROM_DOUBLE)
+  out.value.currents.assign(in.currents._buffer, in.currents._buffer + in.currents._length);
+}
 
 #undef COSIM_CYC_STAMPED_CONVERSION
 #undef COSIM_CYC_FLAT_CONVERSION

@@ -38,6 +38,8 @@ COSIM_CYC_TYPES(Stamped<TendonArmState>, TendonArmState)
 COSIM_CYC_TYPES(Stamped<TendonArmCommand>, TendonArmCommand)
 COSIM_CYC_TYPES(Stamped<TendonArmOutputs>, TendonArmOutputs)
 COSIM_CYC_TYPES(Stamped<ChannelDraw>, ChannelDraw)
+COSIM_CYC_TYPES(Stamped<TendonTarget>, TendonTarget)
+COSIM_CYC_TYPES(Stamped<TendonPlan>, TendonPlan)
 
 #undef COSIM_CYC_TYPES
 

@@ -119,6 +119,23 @@ COSIM_FAST_STAMPED_CONVERSION(CmgState, COSIM_CMG_STATE_FIELDS)
                                                           COSIM_TENDON_OUTPUT_FIELDS)
                                 COSIM_FAST_STAMPED_CONVERSION(ChannelDraw,
                                                               COSIM_CHANNEL_DRAW_FIELDS)
+                                    COSIM_FAST_STAMPED_CONVERSION(TendonTarget,
+                                                                  COSIM_TENDON_TARGET_FIELDS)
+
+// TendonPlan: the fixed fields, then the currents.
+inline void to_wire(const Stamped<TendonPlan>& in, wire::TendonPlan& out) {
+  static_assert(kMaxPlanCells * 4 == wire_fields::kPlanCurrentsBound);
+  header_to_wire("TendonPlan", in.header, out.hdr());
+  COSIM_TENDON_PLAN_FIXED_FIELDS(COSIM_FAST_TO_DOUBLE)
+  wire_bounds::check_sequence("TendonPlan", "currents", in.value.currents.size(),
+                              wire_fields::kPlanCurrentsBound);
+  out.currents(in.value.currents);
+}
+inline void from_wire(const wire::TendonPlan& in, Stamped<TendonPlan>& out) {
+  header_from_wire(in.hdr(), out.header);
+  COSIM_TENDON_PLAN_FIXED_FIELDS(COSIM_FAST_FROM_DOUBLE)
+  out.value.currents = in.currents();
+}
 
 #undef COSIM_FAST_STAMPED_CONVERSION
 #undef COSIM_FAST_FLAT_CONVERSION

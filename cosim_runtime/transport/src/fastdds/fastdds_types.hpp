@@ -38,6 +38,8 @@ COSIM_FAST_TYPES(Stamped<TendonArmState>, TendonArmState)
 COSIM_FAST_TYPES(Stamped<TendonArmCommand>, TendonArmCommand)
 COSIM_FAST_TYPES(Stamped<TendonArmOutputs>, TendonArmOutputs)
 COSIM_FAST_TYPES(Stamped<ChannelDraw>, ChannelDraw)
+COSIM_FAST_TYPES(Stamped<TendonTarget>, TendonTarget)
+COSIM_FAST_TYPES(Stamped<TendonPlan>, TendonPlan)
 
 #undef COSIM_FAST_TYPES
 

@@ -2,7 +2,7 @@
 // The IDL bounds an in-process write is held to, so that a sample refused on DDS (WireBoundError)
 // is refused in-process too: the same field lists (wire_fields.hpp) and checks (wire_bounds.hpp)
 // the DDS backends' conversions use, without converting. Data types carry only doubles besides
-// their header.
+// their header (TendonPlan: and its bounded currents).
 #include <string>
 
 #include "cosim/transport/transport.hpp"
@@ -60,6 +60,12 @@ COSIM_INPROC_STAMPED_CHECK(TendonArmState)
 COSIM_INPROC_STAMPED_CHECK(TendonArmCommand)
 COSIM_INPROC_STAMPED_CHECK(TendonArmOutputs)
 COSIM_INPROC_STAMPED_CHECK(ChannelDraw)
+COSIM_INPROC_STAMPED_CHECK(TendonTarget)
+inline void check(const Stamped<TendonPlan>& in) {
+  check_header("TendonPlan", in.header);
+  wire_bounds::check_sequence("TendonPlan", "currents", in.value.currents.size(),
+                              wire_fields::kPlanCurrentsBound);
+}
 
 #undef COSIM_INPROC_STAMPED_CHECK
 #undef COSIM_INPROC_FLAT_CHECK

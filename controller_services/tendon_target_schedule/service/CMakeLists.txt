@@ -1,0 +1,6 @@
+add_library(cosim_service_tendon_target_schedule STATIC tendon_target_schedule_service.cpp)
+target_link_libraries(cosim_service_tendon_target_schedule PUBLIC cosim_service_entries
+  PRIVATE cosim_target_schedule cosim_tendon_target_settings cosim_warnings)
+add_executable(tendon_target_schedule tendon_target_schedule_main.cpp)
+target_link_libraries(tendon_target_schedule PRIVATE cosim_service_tendon_target_schedule
+  cosim_warnings)

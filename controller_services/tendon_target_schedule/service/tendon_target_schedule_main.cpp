@@ -1,0 +1,8 @@
+// tendon_target_schedule: the tendon_target_schedule service (tendon_target_schedule_service.cpp)
+// as a process of its own.
+#include "cosim/core/service_main.hpp"
+#include "cosim/service_registry/service_entries.hpp"
+
+int main(int argc, char** argv) {
+  return cosim::service_main(argc, argv, cosim::services::tendon_target_schedule());
+}

@@ -1,0 +1,150 @@
+// Issue 18 through real processes: the tendon arm's planner and regulator as separate
+// participants exchanging a TendonPlan on an event port (deploy/scenarios/tendon_move_planner.yaml,
+// tendon_targets.yaml). Every check reads the recorded CSVs and the manifest.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "cosim/core/csv_signal_file.hpp"
+#include "run_helpers.hpp"
+
+namespace fs = std::filesystem;
+using namespace cosim::testing;
+
+namespace {
+
+std::string run_scenario(const std::string& dir_name, const std::string& scenario_name,
+                         const std::vector<std::string>& extra) {
+  const std::string dir = scratch_dir(dir_name);
+  std::vector<std::string> args = {"run", scenario(scenario_name), "--out", dir, "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto r = run_cosim(args, 300);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_manifest(dir)["status"], "completed") << r.output;
+  return dir;
+}
+
+void expect_same_file(const std::string& a, const std::string& b) {
+  ASSERT_TRUE(fs::exists(a)) << a;
+  ASSERT_TRUE(fs::exists(b)) << b;
+  const auto r = run_command("cmp '" + a + "' '" + b + "'");
+  EXPECT_EQ(r.exit_code, 0) << "cmp " << a << " " << b << ": " << r.output;
+}
+
+// (theta, phi) of (alpha, beta) (figure 2-4), independent of the code under test.
+std::pair<double, double> joint(double alpha_deg, double beta_deg) {
+  const double a = alpha_deg * std::numbers::pi / 180, b = beta_deg * std::numbers::pi / 180;
+  return {std::asin(std::sin(a) * std::sin(b)), std::atan2(std::sin(a) * std::cos(b), std::cos(a))};
+}
+
+double distance(const std::vector<double>& row, double theta, double phi, double psi) {
+  return std::hypot(row[2] - theta, row[3] - phi, row[4] - psi);  // step, t, theta, phi, psi
+}
+
+// The first step from which the state stays within `radius` of the target up to `end`
+// (exclusive), or -1.
+long settle_step(const cosim::CsvTable& state, long begin, long end, double theta, double phi,
+                 double psi, double radius) {
+  long settled = -1;
+  for (long i = begin; i < end; ++i) {
+    const bool in = distance(state.rows[static_cast<std::size_t>(i)], theta, phi, psi) <= radius;
+    if (!in) settled = -1;
+    if (in && settled < 0) settled = i;
+  }
+  return settled;
+}
+
+}  // namespace
+
+class TendonPlannerVendors : public ::testing::TestWithParam<const char*> {};
+
+// With planning_delay 0 the split changes nothing the plant sees: its recording is
+// byte-identical to the single-process two-phase controller's (tendon_move.yaml, online mode),
+// on every vendor; the plan crosses once and is recorded once.
+TEST_P(TendonPlannerVendors, PlantRecordingIsByteIdenticalToTheSingleProcessMove) {
+  static const std::string single =
+      run_scenario("planner_single_process", "tendon_move", {"--set", "controller.mode=online"});
+  const std::string dds = GetParam();
+  const std::string split =
+      run_scenario(std::string("planner_split_") + dds, "tendon_move_planner", {"--dds", dds});
+  for (const char* f : {"plant.state.csv", "plant.outputs.csv", "controller.command.csv"})
+    expect_same_file(single + "/" + f, split + "/" + f);
+  const auto plans = cosim::read_csv_table(split + "/planner.plan.csv");
+  ASSERT_EQ(plans.rows.size(), 1u);
+  EXPECT_EQ(plans.rows[0][0], 0.0);  // sent at step 0
+  const int cells = plans.require_column("cells");
+  const auto cell_rows = cosim::read_csv_table(split + "/planner.plan.cells.csv");
+  EXPECT_EQ(static_cast<double>(cell_rows.rows.size()), plans.rows[0][cells]);
+  EXPECT_GT(cell_rows.rows.size(), 30u);  // Figure 4-1's move takes about 45 cells
+  // The plan's recording is the same on every vendor too.
+  static const std::string reference =
+      run_scenario("planner_split_reference", "tendon_move_planner", {"--dds", "cyclone"});
+  for (const char* f : {"planner.plan.csv", "planner.plan.cells.csv"})
+    expect_same_file(reference + "/" + f, split + "/" + f);
+  const auto m = read_manifest(split);
+  EXPECT_EQ(events_of_kind(m, "planning").size(), 1u);
+  EXPECT_EQ(events_of_kind(m, "plan").size(), 1u);
+  ASSERT_TRUE(m["metrics"].contains("settle_time_s")) << m["metrics"].dump();
+}
+
+INSTANTIATE_TEST_SUITE_P(Dds, TendonPlannerVendors, ::testing::Values("cyclone", "fast", "mixed"));
+
+// tendon_targets.yaml: three targets at 0, 1.5 and 3 s; the arm is within 0.01 rad of each
+// before the next starts, each target and each plan is recorded once, at its step.
+TEST(TendonPlanner, ThreeTargetsAreEachReachedBeforeTheNextStarts) {
+  const std::string dir = run_scenario("planner_three_targets", "tendon_targets", {});
+  const auto state = cosim::read_csv_table(dir + "/plant.state.csv");
+  const auto targets = cosim::read_csv_table(dir + "/targets.target.csv");
+  const auto plans = cosim::read_csv_table(dir + "/planner.plan.csv");
+  ASSERT_EQ(targets.rows.size(), 3u);
+  ASSERT_EQ(plans.rows.size(), 3u);
+  const long starts[] = {0, 300, 600};
+  const double polar[3][2] = {{30, 45}, {20, 135}, {10, 270}};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(targets.rows[static_cast<std::size_t>(i)][0], starts[i]);
+    EXPECT_EQ(plans.rows[static_cast<std::size_t>(i)][0], starts[i]);
+    const auto [theta, phi] = joint(polar[i][0], polar[i][1]);
+    const long end = i < 2 ? starts[i + 1] : static_cast<long>(state.rows.size());
+    ASSERT_LE(end, static_cast<long>(state.rows.size()));
+    const long settled = settle_step(state, starts[i], end, theta, phi, 0.0, 0.01);
+    EXPECT_GE(settled, 0) << "target " << i + 1 << " not held within 0.01 rad before step " << end;
+    EXPECT_LT(settled, end - 20) << "target " << i + 1;
+  }
+  const auto m = read_manifest(dir);
+  EXPECT_EQ(events_of_kind(m, "planning").size(), 3u);
+  EXPECT_EQ(events_of_kind(m, "plan").size(), 3u);
+  EXPECT_TRUE(events_of_kind(m, "plan_refused").empty());
+}
+
+// planning_delay: the plan goes out that much later, the executor holds the arm upright
+// meanwhile (inside the model's domain), and the settle time grows with the delay.
+TEST(TendonPlanner, PlanningDelayHoldsTheArmAndDelaysTheSettle) {
+  const auto [theta, phi] = joint(30, 45);
+  double previous_settle = -1;
+  for (const int delay_ms : {0, 20, 50, 100}) {
+    const std::string dir =
+        run_scenario("planner_delay_" + std::to_string(delay_ms), "tendon_move_planner",
+                     {"--set", "planner.planning_delay=" + std::to_string(delay_ms) + "ms"});
+    const auto state = cosim::read_csv_table(dir + "/plant.state.csv");
+    const auto plans = cosim::read_csv_table(dir + "/planner.plan.csv");
+    ASSERT_EQ(plans.rows.size(), 1u);
+    const long start = delay_ms / 5;
+    EXPECT_EQ(plans.rows[0][0], start) << delay_ms;
+    for (long i = 0; i < start; ++i)  // held upright while waiting
+      EXPECT_LT(distance(state.rows[static_cast<std::size_t>(i)], 0, 0, 0), 1e-6) << i;
+    for (const auto& r : state.rows) {
+      EXPECT_LT(std::abs(r[2]), std::numbers::pi / 2);
+      EXPECT_LT(std::abs(r[3]), std::numbers::pi / 2);
+    }
+    const long settled =
+        settle_step(state, 0, static_cast<long>(state.rows.size()), theta, phi, 0.0, 0.01);
+    ASSERT_GE(settled, 0) << delay_ms;
+    const double settle_s = settled * 0.005;
+    EXPECT_GT(settle_s, previous_settle) << delay_ms;
+    previous_settle = settle_s;
+  }
+}
