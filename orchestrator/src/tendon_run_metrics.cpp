@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <stdexcept>
 
 #include "tendon_target_settings.hpp"
@@ -112,11 +113,14 @@ std::optional<nlohmann::json> tendon_metrics_for_run(const Scenario& sc,
       const ParticipantSpec* c = w ? sc.find(w->source) : nullptr;
       // Through actuator channels (tendon_actuator) to the controller that has the target, or
       // from a plan executor to the planner that has it (tendon_move_planner.yaml).
+      std::set<std::string> chain;  // who may report the switch to phase 2 (the executor)
       for (int hops = 0; c && !c->settings.has("target") && hops < 16; ++hops) {
+        chain.insert(c->name);
         const InputWire* up = c->find_input("command");
         if (!up) up = c->find_input("plan");
         c = up ? sc.find(up->source) : nullptr;
       }
+      if (c) chain.insert(c->name);
       // A move has a target: without one (constant currents, Table 2-1) there is nothing to
       // measure against.
       if (!c || !c->settings.has("target")) return std::nullopt;
@@ -126,7 +130,7 @@ std::optional<nlohmann::json> tendon_metrics_for_run(const Scenario& sc,
       mo.diverge_bound = sc.metrics.get_double("diverge_bound", mo.diverge_bound);
       mo.steps_planned = sc.steps;
       for (const auto& e : events)
-        if (e.value("kind", "") == "phase" && e.value("participant", "") == c->name &&
+        if (e.value("kind", "") == "phase" && chain.count(e.value("participant", "")) &&
             e.contains("step")) {
           mo.switch_time_s = to_seconds(e["step"].get<std::int64_t>() * sc.step_ns);
           break;

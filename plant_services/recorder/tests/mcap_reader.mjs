@@ -9,8 +9,9 @@
 //
 // OUT.json: header, statistics, chunk count, schemas, metadata, attachments (as text) and per
 // channel its messages: log/publish time and sequence (as decimal strings), the decoded
-// SampleHeader `hdr`, and every other field as [name, hex of its IEEE 754 float64 bits], so
-// the C++ test compares bits, not printed decimals.
+// SampleHeader `hdr`, and every other field as [name, hex of its IEEE 754 float64 bits] (a
+// sequence of doubles as [name, [hex, ...]]), so the C++ test compares bits, not printed
+// decimals.
 import { createRequire } from "node:module";
 import { readFileSync, writeFileSync } from "node:fs";
 import { join, resolve } from "node:path";
@@ -78,6 +79,14 @@ for await (const m of reader.readMessages({ validateCrcs: true })) {
   const fields = [];
   for (const [name, value] of Object.entries(v)) {
     if (name === "hdr") continue;
+    // A sequence<double> (TendonPlan.currents): the bits of each element, in order.
+    if (value instanceof Float64Array || Array.isArray(value)) {
+      fields.push([name, Array.from(value, (x) => {
+        if (typeof x !== "number") throw new Error(`${name} holds a non-float64`);
+        return bits(x);
+      })]);
+      continue;
+    }
     if (typeof value !== "number") throw new Error(`${name} is not a float64`);
     fields.push([name, bits(value)]);
   }
@@ -93,6 +102,8 @@ for await (const m of reader.readMessages({ validateCrcs: true })) {
       offset_ns: str(h.offset_ns),
       part: h.part,
       parts: h.parts,
+      next_step: str(h.next_step),
+      promise_only: h.promise_only,
     },
     fields,
   });

@@ -119,8 +119,12 @@ std::size_t expect_matches_csv(const nlohmann::json& rd, const std::string& dir,
                                std::int64_t step_ns) {
   std::size_t messages = 0;
   std::set<std::string> csvs;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".csv") csvs.insert(e.path().stem().string());
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string stem = e.path().stem().string();
+    // A plan's currents: SOURCE.PORT.cells.csv, compared with the message's sequence below.
+    const bool cells = stem.size() > 6 && stem.compare(stem.size() - 6, 6, ".cells") == 0;
+    if (e.path().extension() == ".csv" && !cells) csvs.insert(stem);
+  }
   std::set<std::string> topics;
   for (const auto& [topic, ch] : rd["channels"].items()) {
     SCOPED_TRACE(topic);
@@ -148,7 +152,22 @@ std::size_t expect_matches_csv(const nlohmann::json& rd, const std::string& dir,
       }
       const auto& r = csv.rows[row++];
       EXPECT_EQ(static_cast<std::int64_t>(r[0]), step);
-      const auto& fields = m["fields"];
+      auto fields = m["fields"];
+      // An event type with a sequence (TendonPlan.currents): the CSV row has the fields before
+      // it, SOURCE.PORT.cells.csv the sequence in long form (plan_id, cell, I1..I4).
+      if (!fields.empty() && fields.back()[1].is_array()) {
+        const auto currents = fields.back()[1];
+        fields.erase(fields.size() - 1);
+        const CsvTable cells = read_csv_table(dir + "/" + topic + ".cells.csv");
+        std::size_t i = 0, csv_cells = 0;
+        for (const auto& c : cells.rows) {
+          if (static_cast<std::int64_t>(c[0]) != step) continue;
+          ++csv_cells;
+          for (std::size_t k = 4; k < 8 && i < currents.size(); ++k)
+            EXPECT_EQ(currents[i++], hex_bits(c[k])) << "step " << step;
+        }
+        EXPECT_EQ(4 * csv_cells, currents.size()) << "step " << step << ": cells differ";
+      }
       if (fields.size() != nfields) {
         ADD_FAILURE() << "step " << step << ": " << fields.size() << " fields, the CSV has "
                       << nfields;
@@ -265,6 +284,25 @@ TEST_F(McapRecording, TendonStepReadsBackAsItsCsvBitForBit) {
   EXPECT_EQ(rd["channels"]["controller.command"]["schema"], "cosim::wire::TendonArmCommand");
   const std::size_t n = expect_matches_csv(rd, dir, 5'000'000);
   expect_finished_file(rd, dir, n, 37, true);
+}
+
+// Issue 18's event ports: a target and a plan are one message per new value (no message for
+// the steps in between, nor for promise-only samples), the plan's bounded sequence decoded by
+// the reference reader from the embedded schema, bit for bit the CSVs'.
+TEST_F(McapRecording, EventSignalsAreOneMessagePerNewValueWithTheirSequence) {
+  const std::string dir = run_dir("tendon_targets");
+  const auto r = run_cosim({"run", scenario("tendon_targets"), "--out", dir, "--quiet", "--set",
+                            "recorder.format=both"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rd = read_with_reference_reader(dir);
+  ASSERT_FALSE(rd.is_null());
+  EXPECT_EQ(rd["channels"]["planner.plan"]["schema"], "cosim::wire::TendonPlan");
+  EXPECT_EQ(rd["channels"]["planner.plan"]["messages"].size(), 3u);
+  EXPECT_EQ(rd["channels"]["targets.target"]["messages"].size(), 3u);
+  EXPECT_EQ(rd["channels"]["targets.target"]["messages"][1]["hdr"]["next_step"], "600");
+  const std::size_t n = expect_matches_csv(rd, dir, 5'000'000);
+  EXPECT_EQ(n, 3u * 900 + 3 + 3);  // plant.state, plant.outputs, controller.command; events
+  expect_finished_file(rd, dir, n, 900, true);
 }
 
 TEST_F(McapRecording, SubStepPartsAreOneMessageEachInPartOrder) {
