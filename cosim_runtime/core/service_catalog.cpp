@@ -73,6 +73,43 @@ void check_tendon_sensor(const Settings& s, const Scenario& sc) {
            "unknown velocity source '" + v + "' (known: measured, backward_difference)");
 }
 
+void check_tendon_planner(const Settings& s, const Scenario&) {
+  const std::string method = s.get_string("planner", "fast");
+  if (method != "fast" && method != "memo")
+    s.fail("planner", "unknown planner method '" + method + "' (known: fast, memo)");
+  if (s.get_duration("planning_delay", 0) < 0) s.fail("planning_delay", "must be >= 0");
+}
+
+// tendon_target_schedule: each entry a mapping with `at` and angles, later than the one before
+// and on a later step (TargetSchedule, which the service builds, holds the same rules).
+void check_target_schedule(const Settings& s, const Scenario& sc) {
+  if (!s.has("schedule"))
+    s.fail("schedule", "missing: a list [{at: 0s, alpha: 30, beta: 45, psi: 0}, ...]");
+  const std::vector<Settings> entries = s.child_list("schedule");
+  if (entries.empty()) s.fail("schedule", "has no target");
+  SimTimeNs previous_at = -1;
+  StepIndex previous_step = -1;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Settings& e = entries[i];
+    for (const auto& key : e.keys())
+      if (key != "at" && key != "alpha" && key != "beta" && key != "psi" && key != "theta" &&
+          key != "phi")
+        e.fail(key, "is not a key of a scheduled target (at, alpha, beta, psi | theta, phi, psi)");
+    if (!e.has("at")) e.fail("at", "missing: the time of this target (e.g. at: 1.5s)");
+    const SimTimeNs at = e.get_duration("at", 0);
+    if (at < 0) e.fail("at", "must be >= 0");
+    if (i > 0 && at <= previous_at)
+      e.fail("at", "entry " + std::to_string(i) + " is not later than entry " +
+                       std::to_string(i - 1));
+    const StepIndex step = (at + sc.step_ns - 1) / sc.step_ns;
+    if (step == previous_step)
+      e.fail("at", "entries " + std::to_string(i - 1) + " and " + std::to_string(i) +
+                       " fall on the same step " + std::to_string(step));
+    previous_at = at;
+    previous_step = step;
+  }
+}
+
 // One recording.mcap per run directory: a second recorder writing it would clobber the first.
 void check_recorder(const Settings& s, const Scenario& sc) {
   if (!recording_formats(s).mcap) return;
@@ -275,7 +312,10 @@ std::vector<ServiceSpec> build_catalog() {
         {"k", SettingKind::number, "sum of the steady-state currents (A, default 7, eq. 5.14)"},
         {"rho", SettingKind::number, "R = rho I (default 0.2)"},
         {"u_max", SettingKind::number, "current bound (A, default 4.4)"}},
-       always},
+       always,
+       false,
+       false,
+       check_tendon_planner},
       {"tendon_plan_executor",
        "tendon_plan_executor",
        "runs TendonPlans: phase 1 open loop from the plan's start, then the LQR of eq. (6.3) "
@@ -297,7 +337,10 @@ std::vector<ServiceSpec> build_catalog() {
        {{"schedule", SettingKind::list,
          "[{at: 0s, alpha: 30, beta: 45, psi: 0}, {at: 1.5s, ...}] (deg, or theta/phi/psi in "
          "rad)"}},
-       never},
+       never,
+       false,
+       false,
+       check_target_schedule},
       {"tendon_sensor",
        "tendon_sensor",
        "tendon arm state -> measurement through an impaired channel; velocities measured or by "

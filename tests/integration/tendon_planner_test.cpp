@@ -118,6 +118,32 @@ TEST(TendonPlanner, ThreeTargetsAreEachReachedBeforeTheNextStarts) {
   EXPECT_EQ(events_of_kind(m, "planning").size(), 3u);
   EXPECT_EQ(events_of_kind(m, "plan").size(), 3u);
   EXPECT_TRUE(events_of_kind(m, "plan_refused").empty());
+  // The same bytes in every recorded file on Fast DDS in strict lock step, and in-process.
+  for (const auto& other :
+       {run_scenario("planner_three_targets_fast", "tendon_targets", {"--dds", "fast", "--window", "1"}),
+        run_scenario("planner_three_targets_inproc", "tendon_targets", {"--inproc"})}) {
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().extension() == ".csv") {
+        ++files;
+        expect_same_file(e.path().string(), other + "/" + e.path().filename().string());
+      }
+    EXPECT_EQ(files, 6);  // plant x2, targets, plan, plan cells, command
+  }
+}
+
+// A schedule that cannot be one is refused before anything runs, naming the place.
+TEST(TendonPlanner, ABadScheduleIsOneLineNamingTheEntry) {
+  const auto r = run_cosim({"validate", scenario("tendon_targets"), "--set",
+                            "targets.schedule=[{at: 1s, alpha: 10}, {at: 0.5s, alpha: 20}]"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("entry 1 is not later than entry 0"), std::string::npos) << r.output;
+  const auto run = run_cosim({"run", scenario("tendon_targets"), "--out",
+                              scratch_dir("planner_bad_schedule"), "--set",
+                              "targets.schedule=[{at: 0s, alpha: 10, beta: 0, speed: 3}]"});
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("'speed' is not a key of a scheduled target"), std::string::npos)
+      << run.output;
 }
 
 // planning_delay: the plan goes out that much later, the executor holds the arm upright

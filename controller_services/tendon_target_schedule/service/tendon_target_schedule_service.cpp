@@ -13,18 +13,12 @@
 namespace {
 
 void configure(cosim::ParticipantRuntime& rt) {
+  // Its keys, times and order were checked with the scenario (check_target_schedule in the
+  // service catalog), as `cosim validate` does.
   const cosim::Settings& s = rt.settings();
-  if (!s.has("schedule"))
-    s.fail("schedule", "missing: a list [{at: 0s, alpha: 30, beta: 45, psi: 0}, ...]");
   std::vector<cosim::ScheduledTarget> list;
-  for (const cosim::Settings& e : s.child_list("schedule")) {
-    if (!e.has("at")) e.fail("at", "missing: the time of this target (e.g. at: 1.5s)");
-    for (const auto& key : e.keys())
-      if (key != "at" && key != "alpha" && key != "beta" && key != "psi" && key != "theta" &&
-          key != "phi")
-        e.fail(key, "is not a key of a scheduled target (at, alpha, beta, psi | theta, phi, psi)");
+  for (const cosim::Settings& e : s.child_list("schedule"))
     list.push_back({e.get_duration("at", 0), cosim::tendon_target_from(e)});
-  }
   std::shared_ptr<const cosim::TargetSchedule> schedule;
   try {
     schedule = std::make_shared<const cosim::TargetSchedule>(list, rt.config().step_ns);
