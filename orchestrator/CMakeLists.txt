@@ -8,6 +8,7 @@ add_library(cosim_orchestrator
   src/run_session.cpp
   src/bench.cpp
   src/sweep_bench.cpp
+  src/event_port_bench.cpp
   src/dds_host_config.cpp
   src/run_placement.cpp
   src/latency_command.cpp

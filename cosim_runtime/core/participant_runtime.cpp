@@ -312,6 +312,11 @@ void ParticipantRuntime::execute_locked(const protocol::StepAction& a) {
     case Kind::early_outputs:
       if (outputs_fn_) outputs_fn_(context(a.step));
       for (const auto& out : outputs_) out->cover(a.step);
+      if (a.step == config_.steps - 1)
+        for (const auto& out : outputs_)
+          if (const std::string s = out->summary(); !s.empty())
+            report_event(a.step, "event_port",
+                         s + " in " + std::to_string(config_.steps) + " steps");
       break;
     case Kind::update:
       if (update_fn_) update_fn_(context(a.step));

@@ -78,6 +78,9 @@ void check_tendon_planner(const Settings& s, const Scenario&) {
   if (method != "fast" && method != "memo")
     s.fail("planner", "unknown planner method '" + method + "' (known: fast, memo)");
   if (s.get_duration("planning_delay", 0) < 0) s.fail("planning_delay", "must be >= 0");
+  const std::string promise = s.get_string("promise", "ahead");
+  if (promise != "ahead" && promise != "step")
+    s.fail("promise", "unknown promise '" + promise + "' (known: ahead, step)");
 }
 
 // tendon_target_schedule: each entry a mapping with `at` and angles, later than the one before
@@ -99,8 +102,8 @@ void check_target_schedule(const Settings& s, const Scenario& sc) {
     const SimTimeNs at = e.get_duration("at", 0);
     if (at < 0) e.fail("at", "must be >= 0");
     if (i > 0 && at <= previous_at)
-      e.fail("at", "entry " + std::to_string(i) + " is not later than entry " +
-                       std::to_string(i - 1));
+      e.fail("at",
+             "entry " + std::to_string(i) + " is not later than entry " + std::to_string(i - 1));
     const StepIndex step = (at + sc.step_ns - 1) / sc.step_ns;
     if (step == previous_step)
       e.fail("at", "entries " + std::to_string(i - 1) + " and " + std::to_string(i) +
@@ -309,6 +312,9 @@ std::vector<ServiceSpec> build_catalog() {
          "gradient)"},
         {"planning_delay", SettingKind::duration,
          "simulated time from a target to its plan (default 0; rounded up to whole steps)"},
+        {"promise", SettingKind::string,
+         "ahead (default: the port is quiet between plans) | step (a promise-only sample every "
+         "step, for comparison)"},
         {"k", SettingKind::number, "sum of the steady-state currents (A, default 7, eq. 5.14)"},
         {"rho", SettingKind::number, "R = rho I (default 0.2)"},
         {"u_max", SettingKind::number, "current bound (A, default 4.4)"}},
@@ -325,7 +331,8 @@ std::vector<ServiceSpec> build_catalog() {
        {{"hold", SettingKind::mapping,
          "target held by the LQR until the first plan arrives (default upright, "
          "{theta: 0, phi: 0, psi: 0})"},
-        {"k", SettingKind::number, "hold regulator: sum of the steady-state currents (A, default 7)"},
+        {"k", SettingKind::number,
+         "hold regulator: sum of the steady-state currents (A, default 7)"},
         {"rho", SettingKind::number, "hold regulator: R = rho I (default 0.2)"},
         {"u_max", SettingKind::number, "current bound (A, default 4.4)"}},
        always},

@@ -18,15 +18,12 @@
 namespace fs = std::filesystem;
 
 namespace cosim {
-namespace {
 
-// One `cosim run` of the loop scenario into `dir`; its manifest, or nullopt (with the reason
-// printed under `label`) when the run failed.
-std::optional<nlohmann::json> run_loop(const std::string& bin, const std::string& scenario,
-                                       const BenchRequest& rq, const char* vendor,
-                                       const std::vector<std::string>& sets, const fs::path& dir,
-                                       const char* label,
-                                       const std::vector<std::string>& options = {}) {
+std::optional<nlohmann::json> run_bench_case(const std::string& bin, const std::string& scenario,
+                                             const BenchRequest& rq, const char* vendor,
+                                             const std::vector<std::string>& sets,
+                                             const fs::path& dir, const char* label,
+                                             const std::vector<std::string>& options) {
   std::string cmd = bin + "/cosim run " + scenario + " --quiet " + placement_flags(vendor) +
                     " --out " + dir.string() + " --set duration=" + std::to_string(rq.steps * 5) +
                     "ms";
@@ -42,8 +39,6 @@ std::optional<nlohmann::json> run_loop(const std::string& bin, const std::string
   }
   return nlohmann::json::parse(in);
 }
-
-}  // namespace
 
 int run_inproc_bench(const BenchRequest& rq) {
   const std::string bin = executable_dir();
@@ -77,7 +72,7 @@ int run_inproc_bench(const BenchRequest& rq) {
       for (int v = 0; v < 2; ++v) {
         const fs::path dir = scratch / ("inproc_" + std::to_string(&c - cases) + "_" + vendors[v] +
                                         "_" + std::to_string(round));
-        const auto run = run_loop(bin, c.scenario, rq, vendors[v], {}, dir, c.label);
+        const auto run = run_bench_case(bin, c.scenario, rq, vendors[v], {}, dir, c.label);
         if (!run) return 1;
         best[v] = std::max(best[v], (*run)["steps_per_s"].get<double>());
       }
@@ -136,7 +131,8 @@ int run_bench(const BenchRequest& rq) {
   std::printf("  %-8s %10s %12s %14s %18s\n", "vendor", "us/step", "steps/s", "round trip us",
               "step / round trip");
   for (const char* v : {"cyclone", "fast", "mixed"}) {
-    const auto run = run_loop(bin, scenario, rq, v, {}, scratch / (std::string("loop_") + v), v);
+    const auto run =
+        run_bench_case(bin, scenario, rq, v, {}, scratch / (std::string("loop_") + v), v);
     if (!run) return 1;
     const auto& m = *run;
     const double sps = m["steps_per_s"].get<double>();
@@ -177,7 +173,7 @@ int run_bench(const BenchRequest& rq) {
   std::printf("  %-22s %12s %10s %14s\n", "variant", "steps/s", "vs (b)", "us/step added");
   for (const auto& var : variants) {
     const fs::path dir = scratch / (std::string("standby_") + std::to_string(&var - &variants[0]));
-    const auto run = run_loop(bin, scenario, rq, "cyclone", var.sets, dir, var.label);
+    const auto run = run_bench_case(bin, scenario, rq, "cyclone", var.sets, dir, var.label);
     if (!run) return 1;
     const auto& m = *run;
     const double sps = m["steps_per_s"].get<double>();
@@ -217,8 +213,8 @@ int run_bench(const BenchRequest& rq) {
   for (int round = 0; round < 3; ++round)
     for (std::size_t i = 0; i < channel_variants.size(); ++i) {
       const fs::path dir = scratch / ("channel_" + std::to_string(i) + "_" + std::to_string(round));
-      const auto run = run_loop(bin, scenario, rq, "cyclone", channel_variants[i].sets, dir,
-                                channel_variants[i].label);
+      const auto run = run_bench_case(bin, scenario, rq, "cyclone", channel_variants[i].sets, dir,
+                                      channel_variants[i].label);
       if (!run) return 1;
       best[i] = std::max(best[i], (*run)["steps_per_s"].get<double>());
     }
@@ -243,9 +239,10 @@ int run_bench(const BenchRequest& rq) {
   for (const char* v : {"cyclone", "fast", "mixed"}) {
     double w1 = 0;
     for (const int w : {1, kDefaultWindow}) {
-      const auto run = run_loop(bin, initial, rq, v, {},
-                                scratch / ("initial_" + std::string(v) + "_w" + std::to_string(w)),
-                                v, {"--window", std::to_string(w)});
+      const auto run =
+          run_bench_case(bin, initial, rq, v, {},
+                         scratch / ("initial_" + std::string(v) + "_w" + std::to_string(w)), v,
+                         {"--window", std::to_string(w)});
       if (!run) return 1;
       const double sps = (*run)["steps_per_s"].get<double>();
       if (w == 1) w1 = sps;
@@ -280,8 +277,8 @@ int run_bench(const BenchRequest& rq) {
     // Fewer steps for the bigger runs: the figure is a rate.
     BenchRequest small = rq;
     small.steps = std::max(500, rq.steps / n);
-    const auto run = run_loop(bin, file.string(), small, "cyclone", {},
-                              scratch / ("triples_" + std::to_string(n)), "triples", {});
+    const auto run = run_bench_case(bin, file.string(), small, "cyclone", {},
+                                    scratch / ("triples_" + std::to_string(n)), "triples", {});
     if (!run) return 1;
     const double sps = (*run)["steps_per_s"].get<double>();
     const int participants = 3 * n + 1;

@@ -17,8 +17,8 @@
 #include "cosim/core/scenario.hpp"
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/gnuplot.hpp"
-#include "cosim/orchestrator/run_directory.hpp"
 #include "cosim/orchestrator/placement_flags.hpp"
+#include "cosim/orchestrator/run_directory.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 #include "cosim/orchestrator/sweep_plan.hpp"
 

@@ -151,7 +151,8 @@ void configure(cosim::ParticipantRuntime& rt) {
         if (!s.due(ctx.step)) continue;
         if (s.file) s.file->write_row(ctx.step, ctx.t_ns, s.values(ctx.step));
         if (s.cells_file)
-          for (const auto& row : s.cells(ctx.step)) s.cells_file->write_row(ctx.step, ctx.t_ns, row);
+          for (const auto& row : s.cells(ctx.step))
+            s.cells_file->write_row(ctx.step, ctx.t_ns, row);
         if (s.record_mcap) s.record_mcap(ctx.step, ctx.t_ns);
       }
       if (rec->mcap) rec->mcap->step_done(ctx.step);

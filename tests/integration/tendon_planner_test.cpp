@@ -3,6 +3,7 @@
 // tendon_targets.yaml). Every check reads the recorded CSVs and the manifest.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -118,9 +119,17 @@ TEST(TendonPlanner, ThreeTargetsAreEachReachedBeforeTheNextStarts) {
   EXPECT_EQ(events_of_kind(m, "planning").size(), 3u);
   EXPECT_EQ(events_of_kind(m, "plan").size(), 3u);
   EXPECT_TRUE(events_of_kind(m, "plan_refused").empty());
+  // Between values the ports send nothing: the schedule and the planner promise ahead.
+  std::vector<std::string> ports;
+  for (const auto& e : events_of_kind(m, "event_port")) ports.push_back(e["detail"]);
+  std::sort(ports.begin(), ports.end());
+  EXPECT_EQ(ports,
+            (std::vector<std::string>{"plan: 3 values, 0 promise-only samples in 900 steps",
+                                      "target: 3 values, 0 promise-only samples in 900 steps"}));
   // The same bytes in every recorded file on Fast DDS in strict lock step, and in-process.
   for (const auto& other :
-       {run_scenario("planner_three_targets_fast", "tendon_targets", {"--dds", "fast", "--window", "1"}),
+       {run_scenario("planner_three_targets_fast", "tendon_targets",
+                     {"--dds", "fast", "--window", "1"}),
         run_scenario("planner_three_targets_inproc", "tendon_targets", {"--inproc"})}) {
     int files = 0;
     for (const auto& e : fs::directory_iterator(dir))
@@ -138,9 +147,9 @@ TEST(TendonPlanner, ABadScheduleIsOneLineNamingTheEntry) {
                             "targets.schedule=[{at: 1s, alpha: 10}, {at: 0.5s, alpha: 20}]"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("entry 1 is not later than entry 0"), std::string::npos) << r.output;
-  const auto run = run_cosim({"run", scenario("tendon_targets"), "--out",
-                              scratch_dir("planner_bad_schedule"), "--set",
-                              "targets.schedule=[{at: 0s, alpha: 10, beta: 0, speed: 3}]"});
+  const auto run =
+      run_cosim({"run", scenario("tendon_targets"), "--out", scratch_dir("planner_bad_schedule"),
+                 "--set", "targets.schedule=[{at: 0s, alpha: 10, beta: 0, speed: 3}]"});
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("'speed' is not a key of a scheduled target"), std::string::npos)
       << run.output;
@@ -160,6 +169,13 @@ TEST(TendonPlanner, PlanningDelayHoldsTheArmAndDelaysTheSettle) {
     ASSERT_EQ(plans.rows.size(), 1u);
     const long start = delay_ms / 5;
     EXPECT_EQ(plans.rows[0][0], start) << delay_ms;
+    // The wait is one promise-only sample at step 0 ("nothing before step `start`").
+    const auto port = events_of_kind(read_manifest(dir), "event_port");
+    ASSERT_EQ(port.size(), 1u);
+    EXPECT_EQ(port[0]["detail"],
+              std::string("plan: 1 value, ") +
+                  (delay_ms ? "1 promise-only sample" : "0 promise-only samples") +
+                  " in 400 steps");
     for (long i = 0; i < start; ++i)  // held upright while waiting
       EXPECT_LT(distance(state.rows[static_cast<std::size_t>(i)], 0, 0, 0), 1e-6) << i;
     for (const auto& r : state.rows) {

@@ -26,8 +26,8 @@ struct Stop {
 };
 
 // Accelerate until t_switch, then decelerate until the rate changes sign.
-Stop run(const PlannerDynamics& dyn, const PlanVec& start, int axis, double sign, int acc,
-         int dec, double u_max, double t_switch, double h) {
+Stop run(const PlannerDynamics& dyn, const PlanVec& start, int axis, double sign, int acc, int dec,
+         double u_max, double t_switch, double h) {
   PlanVec x = start;
   double t = 0.0;
   const std::size_t ia = static_cast<std::size_t>(axis), ir = ia + 2;
@@ -80,7 +80,8 @@ AxisBangBang axis_bang_bang(const PlannerDynamics& dyn, int axis, double target,
   }
   for (int k = 0; k < 60 && hi - lo > switch_tolerance; ++k) {
     const double mid = 0.5 * (lo + hi);
-    (run(dyn, start, axis, sign, r.accelerating, r.decelerating, u_max, mid, h).angle < goal ? lo : hi) =
+    (run(dyn, start, axis, sign, r.accelerating, r.decelerating, u_max, mid, h).angle < goal ? lo
+                                                                                             : hi) =
         mid;
   }
   r.t_switch = 0.5 * (lo + hi);

@@ -192,8 +192,7 @@ PlanResult plan_time_optimal(const PlanVec& x0, double theta_f, double phi_f,
   // Section 4.3, "Choice of t_f": the one-axis bang-bang estimates.
   const double h_est = fast ? options.fast_estimate_step : options.memo_estimate_step;
   const double sw_tol = fast ? 1e-6 : 1e-10;
-  r.estimate_theta =
-      axis_bang_bang(dyn, 0, theta_f, options.u_max, options.dt, h_est, sw_tol, x0);
+  r.estimate_theta = axis_bang_bang(dyn, 0, theta_f, options.u_max, options.dt, h_est, sw_tol, x0);
   r.estimate_phi = axis_bang_bang(dyn, 1, phi_f, options.u_max, options.dt, h_est, sw_tol, x0);
   const bool phi_limits = r.estimate_phi.steps >= r.estimate_theta.steps;
   r.estimated_steps = std::max(r.estimate_theta.steps, r.estimate_phi.steps);

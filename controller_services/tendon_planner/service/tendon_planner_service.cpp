@@ -61,6 +61,9 @@ void configure(cosim::ParticipantRuntime& rt) {
   if (delay_ns < 0) s.fail("planning_delay", "must be >= 0");
   const cosim::SimTimeNs step_ns = rt.config().step_ns;
   const cosim::StepIndex delay_steps = (delay_ns + step_ns - 1) / step_ns;
+  // `promise: step` (for measurements, cosim bench): promise only the next step, so the port
+  // sends a promise-only sample every step, as a producer that cannot see ahead would.
+  const bool promise_ahead = s.get_string("promise", "ahead") == "ahead";
 
   auto p = std::make_shared<Planner>();
   p->source = std::make_unique<cosim::OnlinePlanSource>(po, lqr);
@@ -78,7 +81,8 @@ void configure(cosim::ParticipantRuntime& rt) {
   auto& state = rt.input<cosim::TendonArmState>("state");
   auto& target = rt.event_input<cosim::TendonTarget>("target");
   auto& plan = rt.event_output<cosim::TendonPlan>("plan");
-  rt.on_outputs([p, &rt, &state, &target, &plan, target_wire](const cosim::StepContext& ctx) {
+  rt.on_outputs([p, &rt, &state, &target, &plan, target_wire,
+                 promise_ahead](const cosim::StepContext& ctx) {
     const cosim::StepIndex k = ctx.step;
     // A request: the own target at step 0, or a target event arriving at k.
     std::optional<cosim::TendonJointSetpoint> request;
@@ -110,17 +114,18 @@ void configure(cosim::ParticipantRuntime& rt) {
         rt.report_event(k, "planning", ev);
       } catch (const std::exception& e) {
         rt.report_event(k, "plan_refused",
-                        "target " + std::to_string(target_id) + " at t = " +
-                            std::to_string(ctx.t()) + " s: " + e.what() +
+                        "target " + std::to_string(target_id) +
+                            " at t = " + std::to_string(ctx.t()) + " s: " + e.what() +
                             "; the executor keeps its current target");
       }
     }
-    const cosim::StepIndex target_promise =
-        target_wire ? target.promised(k) : cosim::protocol::kNoMoreEvents;
+    const cosim::StepIndex target_promise = !promise_ahead ? k + 1
+                                            : target_wire  ? target.promised(k)
+                                                           : cosim::protocol::kNoMoreEvents;
     if (p->queue.due(k)) {
       const cosim::TendonPlan msg = p->queue.take();
       plan.publish(ctx, msg, p->queue.quiet_until(k, target_promise));
-    } else if (plan.promised() <= k) {
+    } else if (plan.promised() <= k && promise_ahead) {
       // The last promise ends here: pass on what the target input now promises (or the next
       // plan due), so the port stays quiet without a sample per step.
       plan.promise(ctx, p->queue.quiet_until(k, target_promise));

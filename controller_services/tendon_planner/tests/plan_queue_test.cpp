@@ -29,7 +29,7 @@ TEST(PlanQueue, ADelayHoldsThePlanBackAndThePromiseCoversTheWait) {
 TEST(PlanQueue, PlansGoOutInRequestOrder) {
   PlanQueue<int> q(4);
   q.add(0, 1);
-  q.add(2, 2);  // a second target before the first plan is out
+  q.add(2, 2);                        // a second target before the first plan is out
   EXPECT_EQ(q.quiet_until(0, 2), 2);  // the target input can change at 2
   EXPECT_TRUE(q.due(4));
   EXPECT_EQ(q.take(), 1);

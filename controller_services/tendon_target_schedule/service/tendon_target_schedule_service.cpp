@@ -31,9 +31,8 @@ void configure(cosim::ParticipantRuntime& rt) {
   rt.on_outputs([schedule, &target](const cosim::StepContext& ctx) {
     const cosim::StepIndex next = schedule->next_after(ctx.step);
     if (const auto* e = schedule->at(ctx.step)) {
-      target.publish(ctx, {static_cast<double>(e->id), e->target.theta, e->target.phi,
-                           e->target.psi},
-                     next);
+      target.publish(
+          ctx, {static_cast<double>(e->id), e->target.theta, e->target.phi, e->target.psi}, next);
     } else if (target.promised() <= ctx.step) {
       target.promise(ctx, next);  // step 0 before a first target that comes later
     }
@@ -47,8 +46,7 @@ namespace cosim::services {
 const ServiceEntry& tendon_target_schedule() {
   static const ServiceEntry entry{
       "tendon_target_schedule",
-      "tendon_target_schedule: set-point commands at given times (TendonTarget events)",
-      configure};
+      "tendon_target_schedule: set-point commands at given times (TendonTarget events)", configure};
   return entry;
 }
 

@@ -12,10 +12,9 @@ namespace {
 constexpr SimTimeNs kStep = 5'000'000;  // 5 ms
 
 TEST(TargetSchedule, EntriesFallOnTheirStepsAndPromiseTheNext) {
-  const TargetSchedule s({{0, {0.3, 0.4, 0.0}},
-                          {1'500'000'000, {0.1, -0.2, 0.1}},
-                          {3'000'000'000, {0.0, 0.0, 0.0}}},
-                         kStep);
+  const TargetSchedule s(
+      {{0, {0.3, 0.4, 0.0}}, {1'500'000'000, {0.1, -0.2, 0.1}}, {3'000'000'000, {0.0, 0.0, 0.0}}},
+      kStep);
   ASSERT_EQ(s.entries().size(), 3u);
   EXPECT_EQ(s.entries()[1].step, 300);
   EXPECT_EQ(s.entries()[2].step, 600);
@@ -45,7 +44,7 @@ TEST(TargetSchedule, RefusesWhatCannotBeAScheduleNamingTheEntry) {
     EXPECT_NE(std::string(e.what()).find("entry 1 is not later than entry 0"), std::string::npos);
   }
   try {
-    TargetSchedule({{0, {}}, {2'000'000, {}}}, kStep);  // both on step 0... 2 ms -> step 1
+    TargetSchedule({{0, {}}, {2'000'000, {}}}, kStep);          // both on step 0... 2 ms -> step 1
     TargetSchedule({{1'000'000, {}}, {2'000'000, {}}}, kStep);  // both -> step 1
     FAIL();
   } catch (const std::invalid_argument& e) {

@@ -9,11 +9,12 @@ namespace {
 
 // G (4 x 6) in the message's row-major order G_r_c.
 #define COSIM_PLAN_G_CELLS(X)                                                                   \
-  X(0, 0, G_1_1) X(0, 1, G_1_2) X(0, 2, G_1_3) X(0, 3, G_1_4) X(0, 4, G_1_5) X(0, 5, G_1_6)     \
-      X(1, 0, G_2_1) X(1, 1, G_2_2) X(1, 2, G_2_3) X(1, 3, G_2_4) X(1, 4, G_2_5) X(1, 5, G_2_6) \
-          X(2, 0, G_3_1) X(2, 1, G_3_2) X(2, 2, G_3_3) X(2, 3, G_3_4) X(2, 4, G_3_5)            \
-              X(2, 5, G_3_6) X(3, 0, G_4_1) X(3, 1, G_4_2) X(3, 2, G_4_3) X(3, 3, G_4_4)        \
-                  X(3, 4, G_4_5) X(3, 5, G_4_6)
+  X(0, 0, G_1_1)                                                                                \
+  X(0, 1, G_1_2)                                                                                \
+  X(0, 2, G_1_3) X(0, 3, G_1_4) X(0, 4, G_1_5) X(0, 5, G_1_6) X(1, 0, G_2_1) X(1, 1, G_2_2)     \
+      X(1, 2, G_2_3) X(1, 3, G_2_4) X(1, 4, G_2_5) X(1, 5, G_2_6) X(2, 0, G_3_1) X(2, 1, G_3_2) \
+          X(2, 2, G_3_3) X(2, 3, G_3_4) X(2, 4, G_3_5) X(2, 5, G_3_6) X(3, 0, G_4_1)            \
+              X(3, 1, G_4_2) X(3, 2, G_4_3) X(3, 3, G_4_4) X(3, 4, G_4_5) X(3, 5, G_4_6)
 
 }  // namespace
 
@@ -54,10 +55,9 @@ TwoPhasePlan from_message(const TendonPlan& m) {
                                 std::to_string(cells) + " is not a whole number in 0.." +
                                 std::to_string(kMaxPlanCells));
   if (m.currents.size() != 4 * static_cast<std::size_t>(cells))
-    throw std::invalid_argument("plan " + std::to_string(m.plan_id) + ": " +
-                                std::to_string(m.currents.size()) + " currents for " +
-                                std::to_string(static_cast<std::size_t>(cells)) +
-                                " cells (4 per cell)");
+    throw std::invalid_argument(
+        "plan " + std::to_string(m.plan_id) + ": " + std::to_string(m.currents.size()) +
+        " currents for " + std::to_string(static_cast<std::size_t>(cells)) + " cells (4 per cell)");
   if (!(m.dt > 0) || !std::isfinite(m.dt))
     throw std::invalid_argument("plan " + std::to_string(m.plan_id) + ": cell length " +
                                 std::to_string(m.dt) + " s is not positive");

@@ -231,6 +231,9 @@ class OutputPortBase {
   // sample {k, k + 1}, so that its consumers can settle step k (EventPromise). Periodic ports
   // have nothing to do.
   virtual void cover(StepIndex /*k*/) {}
+  // What an event port sent in the run ("plan: 3 values, 0 promise-only samples"), reported as
+  // an `event_port` event at the last step; empty for periodic ports.
+  virtual std::string summary() const { return ""; }
 };
 
 template <class T>
@@ -291,6 +294,10 @@ class EventOutput final : public OutputPortBase {
   void cover(StepIndex k) override {
     if (promise_.needs_promise(k)) send(k, k + 1, true, T{});
   }
+  std::string summary() const override {
+    return port_ + ": " + std::to_string(values_) + (values_ == 1 ? " value, " : " values, ") +
+           std::to_string(promises_) + " promise-only sample" + (promises_ == 1 ? "" : "s");
+  }
 
  private:
   friend class ParticipantRuntime;
@@ -299,7 +306,11 @@ class EventOutput final : public OutputPortBase {
     Stamped<T> s{SampleHeader{step, *name_, !*active_, 0, 0, 1, next_step, promise_only}, value};
     if (*active_ || *shadow_) writer_.write(s);  // throws WireBoundError: nothing promised
     promise_.sent(step, next_step);
+    ++(promise_only ? promises_ : values_);
   }
+  std::string port_;
+  std::int64_t values_ = 0;
+  std::int64_t promises_ = 0;
   const std::string* name_ = nullptr;
   const bool* active_ = nullptr;
   const bool* shadow_ = nullptr;
@@ -566,6 +577,7 @@ EventInput<T>& ParticipantRuntime::event_signal_input(const std::string& signal)
 template <class T>
 EventOutput<T>& ParticipantRuntime::event_output(const std::string& name) {
   auto out = std::make_shared<EventOutput<T>>();
+  out->port_ = name;
   out->name_ = &options_.name;
   out->active_ = stepper_->active_flag();
   out->shadow_ = stepper_->shadow_flag();

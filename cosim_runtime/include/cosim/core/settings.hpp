@@ -31,7 +31,7 @@ class Settings {
   // The mappings of a list (`schedule: [{at: 0s, ...}, ...]`), each owned as "KEY[i]" in
   // messages; empty when absent. Fails when it is not a list of mappings.
   std::vector<Settings> child_list(const std::string& key) const;
-  std::vector<std::string> keys() const;         // keys of this mapping, in file order
+  std::vector<std::string> keys() const;  // keys of this mapping, in file order
 
   SourceLocation where(const std::string& key = "") const;
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;

@@ -46,20 +46,21 @@
 // u = u_f - G (x - x_f) (eq. 6.3) with G row-major (G_r_c: motor r = 1..4, state c = 1..6 in
 // the order of TendonArmState). Integers travel as doubles (exact below 2^53), like every
 // field of the CSV columns. The open-loop currents follow as TendonPlan::currents.
-#define COSIM_TENDON_PLAN_FIXED_FIELDS(X)                                                      \
-  X(plan_id)                                                                                   \
-  X(target_id)                                                                                 \
-  X(request_step)                                                                              \
-  X(start_step)                                                                                \
-  X(theta)                                                                                     \
-  X(phi)                                                                                       \
-  X(psi)                                                                                       \
-  X(dt)                                                                                        \
-  X(cells)                                                                                     \
-  X(t_f)                                                                                       \
-  X(u_f1) X(u_f2) X(u_f3) X(u_f4) X(G_1_1) X(G_1_2) X(G_1_3) X(G_1_4) X(G_1_5) X(G_1_6)       \
-      X(G_2_1) X(G_2_2) X(G_2_3) X(G_2_4) X(G_2_5) X(G_2_6) X(G_3_1) X(G_3_2) X(G_3_3) X(G_3_4) \
-          X(G_3_5) X(G_3_6) X(G_4_1) X(G_4_2) X(G_4_3) X(G_4_4) X(G_4_5) X(G_4_6)
+#define COSIM_TENDON_PLAN_FIXED_FIELDS(X)                                                         \
+  X(plan_id)                                                                                      \
+  X(target_id)                                                                                    \
+  X(request_step)                                                                                 \
+  X(start_step)                                                                                   \
+  X(theta)                                                                                        \
+  X(phi)                                                                                          \
+  X(psi)                                                                                          \
+  X(dt)                                                                                           \
+  X(cells)                                                                                        \
+  X(t_f)                                                                                          \
+  X(u_f1)                                                                                         \
+  X(u_f2) X(u_f3) X(u_f4) X(G_1_1) X(G_1_2) X(G_1_3) X(G_1_4) X(G_1_5) X(G_1_6) X(G_2_1) X(G_2_2) \
+      X(G_2_3) X(G_2_4) X(G_2_5) X(G_2_6) X(G_3_1) X(G_3_2) X(G_3_3) X(G_3_4) X(G_3_5) X(G_3_6)   \
+          X(G_4_1) X(G_4_2) X(G_4_3) X(G_4_4) X(G_4_5) X(G_4_6)
 
 namespace cosim {
 

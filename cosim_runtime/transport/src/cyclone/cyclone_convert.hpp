@@ -122,7 +122,6 @@ inline void header_to_wire(const char* type, const SampleHeader& in, cosim_wire_
 
 inline void header_from_wire(const cosim_wire_SampleHeader& in,
                              SampleHeader& out){COSIM_WIRE_SAMPLE_HEADER_FIELDS(COSIM_CYC_FROM)}
-
 #define COSIM_CYC_STAMPED_CONVERSION(Plain, FIELDS)                                  \
   inline void to_wire(const Stamped<Plain>& in, cosim_wire_##Plain& out, Scratch&) { \
     header_to_wire(#Plain, in.header, out.hdr);                                      \
@@ -146,8 +145,8 @@ COSIM_CYC_STAMPED_CONVERSION(CmgState, COSIM_CMG_STATE_FIELDS)
                                     COSIM_CYC_STAMPED_CONVERSION(TendonTarget,
                                                                  COSIM_TENDON_TARGET_FIELDS)
 
-// TendonPlan: the fixed fields, then the currents (borrowed from the plain value's vector).
-inline void to_wire(const Stamped<TendonPlan>& in, cosim_wire_TendonPlan& out, Scratch&) {
+    // TendonPlan: the fixed fields, then the currents (borrowed from the plain value's vector).
+    inline void to_wire(const Stamped<TendonPlan>& in, cosim_wire_TendonPlan& out, Scratch&) {
   static_assert(kMaxPlanCells * 4 == wire_fields::kPlanCurrentsBound);
   header_to_wire("TendonPlan", in.header, out.hdr);
   COSIM_TENDON_PLAN_FIXED_FIELDS(COSIM_CYC_TO_DOUBLE)

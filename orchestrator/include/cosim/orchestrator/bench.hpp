@@ -1,16 +1,30 @@
 #pragma once
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace cosim {
 
 struct BenchRequest {
   int steps = 20000;
   int pings = 2000;
-  std::string scenario;  // the 4-process loop; default deploy/scenarios/bench_loop.yaml
-  std::string out_dir;   // scratch run directories
-  int sweep_runs = 0;    // > 0: only the sweep throughput bench (run_sweep_bench), N runs each
-  bool inproc = false;   // only the in-process placement against Cyclone (run_inproc_bench)
+  std::string scenario;      // the 4-process loop; default deploy/scenarios/bench_loop.yaml
+  std::string out_dir;       // scratch run directories
+  int sweep_runs = 0;        // > 0: only the sweep throughput bench (run_sweep_bench), N runs each
+  bool inproc = false;       // only the in-process placement against Cyclone (run_inproc_bench)
+  bool event_ports = false;  // only the event-port figures (run_event_port_bench)
 };
+
+// One `cosim run SCENARIO --quiet` of rq.steps 5 ms steps on `vendor` (placement_flags) into
+// `dir`, with `--set` overrides and extra options; its manifest, or nothing (the failure printed
+// under `label`, the run's output in DIR.out).
+std::optional<nlohmann::json> run_bench_case(const std::string& bin, const std::string& scenario,
+                                             const BenchRequest& rq, const char* vendor,
+                                             const std::vector<std::string>& sets,
+                                             const std::filesystem::path& dir, const char* label,
+                                             const std::vector<std::string>& options = {});
 
 // Measures (a) the DDS round trip between two processes per vendor pair and (b) the lock-step
 // rate of the demo loop per vendor, and prints both with their ratio. Returns an exit code.
@@ -24,5 +38,11 @@ int run_sweep_bench(const BenchRequest& request);
 // request.scenario; recording on) as Cyclone processes and as in-process threads
 // (`cosim run --inproc`), best of three alternated runs each, with their ratio.
 int run_inproc_bench(const BenchRequest& request);
+
+// Issue 18's event ports (event_port_bench.cpp): (a) one way across DDS for a sample of the
+// largest TendonPlan and of the Figure 4-1 plan, per vendor pair; (b) the cost per step of the
+// tendon move with the planner as its own process, its plan port idle after step 0, against
+// the single-process controller and against the same port sending a promise every step.
+int run_event_port_bench(const BenchRequest& request);
 
 }  // namespace cosim
