@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite (labels: unit, reference,
-# integration). Extra arguments go to ctest (e.g. -L unit).
+# integration, docs). Extra arguments go to ctest (e.g. -L unit).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
