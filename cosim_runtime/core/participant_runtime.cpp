@@ -221,6 +221,30 @@ bool ParticipantRuntime::accepts_source(const std::string& wired, bool follow_ro
   return w && s && s->role == w->role;
 }
 
+ParticipantRuntime::PortWiring ParticipantRuntime::wiring_of(const std::string& input) const {
+  const InputWire* w = self_->find_input(input);
+  if (!w) return {};
+  return {w->source, w->port, service_->feedthrough(self_->settings, input)};
+}
+
+ParticipantRuntime::PortWiring ParticipantRuntime::signal_wiring(const std::string& signal) {
+  const auto dot = signal.find('.');
+  return {signal.substr(0, dot), signal.substr(dot + 1), false};
+}
+
+bool ParticipantRuntime::admits_locked(const std::string& input, const std::string& wired,
+                                       bool follow_role, const SampleHeader& h) {
+  if (!accepts_source(wired, follow_role, h.source)) {
+    // Instances of one role share its topics: another instance's sample is expected on a
+    // recorder's per-instance input; anything else is a stray.
+    if (!accepts_source(wired, true, h.source)) report_stray(input, h.source, h.step);
+    return false;
+  }
+  // Without standbys a consumer takes only unmarked samples; with them the roster of the step
+  // decides whose sample counts (source_for), so all are kept until then.
+  return dynamic_roster_ || !follow_role || !h.shadow;
+}
+
 void ParticipantRuntime::report_stray(const std::string& input, const std::string& source,
                                       StepIndex step) {
   if (!strays_reported_.insert(input + "\n" + source).second) return;

@@ -40,6 +40,21 @@ std::optional<nlohmann::json> run_bench_case(const std::string& bin, const std::
   return nlohmann::json::parse(in);
 }
 
+std::optional<nlohmann::json> run_pingpong(const std::string& bin, const char* ping,
+                                           const char* echo, int count, int size,
+                                           const char* label) {
+  const ShellResult r =
+      run_shell(bin + "/cosim_pingpong --ping-dds " + ping + " --echo-dds " + echo + " --count " +
+                    std::to_string(count) + " --size " + std::to_string(size),
+                false);
+  try {
+    return nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  } catch (const std::exception&) {
+    std::printf("  %-8s FAILED (exit %d): %s\n", label, r.exit_code, r.output.c_str());
+    return std::nullopt;
+  }
+}
+
 int run_inproc_bench(const BenchRequest& rq) {
   const std::string bin = executable_dir();
   const fs::path scenarios = fs::path(bin) / ".." / "deploy" / "scenarios";
@@ -110,22 +125,13 @@ int run_bench(const BenchRequest& rq) {
   std::printf("(a) DDS round trip between two processes\n");
   std::map<std::string, double> rtt;
   for (const auto& p : pairs) {
-    const ShellResult r = run_shell(bin + "/cosim_pingpong --ping-dds " + p.ping + " --echo-dds " +
-                                        p.echo + " --count " + std::to_string(rq.pings),
-                                    false);
-    const std::string& out = r.output;
-    const int st = r.exit_code;
-    try {
-      const auto j = nlohmann::json::parse(out.substr(out.find('{')));
-      rtt[p.label] = j["rtt_us_median"].get<double>();
-      std::printf("  %-8s ping %-7s echo %-7s  median %7.1f us  mean %7.1f us  p99 %7.1f us\n",
-                  p.label, p.ping, p.echo, j["rtt_us_median"].get<double>(),
-                  j["rtt_us_mean"].get<double>(), j["rtt_us_p99"].get<double>());
-      report["pingpong"][p.label] = j;
-    } catch (const std::exception&) {
-      std::printf("  %-8s FAILED (exit %d): %s\n", p.label, st, out.c_str());
-      return 1;
-    }
+    const auto j = run_pingpong(bin, p.ping, p.echo, rq.pings, 64, p.label);
+    if (!j) return 1;
+    rtt[p.label] = (*j)["rtt_us_median"].get<double>();
+    std::printf("  %-8s ping %-7s echo %-7s  median %7.1f us  mean %7.1f us  p99 %7.1f us\n",
+                p.label, p.ping, p.echo, (*j)["rtt_us_median"].get<double>(),
+                (*j)["rtt_us_mean"].get<double>(), (*j)["rtt_us_p99"].get<double>());
+    report["pingpong"][p.label] = *j;
   }
   std::printf("(b) lock-step loop: orchestrator + plant + sensor + controller, recording off\n");
   std::printf("  %-8s %10s %12s %14s %18s\n", "vendor", "us/step", "steps/s", "round trip us",

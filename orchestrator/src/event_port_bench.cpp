@@ -66,22 +66,14 @@ int run_event_port_bench(const BenchRequest& rq) {
   for (const int cells : {45, static_cast<int>(kMaxPlanCells)}) {
     for (const auto& p : pairs) {
       const int bytes = plan_bytes(cells);
-      const ShellResult r =
-          run_shell(bin + "/cosim_pingpong --ping-dds " + p.ping + " --echo-dds " + p.echo +
-                        " --size " + std::to_string(bytes) + " --count " + std::to_string(rq.pings),
-                    false);
-      try {
-        const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
-        const double med = j["rtt_us_median"].get<double>() / 2;
-        const double p99 = j["rtt_us_p99"].get<double>() / 2;
-        const double max = j["rtt_us_max"].get<double>() / 2;
-        std::printf("  %-8s %7d %8d %12.1f %10.1f %10.1f\n", p.label, cells, bytes, med, p99, max);
-        report["plan_one_way"][p.label][std::to_string(cells)] = {
-            {"bytes", bytes}, {"median_us", med}, {"p99_us", p99}, {"max_us", max}};
-      } catch (const std::exception&) {
-        std::printf("  %-8s FAILED (exit %d): %s\n", p.label, r.exit_code, r.output.c_str());
-        return 1;
-      }
+      const auto j = run_pingpong(bin, p.ping, p.echo, rq.pings, bytes, p.label);
+      if (!j) return 1;
+      const double med = (*j)["rtt_us_median"].get<double>() / 2;
+      const double p99 = (*j)["rtt_us_p99"].get<double>() / 2;
+      const double max = (*j)["rtt_us_max"].get<double>() / 2;
+      std::printf("  %-8s %7d %8d %12.1f %10.1f %10.1f\n", p.label, cells, bytes, med, p99, max);
+      report["plan_one_way"][p.label][std::to_string(cells)] = {
+          {"bytes", bytes}, {"median_us", med}, {"p99_us", p99}, {"max_us", max}};
     }
   }
 

@@ -144,8 +144,12 @@ TEST_P(TransportInterop, AliveWritersAreReported) {
     ASSERT_TRUE(cv.wait_for(lock, test::kDdsTimeout, [&] { return was_alive; }));
   }
   writer = Writer<StepGrant>();  // the writer goes away: its reader is told
+  // Told, but not promptly across vendors: a Fast DDS reader has taken 13 to more than 30 s to
+  // see a deleted Cyclone writer go (its participant stays; seen on this 2-core machine under
+  // load), so the wait is three DDS timeouts. The runtime does not depend on it: a lapse is a
+  // hint that the launcher's process check confirms (docs/swap_and_faults.md).
   std::unique_lock lock(mutex);
-  EXPECT_TRUE(cv.wait_for(lock, test::kDdsTimeout, [&] { return alive == 0; }));
+  EXPECT_TRUE(cv.wait_for(lock, 3 * test::kDdsTimeout, [&] { return alive == 0; }));
 }
 
 INSTANTIATE_TEST_SUITE_P(AllDirections, TransportInterop,

@@ -1,6 +1,7 @@
 add_library(cosim_service_tendon_plan_executor STATIC tendon_plan_executor_service.cpp)
 target_link_libraries(cosim_service_tendon_plan_executor PUBLIC cosim_service_entries
-  PRIVATE cosim_tendon_two_phase cosim_tendon_target_settings cosim_warnings)
+  PRIVATE cosim_tendon_two_phase cosim_tendon_target_settings cosim_two_phase_events
+  cosim_warnings)
 add_executable(tendon_plan_executor tendon_plan_executor_main.cpp)
 target_link_libraries(tendon_plan_executor PRIVATE cosim_service_tendon_plan_executor
   cosim_warnings)

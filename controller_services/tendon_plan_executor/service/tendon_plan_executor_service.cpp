@@ -20,26 +20,23 @@
 #include "cosim/service_registry/service_entries.hpp"
 #include "full_tendon_model.hpp"
 #include "plan_message.hpp"
+#include "tendon_controller_settings.hpp"
 #include "tendon_lqr_design.hpp"
 #include "tendon_target_settings.hpp"
+#include "two_phase_events.hpp"
 #include "two_phase_supervisor.hpp"
 
 namespace {
 
 struct Executor {
   std::unique_ptr<cosim::TwoPhaseSupervisor> supervisor;
-  std::array<bool, 4> saturated_once{};
+  cosim::TwoPhaseEvents events{"first time for this plan"};
 };
 
 void configure(cosim::ParticipantRuntime& rt) {
   const cosim::Settings& s = rt.settings();
-  const double u_max = s.get_double("u_max", 4.4);
-  if (u_max <= 0) s.fail("u_max", "must be > 0 (A)");
-  cosim::TendonLqrOptions lqr;
-  lqr.k = s.get_double("k", lqr.k);
-  if (lqr.k <= 0) s.fail("k", "must be > 0 (A, the sum of the steady-state currents, eq. 5.14)");
-  lqr.rho = s.get_double("rho", lqr.rho);
-  if (lqr.rho <= 0) s.fail("rho", "must be > 0");
+  const double u_max = cosim::tendon_u_max_from(s);
+  const cosim::TendonLqrOptions lqr = cosim::tendon_lqr_options_from(s);
   const cosim::TendonJointSetpoint hold = cosim::tendon_target_from(s.child("hold"));
 
   auto ex = std::make_shared<Executor>();
@@ -75,31 +72,13 @@ void configure(cosim::ParticipantRuntime& rt) {
                     static_cast<long long>(st.request_step), ctx.t(), p.profile.t_f(),
                     p.profile.cells.size());
       rt.report_event(ctx.step, "plan", d);
-      ex->saturated_once = {};
+      ex->events.new_plan();
     }
     const cosim::TendonArmState& m = state.at(ctx.step);
     cosim::require_finite(m, "state", ctx.step);
     const cosim::TendonState x{m.theta, m.phi, m.psi, m.theta_dot, m.phi_dot, m.psi_dot};
     const cosim::TwoPhaseOutput out = ex->supervisor->step(ctx.t_ns, x);
-    if (out.switched) {
-      const cosim::TendonJointSetpoint& t = ex->supervisor->plan()->target;
-      char d[200];
-      std::snprintf(d, sizeof(d),
-                    "phase 2 (LQR, eq. 6.3) takes over at t = %.3f s; error (theta, phi, psi) = "
-                    "(%.4f, %.4f, %.4f) rad",
-                    ctx.t(), m.theta - t.theta, m.phi - t.phi, m.psi - t.psi);
-      rt.report_event(ctx.step, "phase", d);
-    }
-    for (std::size_t i = 0; i < 4; ++i)
-      if (out.saturated[i] != cosim::TendonSaturation::kNone && !ex->saturated_once[i]) {
-        ex->saturated_once[i] = true;
-        rt.report_event(ctx.step, "saturation",
-                        "motor " + std::to_string(i + 1) + " current clamped to " +
-                            (out.saturated[i] == cosim::TendonSaturation::kLow
-                                 ? std::string("0 A")
-                                 : std::to_string(ex->supervisor->u_max()) + " A") +
-                            " in phase 2 (first time for this plan)");
-      }
+    ex->events.after_step(rt, ctx, out, *ex->supervisor, m);
     command.publish(ctx, {out.u.I1, out.u.I2, out.u.I3, out.u.I4});
   });
 }

@@ -29,6 +29,7 @@
 #include "online_plan_source.hpp"
 #include "plan_message.hpp"
 #include "plan_queue.hpp"
+#include "tendon_controller_settings.hpp"
 #include "tendon_target_settings.hpp"
 
 namespace {
@@ -43,20 +44,9 @@ struct Planner {
 void configure(cosim::ParticipantRuntime& rt) {
   const cosim::Settings& s = rt.settings();
   cosim::PlannerOptions po;
-  po.u_max = s.get_double("u_max", 4.4);
-  if (po.u_max <= 0) s.fail("u_max", "must be > 0 (A)");
-  const std::string method = s.get_string("planner", "fast");
-  if (method == "fast")
-    po.method = cosim::PlannerMethod::kFast;
-  else if (method == "memo")
-    po.method = cosim::PlannerMethod::kMemoConjugateGradient;
-  else
-    s.fail("planner", "unknown planner method '" + method + "' (known: fast, memo)");
-  cosim::TendonLqrOptions lqr;
-  lqr.k = s.get_double("k", lqr.k);
-  if (lqr.k <= 0) s.fail("k", "must be > 0 (A, the sum of the steady-state currents, eq. 5.14)");
-  lqr.rho = s.get_double("rho", lqr.rho);
-  if (lqr.rho <= 0) s.fail("rho", "must be > 0");
+  po.u_max = cosim::tendon_u_max_from(s);
+  po.method = cosim::tendon_planner_method_from(s);
+  const cosim::TendonLqrOptions lqr = cosim::tendon_lqr_options_from(s);
   const cosim::SimTimeNs delay_ns = s.get_duration("planning_delay", 0);
   if (delay_ns < 0) s.fail("planning_delay", "must be >= 0");
   const cosim::SimTimeNs step_ns = rt.config().step_ns;

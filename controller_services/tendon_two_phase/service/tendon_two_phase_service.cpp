@@ -27,7 +27,9 @@
 #if COSIM_TWO_PHASE_TABLE_MODE
 #include "table_plan_source.hpp"
 #endif
+#include "tendon_controller_settings.hpp"
 #include "tendon_target_settings.hpp"
+#include "two_phase_events.hpp"
 #include "two_phase_supervisor.hpp"
 
 namespace {
@@ -35,7 +37,7 @@ namespace {
 struct Controller {
   std::unique_ptr<cosim::TwoPhaseSupervisor> supervisor;
   std::string planning_event;
-  std::array<bool, 4> saturated_once{};
+  cosim::TwoPhaseEvents events{"first time"};
 };
 
 std::shared_ptr<const cosim::TwoPhasePlanSource> make_source(const cosim::Settings& s,
@@ -44,13 +46,7 @@ std::shared_ptr<const cosim::TwoPhasePlanSource> make_source(const cosim::Settin
                                                              double u_max, std::string& note) {
   cosim::PlannerOptions po;
   po.u_max = u_max;
-  const std::string method = s.get_string("planner", "fast");
-  if (method == "fast")
-    po.method = cosim::PlannerMethod::kFast;
-  else if (method == "memo")
-    po.method = cosim::PlannerMethod::kMemoConjugateGradient;
-  else
-    s.fail("planner", "unknown planner method '" + method + "' (known: fast, memo)");
+  po.method = cosim::tendon_planner_method_from(s);
   if (mode == "online") return std::make_shared<cosim::OnlinePlanSource>(po, lqr);
   if (mode == "table") {
 #if COSIM_TWO_PHASE_TABLE_MODE
@@ -92,13 +88,8 @@ std::shared_ptr<const cosim::TwoPhasePlanSource> make_source(const cosim::Settin
 void configure(cosim::ParticipantRuntime& rt) {
   const cosim::Settings& s = rt.settings();
   const std::string mode = s.get_string("mode", "online");
-  cosim::TendonLqrOptions lqr;
-  lqr.k = s.get_double("k", lqr.k);
-  if (lqr.k <= 0) s.fail("k", "must be > 0 (A, the sum of the steady-state currents, eq. 5.14)");
-  lqr.rho = s.get_double("rho", lqr.rho);
-  if (lqr.rho <= 0) s.fail("rho", "must be > 0");
-  const double u_max = s.get_double("u_max", 4.4);
-  if (u_max <= 0) s.fail("u_max", "must be > 0 (A)");
+  const cosim::TendonLqrOptions lqr = cosim::tendon_lqr_options_from(s);
+  const double u_max = cosim::tendon_u_max_from(s);
   if (!s.has("target")) s.fail("target", "missing: the set-point {alpha, beta, psi} (deg)");
   const cosim::TendonJointSetpoint target = cosim::tendon_target_from(s.child("target"));
 
@@ -142,26 +133,7 @@ void configure(cosim::ParticipantRuntime& rt) {
     cosim::require_finite(m, "state", ctx.step);
     const cosim::TendonState x{m.theta, m.phi, m.psi, m.theta_dot, m.phi_dot, m.psi_dot};
     const cosim::TwoPhaseOutput out = c->supervisor->step(ctx.t_ns, x);
-    if (out.switched) {
-      char d[200];
-      std::snprintf(d, sizeof(d),
-                    "phase 2 (LQR, eq. 6.3) takes over at t = %.3f s; error (theta, phi, psi) = "
-                    "(%.4f, %.4f, %.4f) rad",
-                    ctx.t(), m.theta - c->supervisor->plan()->target.theta,
-                    m.phi - c->supervisor->plan()->target.phi,
-                    m.psi - c->supervisor->plan()->target.psi);
-      rt.report_event(ctx.step, "phase", d);
-    }
-    for (std::size_t i = 0; i < 4; ++i)
-      if (out.saturated[i] != cosim::TendonSaturation::kNone && !c->saturated_once[i]) {
-        c->saturated_once[i] = true;
-        rt.report_event(ctx.step, "saturation",
-                        "motor " + std::to_string(i + 1) + " current clamped to " +
-                            (out.saturated[i] == cosim::TendonSaturation::kLow
-                                 ? std::string("0 A")
-                                 : std::to_string(c->supervisor->u_max()) + " A") +
-                            " in phase 2 (first time)");
-      }
+    c->events.after_step(rt, ctx, out, *c->supervisor, m);
     command.publish(ctx, {out.u.I1, out.u.I2, out.u.I3, out.u.I4});
   });
 }

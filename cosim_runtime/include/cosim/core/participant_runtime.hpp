@@ -388,6 +388,20 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   template <class T>
   Input<T>& make_input(const std::string& port_name, const std::string& source,
                        const std::string& source_port, bool feedthrough, bool follow_role);
+  // Where an input reads from (the scenario's wire, or a recorder's "source.port" signal).
+  struct PortWiring {
+    std::string source, port;
+    bool feedthrough = false;
+  };
+  PortWiring wiring_of(const std::string& input) const;
+  static PortWiring signal_wiring(const std::string& signal);
+  template <class T, class Port>
+  void attach_output(Port& out, const std::string& name);
+  // Whether a data sample that arrived on `input` counts: from the wired source (or another
+  // instance of its role, on a recorder's per-instance input; anything else is a stray,
+  // reported) and, without standbys, not a standby's shadow sample. Called under mu_.
+  bool admits_locked(const std::string& input, const std::string& wired, bool follow_role,
+                     const SampleHeader& h);
   template <class T>
   EventInput<T>& make_event_input(const std::string& port_name, const std::string& source,
                                   const std::string& source_port, bool feedthrough,
@@ -495,16 +509,7 @@ Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std
         *transport_, topics::data(scenario_.topic_owner(source), source_port), topics::data_qos(),
         [this, raw](const Stamped<T>& s) {
           std::lock_guard<std::mutex> lock(mu_);
-          if (!accepts_source(raw->source_, raw->follow_role_, s.header.source)) {
-            // Instances of one role share its topics: another instance's sample is expected
-            // on a recorder's per-instance input; anything else is a stray.
-            if (!accepts_source(raw->source_, true, s.header.source))
-              report_stray(raw->name_, s.header.source, s.header.step);
-            return;
-          }
-          // Without standbys a consumer takes only unmarked samples; with them the roster of
-          // the step decides whose sample counts (source_for), so all are kept until then.
-          if (!dynamic_roster_ && raw->follow_role_ && s.header.shadow) return;
+          if (!admits_locked(raw->name_, raw->source_, raw->follow_role_, s.header)) return;
           if (!stepper_->wants_step(s.header.step)) return;
           raw->samples_[s.header.step][s.header.source].add(s);
           if (raw->implies_grant_ && !s.header.shadow) stepper_->on_implied_grant(s.header.step);
@@ -534,12 +539,7 @@ EventInput<T>& ParticipantRuntime::make_event_input(const std::string& port_name
         *transport_, topics::data(scenario_.topic_owner(source), source_port), topics::data_qos(),
         [this, raw](const Stamped<T>& s) {
           std::lock_guard<std::mutex> lock(mu_);
-          if (!accepts_source(raw->source_, raw->follow_role_, s.header.source)) {
-            if (!accepts_source(raw->source_, true, s.header.source))
-              report_stray(raw->name_, s.header.source, s.header.step);
-            return;
-          }
-          if (!dynamic_roster_ && raw->follow_role_ && s.header.shadow) return;
+          if (!admits_locked(raw->name_, raw->source_, raw->follow_role_, s.header)) return;
           auto& stream = raw->streams_[s.header.source];
           const auto added =
               stream.timeline.add(s.header.step, s.header.next_step, !s.header.promise_only);
@@ -563,53 +563,52 @@ EventInput<T>& ParticipantRuntime::make_event_input(const std::string& port_name
 
 template <class T>
 EventInput<T>& ParticipantRuntime::event_input(const std::string& name) {
-  const InputWire* w = self_->find_input(name);
-  const bool ft = w && service_->feedthrough(self_->settings, name);
-  return make_event_input<T>(name, w ? w->source : "", w ? w->port : "", ft, true);
+  const PortWiring w = wiring_of(name);
+  return make_event_input<T>(name, w.source, w.port, w.feedthrough, true);
 }
 
 template <class T>
 EventInput<T>& ParticipantRuntime::event_signal_input(const std::string& signal) {
-  const auto dot = signal.find('.');
-  return make_event_input<T>(signal, signal.substr(0, dot), signal.substr(dot + 1), false, false);
+  const PortWiring w = signal_wiring(signal);
+  return make_event_input<T>(signal, w.source, w.port, false, false);
 }
 
 template <class T>
 EventOutput<T>& ParticipantRuntime::event_output(const std::string& name) {
   auto out = std::make_shared<EventOutput<T>>();
   out->port_ = name;
-  out->name_ = &options_.name;
-  out->active_ = stepper_->active_flag();
-  out->shadow_ = stepper_->shadow_flag();
-  out->writer_ = make_writer<Stamped<T>>(
-      *transport_, topics::data(scenario_.topic_owner(options_.name), name), topics::data_qos());
+  attach_output<T>(*out, name);
   outputs_.push_back(out);
   return *out;
 }
 
 template <class T>
 Input<T>& ParticipantRuntime::input(const std::string& name) {
-  const InputWire* w = self_->find_input(name);
-  const bool ft = w && service_->feedthrough(self_->settings, name);
-  return make_input<T>(name, w ? w->source : "", w ? w->port : "", ft, true);
+  const PortWiring w = wiring_of(name);
+  return make_input<T>(name, w.source, w.port, w.feedthrough, true);
 }
 
 template <class T>
 Input<T>& ParticipantRuntime::signal_input(const std::string& signal) {
-  const auto dot = signal.find('.');
-  return make_input<T>(signal, signal.substr(0, dot), signal.substr(dot + 1), false, false);
+  const PortWiring w = signal_wiring(signal);
+  return make_input<T>(signal, w.source, w.port, false, false);
 }
 
 template <class T>
 Output<T>& ParticipantRuntime::output(const std::string& name) {
   auto out = std::make_shared<Output<T>>();
-  out->name_ = &options_.name;  // the runtime outlives its ports
-  out->active_ = stepper_->active_flag();
-  out->shadow_ = stepper_->shadow_flag();
-  out->writer_ = make_writer<Stamped<T>>(
-      *transport_, topics::data(scenario_.topic_owner(options_.name), name), topics::data_qos());
+  attach_output<T>(*out, name);
   outputs_.push_back(out);
   return *out;
+}
+
+template <class T, class Port>
+void ParticipantRuntime::attach_output(Port& out, const std::string& name) {
+  out.name_ = &options_.name;  // the runtime outlives its ports
+  out.active_ = stepper_->active_flag();
+  out.shadow_ = stepper_->shadow_flag();
+  out.writer_ = make_writer<Stamped<T>>(
+      *transport_, topics::data(scenario_.topic_owner(options_.name), name), topics::data_qos());
 }
 
 }  // namespace cosim

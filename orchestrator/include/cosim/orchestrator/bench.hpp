@@ -39,6 +39,12 @@ int run_sweep_bench(const BenchRequest& request);
 // (`cosim run --inproc`), best of three alternated runs each, with their ratio.
 int run_inproc_bench(const BenchRequest& request);
 
+// cosim_pingpong between a `ping` and an `echo` process (vendors), `count` round trips of
+// samples of `size` bytes: its JSON result, or nothing (the failure printed under `label`).
+std::optional<nlohmann::json> run_pingpong(const std::string& bin, const char* ping,
+                                           const char* echo, int count, int size,
+                                           const char* label);
+
 // Issue 18's event ports (event_port_bench.cpp): (a) one way across DDS for a sample of the
 // largest TendonPlan and of the Figure 4-1 plan, per vendor pair; (b) the cost per step of the
 // tendon move with the planner as its own process, its plan port idle after step 0, against
