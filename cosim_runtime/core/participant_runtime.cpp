@@ -232,6 +232,17 @@ ParticipantRuntime::PortWiring ParticipantRuntime::signal_wiring(const std::stri
   return {signal.substr(0, dot), signal.substr(dot + 1), false};
 }
 
+void ParticipantRuntime::wire_port(InputPortBase& port, const std::string& name,
+                                   const std::string& source, bool feedthrough, bool follow_role) {
+  port.name_ = name;
+  port.feedthrough_ = feedthrough;
+  port.wired_ = !source.empty();
+  port.source_ = source;
+  port.follow_role_ = follow_role;
+  port.resolver_ = this;
+  if (feedthrough) any_feedthrough_ = true;
+}
+
 bool ParticipantRuntime::admits_locked(const std::string& input, const std::string& wired,
                                        bool follow_role, const SampleHeader& h) {
   if (!accepts_source(wired, follow_role, h.source)) {

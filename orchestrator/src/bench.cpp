@@ -112,19 +112,12 @@ int run_bench(const BenchRequest& rq) {
       rq.out_dir.empty() ? fs::temp_directory_path() / "cosim_bench" : fs::path(rq.out_dir);
   fs::create_directories(scratch);
 
-  struct Pair {
-    const char* label;
-    const char* ping;
-    const char* echo;
-  };
-  const Pair pairs[] = {
-      {"cyclone", "cyclone", "cyclone"}, {"fast", "fast", "fast"}, {"mixed", "fast", "cyclone"}};
   nlohmann::json report;
   std::printf("cosim bench: %d pings of 64 bytes per vendor pair; %d lock-step steps per loop\n",
               rq.pings, rq.steps);
   std::printf("(a) DDS round trip between two processes\n");
   std::map<std::string, double> rtt;
-  for (const auto& p : pairs) {
+  for (const auto& p : kVendorPairs) {
     const auto j = run_pingpong(bin, p.ping, p.echo, rq.pings, 64, p.label);
     if (!j) return 1;
     rtt[p.label] = (*j)["rtt_us_median"].get<double>();

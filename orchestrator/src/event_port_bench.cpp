@@ -56,15 +56,8 @@ int run_event_port_bench(const BenchRequest& rq) {
   std::printf("(a) a TendonPlan across DDS, one way (round trip / 2), against the 5000 us step\n");
   std::printf("  %-8s %7s %8s %12s %10s %10s\n", "pair", "cells", "bytes", "median us", "p99 us",
               "max us");
-  struct Pair {
-    const char* label;
-    const char* ping;
-    const char* echo;
-  };
-  const Pair pairs[] = {
-      {"cyclone", "cyclone", "cyclone"}, {"fast", "fast", "fast"}, {"mixed", "fast", "cyclone"}};
   for (const int cells : {45, static_cast<int>(kMaxPlanCells)}) {
-    for (const auto& p : pairs) {
+    for (const auto& p : kVendorPairs) {
       const int bytes = plan_bytes(cells);
       const auto j = run_pingpong(bin, p.ping, p.echo, rq.pings, bytes, p.label);
       if (!j) return 1;

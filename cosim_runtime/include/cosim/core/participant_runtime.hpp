@@ -87,10 +87,14 @@ class InputPortBase {
   bool implies_grant() const { return implies_grant_; }
 
  protected:
+  friend class ParticipantRuntime;
   std::string name_;
   bool feedthrough_ = false;
   bool wired_ = false;
   bool implies_grant_ = false;  // its samples of step k prove that step k was granted
+  std::string source_;          // the wired participant
+  bool follow_role_ = false;    // take the sample of whichever instance of its role is active
+  SourceResolver* resolver_ = nullptr;
 };
 
 template <class T>
@@ -149,9 +153,6 @@ class Input final : public InputPortBase {
       }
     }
   };
-  std::string source_;        // the wired participant
-  bool follow_role_ = false;  // take the sample of whichever instance of its role is active
-  SourceResolver* resolver_ = nullptr;
   std::map<StepIndex, std::map<std::string, Parts>> samples_;  // step -> source -> sample
   Reader<Stamped<T>> reader_;
 };
@@ -214,9 +215,6 @@ class EventInput final : public InputPortBase {
     auto it = streams_.find(*src);
     return it == streams_.end() ? nullptr : &it->second;
   }
-  std::string source_;
-  bool follow_role_ = false;
-  SourceResolver* resolver_ = nullptr;
   std::map<std::string, Stream> streams_;  // per writing instance
   Reader<Stamped<T>> reader_;
 };
@@ -397,6 +395,9 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   static PortWiring signal_wiring(const std::string& signal);
   template <class T, class Port>
   void attach_output(Port& out, const std::string& name);
+  // The fields every input port has, from its wiring.
+  void wire_port(InputPortBase& port, const std::string& name, const std::string& source,
+                 bool feedthrough, bool follow_role);
   // Whether a data sample that arrived on `input` counts: from the wired source (or another
   // instance of its role, on a recorder's per-instance input; anything else is a stray,
   // reported) and, without standbys, not a standby's shadow sample. Called under mu_.
@@ -495,15 +496,9 @@ Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std
                                          bool follow_role) {
   auto port = std::make_unique<Input<T>>();
   Input<T>* raw = port.get();
-  raw->name_ = port_name;
-  raw->feedthrough_ = feedthrough;
-  raw->wired_ = !source.empty();
-  raw->source_ = source;
-  raw->follow_role_ = follow_role;
-  raw->resolver_ = this;
+  wire_port(*raw, port_name, source, feedthrough, follow_role);
   for (const auto& n : role_.grant_implying_inputs)
     if (n == port_name) raw->implies_grant_ = true;
-  if (feedthrough) any_feedthrough_ = true;
   if (raw->wired_) {
     raw->reader_ = make_reader<Stamped<T>>(
         *transport_, topics::data(scenario_.topic_owner(source), source_port), topics::data_qos(),
@@ -527,13 +522,7 @@ EventInput<T>& ParticipantRuntime::make_event_input(const std::string& port_name
                                                     bool feedthrough, bool follow_role) {
   auto port = std::make_unique<EventInput<T>>();
   EventInput<T>* raw = port.get();
-  raw->name_ = port_name;
-  raw->feedthrough_ = feedthrough;
-  raw->wired_ = !source.empty();
-  raw->source_ = source;
-  raw->follow_role_ = follow_role;
-  raw->resolver_ = this;
-  if (feedthrough) any_feedthrough_ = true;
+  wire_port(*raw, port_name, source, feedthrough, follow_role);
   if (raw->wired_) {
     raw->reader_ = make_reader<Stamped<T>>(
         *transport_, topics::data(scenario_.topic_owner(source), source_port), topics::data_qos(),

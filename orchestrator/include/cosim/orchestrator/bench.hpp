@@ -39,6 +39,15 @@ int run_sweep_bench(const BenchRequest& request);
 // (`cosim run --inproc`), best of three alternated runs each, with their ratio.
 int run_inproc_bench(const BenchRequest& request);
 
+// The vendor pairs every bench measures: label, pinging and echoing process's vendor.
+struct VendorPair {
+  const char* label;
+  const char* ping;
+  const char* echo;
+};
+inline constexpr VendorPair kVendorPairs[] = {
+    {"cyclone", "cyclone", "cyclone"}, {"fast", "fast", "fast"}, {"mixed", "fast", "cyclone"}};
+
 // cosim_pingpong between a `ping` and an `echo` process (vendors), `count` round trips of
 // samples of `size` bytes: its JSON result, or nothing (the failure printed under `label`).
 std::optional<nlohmann::json> run_pingpong(const std::string& bin, const char* ping,
