@@ -15,6 +15,7 @@
 #include "cosim/core/duration.hpp"
 #include "cosim/core/liveness.hpp"
 #include "cosim/core/participant_runtime.hpp"
+#include "cosim/core/recording_format.hpp"
 #include "cosim/core/run_id.hpp"
 #include "cosim/core/signal_flag.hpp"
 #include "cosim/core/step_graph.hpp"
@@ -138,13 +139,18 @@ void print_summary(const nlohmann::json& m, const fs::path& dir, const std::stri
 // drawn (no plant recorded, gnuplot failing) is said in the summary and changes no exit code.
 std::string plot_line(const fs::path& dir, bool draw) {
   const std::string abs = fs::absolute(dir).string();
-  bool csv = false;
+  bool csv = false, mcap = false;
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) csv = csv || e.path().extension() == ".csv";
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    csv = csv || e.path().extension() == ".csv";
+    mcap = mcap || e.path().filename() == kMcapRecordingFile;
+  }
   // `cosim plot` reads the CSVs: an MCAP-only recording is for the robotics viewers.
-  if (!csv)
+  if (!csv && mcap)
     return "no CSV recording to plot (recorder.format: mcap): open recording.mcap in Foxglove "
            "or PlotJuggler";
+  // A run that ended before its recorder wrote anything (interrupted while joining).
+  if (!csv) return "nothing recorded to plot";
   if (!draw) return "cosim plot " + abs + "   (PNG of the plant's state and the events)";
   try {
     return write_run_plot({abs, {}, ""});
