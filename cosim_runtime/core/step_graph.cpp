@@ -125,14 +125,6 @@ StepGraph StepGraph::build(const Scenario& sc) {
                                          " is " + type_name(out->type));
       g.edges_.push_back({w.source, w.port, p.name, w.input, svc.feedthrough(p.settings, w.input),
                           is_event_type(out->type)});
-      // An event port's promises are its writer's alone: a standby would have to make the
-      // same ones, and the handover of a promise is not built yet (issue 18).
-      if (is_event_type(out->type) && sc.members_of(src->role).size() > 1)
-        throw ScenarioError(w.where, "participant '" + p.name + "': input '" + w.input +
-                                         "' reads the event port " + w.signal() + " of role '" +
-                                         src->role +
-                                         "', which has standbys; event ports of a role with "
-                                         "standbys are not supported yet");
     }
     check_links(p);
     for (const auto& i : svc.inputs)

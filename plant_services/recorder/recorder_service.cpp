@@ -57,12 +57,20 @@ RecordedSignal record_event_signal(cosim::ParticipantRuntime& rt, const std::str
                                    const cosim::RecordingFormats& formats,
                                    cosim::recording::McapRecording* mcap) {
   auto& in = rt.event_signal_input<T>(signal);
+  const std::string source = signal.substr(0, signal.find('.'));
+  const bool per_instance = rt.scenario().members_of(rt.scenario().find(source)->role).size() > 1;
   RecordedSignal s;
-  if (formats.csv)
-    s.file = std::make_unique<cosim::CsvSignalFile>((dir / (signal + ".csv")).string(),
-                                                    cosim::RecordFields<T>::names());
+  if (formats.csv) {
+    auto names = cosim::RecordFields<T>::names();
+    if (per_instance) names.push_back("shadow");  // as for periodic signals
+    s.file = std::make_unique<cosim::CsvSignalFile>((dir / (signal + ".csv")).string(), names);
+  }
   s.due = [&in](cosim::StepIndex k) { return in.changed(k); };
-  s.values = [&in](cosim::StepIndex k) { return cosim::RecordFields<T>::values(*in.latest(k)); };
+  s.values = [&in, per_instance](cosim::StepIndex k) {
+    auto v = cosim::RecordFields<T>::values(*in.latest(k));
+    if (per_instance) v.push_back(in.latest_header(k)->shadow ? 1.0 : 0.0);
+    return v;
+  };
   if constexpr (std::is_same_v<T, cosim::TendonPlan>) {
     if (formats.csv) {
       s.cells_file = std::make_unique<cosim::CsvSignalFile>(

@@ -190,3 +190,60 @@ TEST(TendonPlanner, PlanningDelayHoldsTheArmAndDelaysTheSettle) {
     previous_settle = settle_s;
   }
 }
+
+// A live swap of the planner (fast -> memo) between two targets, and a failover of a killed
+// planner (tendon_targets_swap.yaml): the run completes, every target is still reached, and the
+// regulator's commands have a row at every step.
+TEST(TendonPlanner, ALiveSwapBetweenTargetsHandsThePlanningToTheStandby) {
+  const std::string dir = run_scenario("planner_swap", "tendon_targets_swap", {});
+  const auto m = read_manifest(dir);
+  const auto swaps = events_of_kind(m, "swap");
+  ASSERT_EQ(swaps.size(), 1u) << m["events"].dump(1);
+  EXPECT_EQ(swaps[0]["step"], 200);
+  EXPECT_EQ(cosim::read_csv_table(dir + "/controller.command.csv").rows.size(), 900u);
+  // Both instances planned every target; after the swap the standby's plans are the ones used
+  // (shadow 0), the outgoing instance's are marked (shadow 1).
+  const auto fast = cosim::read_csv_table(dir + "/planner.plan.csv");
+  const auto memo = cosim::read_csv_table(dir + "/planner_b.plan.csv");
+  ASSERT_EQ(fast.rows.size(), 3u);
+  ASSERT_EQ(memo.rows.size(), 3u);
+  const int shadow = fast.require_column("shadow");
+  EXPECT_EQ(fast.rows[0][static_cast<std::size_t>(shadow)], 0.0);
+  EXPECT_EQ(fast.rows[1][static_cast<std::size_t>(shadow)], 1.0);
+  EXPECT_EQ(memo.rows[0][static_cast<std::size_t>(shadow)], 1.0);
+  EXPECT_EQ(memo.rows[1][static_cast<std::size_t>(shadow)], 0.0);
+  const auto state = cosim::read_csv_table(dir + "/plant.state.csv");
+  const double polar[3][2] = {{30, 45}, {20, 135}, {10, 270}};
+  for (int i = 0; i < 3; ++i) {
+    const auto [theta, phi] = joint(polar[i][0], polar[i][1]);
+    const long end = i < 2 ? 300L * (i + 1) : 900L;
+    EXPECT_GE(settle_step(state, 300L * i, end, theta, phi, 0.0, 0.01), 0) << "target " << i + 1;
+  }
+}
+
+TEST(TendonPlanner, AKilledPlannerFailsOverAndTheRegulatorHoldsWithoutAGap) {
+  const std::string dir = scratch_dir("planner_failover");
+  const pid_t pid = start_background(
+      bin_dir() + "/cosim",
+      {"run", scenario("tendon_targets_swap"), "--out", dir, "--quiet", "--set", "swaps=[]"},
+      dir + ".log");
+  ASSERT_FALSE(wait_for_run_id(dir).empty()) << read_file(dir + ".log");
+  ASSERT_TRUE(wait_for_lines(dir + "/plant.state.csv", 100)) << read_file(dir + ".log");
+  const auto k = run_cosim({"kill", dir, "--participant", "planner", "--signal", "KILL"});
+  EXPECT_EQ(k.exit_code, 0) << k.output;
+  EXPECT_EQ(wait_exit(pid), 0) << read_file(dir + ".log");
+  const auto m = read_manifest(dir);
+  EXPECT_EQ(m["status"], "completed");
+  const auto fo = events_of_kind(m, "failover");
+  ASSERT_EQ(fo.size(), 1u) << m["events"].dump(1);
+  EXPECT_EQ(fo[0]["from"], "planner");
+  EXPECT_EQ(fo[0]["to"], "planner_b");
+  EXPECT_EQ(cosim::read_csv_table(dir + "/controller.command.csv").rows.size(), 900u);
+  // The second and third targets were planned by the promoted standby and reached.
+  const auto memo = cosim::read_csv_table(dir + "/planner_b.plan.csv");
+  ASSERT_EQ(memo.rows.size(), 3u);
+  EXPECT_EQ(memo.rows[2][static_cast<std::size_t>(memo.require_column("shadow"))], 0.0);
+  const auto state = cosim::read_csv_table(dir + "/plant.state.csv");
+  const auto [theta, phi] = joint(10, 270);
+  EXPECT_GE(settle_step(state, 600, 900, theta, phi, 0.0, 0.01), 0);
+}

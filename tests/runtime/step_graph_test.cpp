@@ -211,7 +211,7 @@ participants:
   EXPECT_EQ(std::count(implying.begin(), implying.end(), "targets.target"), 0);
 }
 
-TEST(StepGraph, AnEventPortOfARoleWithStandbysIsRefusedForNow) {
+TEST(StepGraph, AnEventPortOfARoleWithStandbysIsAccepted) {
   const char* text = R"(name: split
 step: 5ms
 duration: 1s
@@ -234,12 +234,12 @@ participants:
     service: tendon_plan_executor
     inputs: {state: plant.state, plan: planner.plan}
 )";
-  try {
-    StepGraph::build(parse_scenario(text, "g.yaml"));
-    FAIL() << "accepted";
-  } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("event ports of a role with standbys are not supported"),
-              std::string::npos)
-        << e.what();
-  }
+  // Both instances see the same targets and states and make the same promises; the consumer
+  // keeps each instance's stream and reads the active one's (EventInput).
+  const auto sc = parse_scenario(text, "g.yaml");
+  const auto g = StepGraph::build(sc);
+  const auto roles = cosim::step_roles(sc, g);
+  EXPECT_TRUE(roles.at("planner").reports_done);
+  EXPECT_TRUE(roles.at("planner_b").reports_done);
+  EXPECT_TRUE(roles.at("controller").needs_grant);
 }

@@ -66,7 +66,9 @@ void configure(cosim::ParticipantRuntime& rt) {
   } else if (s.has("target")) {
     s.fail("target", "give either a `target` input or a `target` setting, not both");
   }
-  rt.declare_memoryless();  // a swap hands over nothing yet (issue 18: planner standbys)
+  // A shadowing standby got the same states and targets and planned each itself: a swap or a
+  // failover has nothing to hand over (docs/planner.md).
+  rt.declare_memoryless();
 
   auto& state = rt.input<cosim::TendonArmState>("state");
   auto& target = rt.event_input<cosim::TendonTarget>("target");

@@ -288,8 +288,20 @@ class EventOutput final : public OutputPortBase {
     send(ctx.step, next_step, true, T{});
   }
   StepIndex promised() const { return promise_.promised(); }
-  void republish(StepIndex) override {}  // event producers have no standbys (StepGraph)
+  // A standby's samples are already on the wire when it shadows (consumers keep every
+  // instance's stream, EventInput); a silent one tells its promise at its first active step
+  // (cover).
+  void republish(StepIndex) override {}
   void cover(StepIndex k) override {
+    if (!told_ && *active_) {
+      // Promoted from a silent standby: its consumers have heard nothing from it. What it holds
+      // is its promise, re-sent as it stands (a stream that starts here accepts it).
+      Stamped<T> s{
+          SampleHeader{k, *name_, false, 0, 0, 1, std::max(promise_.promised(), k + 1), true}, T{}};
+      writer_.write(s);
+      ++promises_;
+      told_ = true;
+    }
     if (promise_.needs_promise(k)) send(k, k + 1, true, T{});
   }
   std::string summary() const override {
@@ -302,11 +314,14 @@ class EventOutput final : public OutputPortBase {
   void send(StepIndex step, StepIndex next_step, bool promise_only, const T& value) {
     promise_.check(step, next_step);
     Stamped<T> s{SampleHeader{step, *name_, !*active_, 0, 0, 1, next_step, promise_only}, value};
-    if (*active_ || *shadow_) writer_.write(s);  // throws WireBoundError: nothing promised
+    const bool write = *active_ || *shadow_;
+    if (write) writer_.write(s);  // throws WireBoundError: nothing promised
     promise_.sent(step, next_step);
+    told_ = write;  // a written sample carries the promise as it now stands
     ++(promise_only ? promises_ : values_);
   }
   std::string port_;
+  bool told_ = true;  // consumers hold the current promise (false: a silent standby's)
   std::int64_t values_ = 0;
   std::int64_t promises_ = 0;
   const std::string* name_ = nullptr;
