@@ -266,9 +266,13 @@ TEST(Faults, PausePolicyWaitsForAReplacementUnderTheSameNameAndContinues) {
   const std::string run_id = wait_for_run_id(dir);
   ASSERT_GT(kill_participant_after(dir, 500, "controller"), 0) << read_file(dir + ".log");
   // The run waits: no step completes until a replacement joins (by hand, as an operator would).
+  // The steps already in flight when the kill landed (up to a lookahead window of 8, whose
+  // outputs the controller had published) complete first, within milliseconds; from then on
+  // the recording does not grow.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const auto m_rows = rows_of(dir + "/plant.state.csv");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  EXPECT_LE(rows_of(dir + "/plant.state.csv"), m_rows + 1);
+  EXPECT_EQ(rows_of(dir + "/plant.state.csv"), m_rows);
   const auto repl =
       run_command(bin_dir() + "/cmg_time_optimal --name controller --run " + run_id, 120);
   EXPECT_EQ(repl.exit_code, 0) << repl.output;
