@@ -11,14 +11,14 @@ EventTimeline::Added EventTimeline::add(StepIndex step, StepIndex next_step, boo
   // after consumers may have read those steps as settled, so it cannot count.
   if (step < promised_) return Added::broke_promise;
   promised_ = next_step;
-  if (has_value) values_[step] = true;
+  if (has_value) values_.insert(step);
   return Added::accepted;
 }
 
 std::optional<StepIndex> EventTimeline::value_step(StepIndex k) const {
   auto it = values_.upper_bound(k);
   if (it == values_.begin()) return std::nullopt;
-  return std::prev(it)->first;
+  return *std::prev(it);
 }
 
 void EventTimeline::drop_before(StepIndex k) {

@@ -17,8 +17,8 @@
 // schedule, a planner waiting on its target input, a planning delay) sends nothing in between.
 #include <cstdint>
 #include <limits>
-#include <map>
 #include <optional>
+#include <set>
 
 #include "cosim/sim_time.hpp"
 
@@ -49,11 +49,11 @@ class EventTimeline {
   // Forgets the values that no step >= k can read (all but the one holding at k).
   void drop_before(StepIndex k);
   // The steps of the values held (for the port's storage, kept in step with this).
-  const std::map<StepIndex, bool>& values() const { return values_; }
+  const std::set<StepIndex>& values() const { return values_; }
 
  private:
   StepIndex promised_ = 0;
-  std::map<StepIndex, bool> values_;  // steps with a value
+  std::set<StepIndex> values_;  // steps with a value
 };
 
 // The writer's side: which samples it may send and when it must send a promise-only one.
