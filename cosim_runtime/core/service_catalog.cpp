@@ -75,8 +75,11 @@ void check_tendon_sensor(const Settings& s, const Scenario& sc) {
 
 void check_tendon_planner(const Settings& s, const Scenario&) {
   const std::string method = s.get_string("planner", "fast");
-  if (method != "fast" && method != "memo")
-    s.fail("planner", "unknown planner method '" + method + "' (known: fast, memo)");
+  if (method != "fast" && method != "memo" && method != "table")
+    s.fail("planner", "unknown planner method '" + method + "' (known: fast, memo, table)");
+  if (method != "table")
+    for (const char* key : {"table", "gain_table"})
+      if (s.has(key)) s.fail(key, "is read only with planner: table");
   if (s.get_duration("planning_delay", 0) < 0) s.fail("planning_delay", "must be >= 0");
   const std::string promise = s.get_string("promise", "ahead");
   if (promise != "ahead" && promise != "step")
@@ -309,7 +312,12 @@ std::vector<ServiceSpec> build_catalog() {
          "{theta, phi, psi} in rad"},
         {"planner", SettingKind::string,
          "time-optimal planner: fast (Gauss-Newton, default) | memo (the memo's conjugate "
-         "gradient)"},
+         "gradient) | table (the memo's tables, sections 6.2-6.4: moves from upright rest "
+         "only)"},
+        {"table", SettingKind::string,
+         "planner: table: trajectory table file (tendon_design); absent: built at start"},
+        {"gain_table", SettingKind::string,
+         "planner: table: gain table file (tendon_design); absent: built at start"},
         {"planning_delay", SettingKind::duration,
          "simulated time from a target to its plan (default 0; rounded up to whole steps)"},
         {"promise", SettingKind::string,

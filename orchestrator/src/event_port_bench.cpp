@@ -2,9 +2,11 @@
 // DDS: the one-way time (round trip / 2, cosim_pingpong) of a sample the size of the largest
 // plan the wire type carries and of the Figure 4-1 plan, per vendor pair, against the 5 ms step.
 // (b) The tendon move with the planner as its own process, whose plan port is idle after
-// step 0, against the single-process controller (one process fewer) and against the same port
-// made to send a promise-only sample every step (`planner.promise=step`, what a port without
-// promises would cost); best of three alternated runs each (the machine is shared and noisy).
+// step 0, against: the single-process controller (one process fewer); the same processes with
+// the single-process controller, which reads no plan (the planner still runs and steps, nobody
+// waits on its port: the run without the event port); and the same port made to send a
+// promise-only sample every step (`planner.promise=step`, what a port without promises would
+// cost). Best of three alternated runs each (the machine is shared and noisy).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -80,6 +82,10 @@ int run_event_port_bench(const BenchRequest& rq) {
   const std::vector<Case> cases = {
       {"one process", "tendon_move.yaml", {}},
       {"planner, idle port", "tendon_move_planner.yaml", {}},
+      {"planner, plan not read",
+       "tendon_move_planner.yaml",
+       {"controller.service=tendon_two_phase", "controller.inputs={state: plant.state}",
+        "controller.target={alpha: 30, beta: 45, psi: 0}"}},
       {"planner, promise/step", "tendon_move_planner.yaml", {"planner.promise=step"}}};
   std::vector<double> best(cases.size(), 0.0);
   std::vector<std::pair<long, long>> samples(cases.size());

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -59,6 +60,41 @@ long settle_step(const cosim::CsvTable& state, long begin, long end, double thet
   return settled;
 }
 
+// tendon_targets.yaml with `extra_participants` inserted before its recorder and `tail`
+// appended, written to DIR/scenario_in.yaml (tests of standbys the shipped file does not have).
+std::string targets_scenario_with(const std::string& dir, const std::string& extra_participants,
+                                  const std::string& tail) {
+  std::string text = read_file(scenario("tendon_targets"));
+  const auto at = text.find("  recorder:\n");
+  EXPECT_NE(at, std::string::npos);
+  text.insert(at, extra_participants);
+  // Beside the run directory, which run_file() makes afresh.
+  const std::string path =
+      (fs::path(dir).parent_path() / (fs::path(dir).filename().string() + "_scenario.yaml"))
+          .string();
+  std::ofstream(path) << text << tail;
+  return path;
+}
+
+std::string run_file(const std::string& dir_name, const std::string& path,
+                     const std::vector<std::string>& extra) {
+  const std::string dir = scratch_dir(dir_name);
+  std::vector<std::string> args = {"run", path, "--out", dir, "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto r = run_cosim(args, 300);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_manifest(dir)["status"], "completed") << r.output;
+  return dir;
+}
+
+const char* const kStandbyExecutor = R"(  controller_b:
+    service: tendon_plan_executor
+    role: controller
+    standby: true
+    shadow: true
+    inputs: {state: plant.state, plan: planner.plan}
+)";
+
 }  // namespace
 
 class TendonPlannerVendors : public ::testing::TestWithParam<const char*> {};
@@ -105,6 +141,7 @@ TEST(TendonPlanner, ThreeTargetsAreEachReachedBeforeTheNextStarts) {
   ASSERT_EQ(plans.rows.size(), 3u);
   const long starts[] = {0, 300, 600};
   const double polar[3][2] = {{30, 45}, {20, 135}, {10, 270}};
+  const auto manifest = read_manifest(dir);
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(targets.rows[static_cast<std::size_t>(i)][0], starts[i]);
     EXPECT_EQ(plans.rows[static_cast<std::size_t>(i)][0], starts[i]);
@@ -114,6 +151,13 @@ TEST(TendonPlanner, ThreeTargetsAreEachReachedBeforeTheNextStarts) {
     const long settled = settle_step(state, starts[i], end, theta, phi, 0.0, 0.01);
     EXPECT_GE(settled, 0) << "target " << i + 1 << " not held within 0.01 rad before step " << end;
     EXPECT_LT(settled, end - 20) << "target " << i + 1;
+    // The manifest's metrics per target say the same (counted from the target's time).
+    const auto& metrics = manifest["metrics"];
+    ASSERT_TRUE(metrics.contains("targets")) << metrics.dump();
+    const auto& t = metrics["targets"][static_cast<std::size_t>(i)];
+    EXPECT_EQ(t["target_id"], i + 1);
+    EXPECT_NEAR(t["settle_time_s"].get<double>(), (settled - starts[i]) * 0.005, 1e-9) << i;
+    EXPECT_EQ(metrics["target_" + std::to_string(i + 1) + "_settle_time_s"], t["settle_time_s"]);
   }
   const auto m = read_manifest(dir);
   EXPECT_EQ(events_of_kind(m, "planning").size(), 3u);
@@ -246,4 +290,114 @@ TEST(TendonPlanner, AKilledPlannerFailsOverAndTheRegulatorHoldsWithoutAGap) {
   const auto state = cosim::read_csv_table(dir + "/plant.state.csv");
   const auto [theta, phi] = joint(10, 270);
   EXPECT_GE(settle_step(state, 600, 900, theta, phi, 0.0, 0.01), 0);
+}
+
+// planner: table, the memo's own scheme as a planner process: the plant sees exactly what the
+// single-process controller in table mode gives it (tendon_move.yaml, mode table).
+TEST(TendonPlanner, TheTableMethodMakesTheMoveOfTheSingleProcessTableMode) {
+  const std::string single =
+      run_scenario("planner_table_single", "tendon_move", {"--set", "controller.mode=table"});
+  const std::string split = run_scenario("planner_table_split", "tendon_move_planner",
+                                         {"--set", "planner.planner=table"});
+  for (const char* f : {"plant.state.csv", "plant.outputs.csv", "controller.command.csv"})
+    expect_same_file(single + "/" + f, split + "/" + f);
+  const auto planning = events_of_kind(read_manifest(split), "planning");
+  ASSERT_EQ(planning.size(), 1u);
+  const std::string d = planning[0]["detail"];
+  EXPECT_NE(d.find("table: region"), std::string::npos) << d;
+  EXPECT_NE(d.find("tables (15:1,45:8, 9 regions) built at start"), std::string::npos) << d;
+}
+
+// The tables hold moves from upright rest only: in tendon_targets.yaml the first target is
+// planned, the two that arrive with the arm at a previous target are refused (naming the
+// state), and the executor holds the first target to the end.
+TEST(TendonPlanner, TheTableMethodRefusesATargetAwayFromUprightRest) {
+  const std::string dir =
+      run_scenario("planner_table_targets", "tendon_targets", {"--set", "planner.planner=table"});
+  EXPECT_EQ(cosim::read_csv_table(dir + "/planner.plan.csv").rows.size(), 1u);
+  const auto m = read_manifest(dir);
+  const auto refused = events_of_kind(m, "plan_refused");
+  ASSERT_EQ(refused.size(), 2u) << m["events"].dump(1);
+  for (const auto& e : refused) {
+    const std::string d = e["detail"];
+    EXPECT_NE(d.find("the memo's tables hold moves from upright rest only"), std::string::npos)
+        << d;
+    EXPECT_NE(d.find("the executor keeps its current target"), std::string::npos) << d;
+  }
+  EXPECT_EQ(refused[0]["step"], 300);
+  EXPECT_EQ(cosim::read_csv_table(dir + "/controller.command.csv").rows.size(), 900u);
+  const auto state = cosim::read_csv_table(dir + "/plant.state.csv");
+  const auto [theta, phi] = joint(30, 45);
+  EXPECT_GE(settle_step(state, 0, 900, theta, phi, 0.0, 0.01), 0);
+  EXPECT_TRUE(m["metrics"]["target_2_settle_time_s"].is_null()) << m["metrics"].dump();
+  EXPECT_FALSE(m["metrics"]["target_1_settle_time_s"].is_null()) << m["metrics"].dump();
+}
+
+// A shadowing standby executor gets the same states and plans and computes the same commands
+// (the executor is memoryless): a live swap in the middle of the second move, or a failover of
+// the killed executor, leaves the plant's recording byte-identical to the run without a standby.
+TEST(TendonPlanner, AStandbyExecutorTakesOverMidMoveWithoutChangingABit) {
+  const std::string reference = run_scenario("planner_executor_reference", "tendon_targets", {});
+  const std::string dir = scratch_dir("planner_executor_swap");
+  const std::string file =
+      targets_scenario_with(dir, kStandbyExecutor,
+                            "swaps:\n  - {at: 1.6s, role: controller, to: controller_b}\n"
+                            "faults: {lease: 1s, step_deadline: 10s, policy: failover}\n");
+  const std::string swapped = run_file("planner_executor_swap", file, {});
+  const auto swaps = events_of_kind(read_manifest(swapped), "swap");
+  ASSERT_EQ(swaps.size(), 1u);
+  EXPECT_EQ(swaps[0]["step"], 320);  // 0.1 s into the second move's open loop
+  for (const char* f : {"plant.state.csv", "plant.outputs.csv"})
+    expect_same_file(reference + "/" + f, swapped + "/" + f);
+  const auto b = cosim::read_csv_table(swapped + "/controller_b.command.csv");
+  ASSERT_EQ(b.rows.size(), 900u);
+  const auto shadow = static_cast<std::size_t>(b.require_column("shadow"));
+  EXPECT_EQ(b.rows[319][shadow], 1.0);
+  EXPECT_EQ(b.rows[320][shadow], 0.0);
+
+  const std::string fo_dir = scratch_dir("planner_executor_failover");
+  const pid_t pid = start_background(bin_dir() + "/cosim",
+                                     {"run", file, "--out", fo_dir, "--quiet", "--set", "swaps=[]",
+                                      "--pace", "1"},  // real time: the kill lands mid-run
+                                     fo_dir + ".log");
+  ASSERT_FALSE(wait_for_run_id(fo_dir).empty()) << read_file(fo_dir + ".log");
+  ASSERT_TRUE(wait_for_lines(fo_dir + "/plant.state.csv", 400)) << read_file(fo_dir + ".log");
+  const auto k = run_cosim({"kill", fo_dir, "--participant", "controller", "--signal", "KILL"});
+  EXPECT_EQ(k.exit_code, 0) << k.output;
+  EXPECT_EQ(wait_exit(pid), 0) << read_file(fo_dir + ".log");
+  const auto m = read_manifest(fo_dir);
+  EXPECT_EQ(m["status"], "completed");
+  const auto fo = events_of_kind(m, "failover");
+  ASSERT_EQ(fo.size(), 1u) << m["events"].dump(1);
+  EXPECT_EQ(fo[0]["to"], "controller_b");
+  for (const char* f : {"plant.state.csv", "plant.outputs.csv"})
+    expect_same_file(reference + "/" + f, fo_dir + "/" + f);
+}
+
+// A standby planner that is not shadowing (shadow: false) has sent nothing when it is promoted
+// while a delayed plan is still queued (target 2 at step 300, its plan due at step 320, the swap
+// at step 310). It planned the target itself, re-sends its promise at its first active step, and
+// sends the plan when due: the plant's recording is byte-identical to the run without a standby.
+TEST(TendonPlanner, ASilentStandbyPromotedWithADelayedPlanQueuedSendsItWhenDue) {
+  const std::vector<std::string> delay = {"--set", "planner.planning_delay=100ms"};
+  const std::string reference = run_scenario("planner_silent_reference", "tendon_targets", delay);
+  const std::string dir = run_scenario(
+      "planner_silent_swap", "tendon_targets_swap",
+      {"--set", "planner.planning_delay=100ms", "--set", "planner_b.planning_delay=100ms", "--set",
+       "planner_b.planner=fast", "--set", "planner_b.shadow=false", "--set",
+       "swaps=[{at: 1.55s, role: planner, to: planner_b}]"});
+  const auto swaps = events_of_kind(read_manifest(dir), "swap");
+  ASSERT_EQ(swaps.size(), 1u);
+  EXPECT_EQ(swaps[0]["step"], 310);
+  for (const char* f : {"plant.state.csv", "controller.command.csv"})  // what the swap records
+    expect_same_file(reference + "/" + f, dir + "/" + f);
+  const auto b = cosim::read_csv_table(dir + "/planner_b.plan.csv");
+  ASSERT_EQ(b.rows.size(), 2u);  // silent before the swap: plans 2 and 3 only
+  EXPECT_EQ(b.rows[0][0], 320.0);
+  EXPECT_EQ(b.rows[1][0], 620.0);
+  const auto a = cosim::read_csv_table(dir + "/planner.plan.csv");
+  ASSERT_FALSE(a.rows.empty());
+  EXPECT_EQ(a.rows[0][0], 20.0);
+  const auto shadow = static_cast<std::size_t>(a.require_column("shadow"));
+  for (std::size_t i = 1; i < a.rows.size(); ++i) EXPECT_EQ(a.rows[i][shadow], 1.0) << i;
 }

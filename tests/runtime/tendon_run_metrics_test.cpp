@@ -74,4 +74,43 @@ TEST(TendonRunMetrics, PeaksAndSaturationUnderFeedbackOnly) {
   EXPECT_TRUE(j["settle_time_s"].is_null());  // the arm never came near the target
 }
 
+// Several moves (tendon_targets.yaml): each target is measured on its own rows, from the step
+// it was recorded at to the next one's, its settle time counted from its own time; a
+// standby's shadow rows of the target signal are not targets.
+TEST(TendonRunMetrics, SeveralTargetsAreMeasuredEachOnItsOwnRows) {
+  const cosim::TendonJointSetpoint second{0.1, -0.2, 0.0};
+  const auto s = state_table({{0, 0, 0},
+                              {0.3, 0.2, 0.0},
+                              {0.4, 0.3, 0.0},  // target 1 reached at t = 0.2
+                              {0.4, 0.3, 0.0},  // target 2 from t = 0.3, never reached
+                              {0.3, 0.0, 0.0},
+                              {0.2, -0.1, 0.0}});
+  cosim::CsvTable targets;
+  targets.header = {"step", "t", "target_id", "theta", "phi", "psi", "shadow"};
+  targets.rows = {{0, 0.0, 1, kTarget.theta, kTarget.phi, 0, 0},
+                  {0, 0.0, 1, kTarget.theta, kTarget.phi, 0, 1},  // a standby's copy
+                  {3, 0.3, 2, second.theta, second.phi, 0, 0}};
+  const auto m = cosim::compute_tendon_target_metrics(s, nullptr, targets, {}, {});
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[0].target_id, 1);
+  ASSERT_TRUE(m[0].settle_after_s.has_value());
+  EXPECT_DOUBLE_EQ(*m[0].settle_after_s, 0.2);
+  EXPECT_DOUBLE_EQ(m[0].end_s, 0.2);  // its last row, before target 2's step
+  EXPECT_EQ(m[0].metrics.final_error, 0.0);
+  EXPECT_EQ(m[1].target_id, 2);
+  EXPECT_DOUBLE_EQ(m[1].at_s, 0.3);
+  EXPECT_FALSE(m[1].settle_after_s.has_value());
+  EXPECT_NEAR(m[1].metrics.final_error, std::hypot(0.1, 0.1), 1e-15);
+  cosim::TendonMetricsOptions o;
+  o.steps_planned = 6;
+  const auto j = cosim::tendon_targets_to_json(m, 6, o);
+  EXPECT_TRUE(j["settle_time_s"].is_null());  // target 2 never settled
+  EXPECT_EQ(j["target_1_settle_time_s"], 0.2);
+  EXPECT_TRUE(j["target_2_settle_time_s"].is_null());
+  EXPECT_EQ(j["target_theta"], second.theta);
+  EXPECT_EQ(j["targets"].size(), 2u);
+  EXPECT_FALSE(j["diverged"]);
+  EXPECT_TRUE(cosim::tendon_targets_to_json(m, 5, o)["diverged"]);  // stopped a step early
+}
+
 }  // namespace

@@ -4,6 +4,13 @@
 // 1 (chapters 3-4, OnlinePlanSource::plan_from) and the LQR of phase 2 at the target (chapter
 // 5), and sends both as one TendonPlan on its event port `plan` (plan_message.hpp).
 //
+//   planner: fast (default) | memo   plan each target online with that method (PlannerOptions)
+//   planner: table   the memo's own scheme (sections 6.2-6.4): the region centre's open loop and
+//                    gain from tables (`table`, `gain_table` files from `tendon_design`, or built
+//                    at start), u_f for the exact target. The tables hold moves from upright rest
+//                    only, so a target arriving when the arm is elsewhere is refused
+//                    (TablePlanSource::plan_from).
+//
 //   input  state   the arm's state (feedthrough: the plan starts from state(k))
 //   input  target  optional TendonTarget events (tendon_target_schedule); without it, the
 //                  `target` setting is planned at step 0
@@ -30,22 +37,31 @@
 #include "plan_message.hpp"
 #include "plan_queue.hpp"
 #include "tendon_controller_settings.hpp"
+#include "tendon_table_settings.hpp"
 #include "tendon_target_settings.hpp"
 
 namespace {
 
 struct Planner {
-  std::unique_ptr<cosim::OnlinePlanSource> source;
+  std::unique_ptr<cosim::OnlinePlanSource> online;      // planner: fast | memo
+  std::shared_ptr<const cosim::TablePlanSource> table;  // planner: table
+  std::string table_note;                               // how the tables were made (first event)
   cosim::PlanQueue<cosim::TendonPlan> queue{0};
   std::optional<cosim::TendonJointSetpoint> own_target;  // the setting, without a target input
   std::int64_t plans = 0;
+
+  cosim::TwoPhasePlan plan_from(const cosim::TendonState& x0,
+                                const cosim::TendonJointSetpoint& target) const {
+    return table ? table->plan_from(x0, target) : online->plan_from(x0, target);
+  }
 };
 
 void configure(cosim::ParticipantRuntime& rt) {
   const cosim::Settings& s = rt.settings();
   cosim::PlannerOptions po;
   po.u_max = cosim::tendon_u_max_from(s);
-  po.method = cosim::tendon_planner_method_from(s);
+  const bool from_tables = s.get_string("planner", "fast") == "table";
+  if (!from_tables) po.method = cosim::tendon_planner_method_from(s, ", table");
   const cosim::TendonLqrOptions lqr = cosim::tendon_lqr_options_from(s);
   const cosim::SimTimeNs delay_ns = s.get_duration("planning_delay", 0);
   if (delay_ns < 0) s.fail("planning_delay", "must be >= 0");
@@ -56,7 +72,12 @@ void configure(cosim::ParticipantRuntime& rt) {
   const bool promise_ahead = s.get_string("promise", "ahead") == "ahead";
 
   auto p = std::make_shared<Planner>();
-  p->source = std::make_unique<cosim::OnlinePlanSource>(po, lqr);
+  if (from_tables) {
+    p->table = cosim::table_plan_source_from(s, po, lqr, p->table_note);
+    std::fprintf(stderr, "planner: planning from the memo's tables%s\n", p->table_note.c_str());
+  } else {
+    p->online = std::make_unique<cosim::OnlinePlanSource>(po, lqr);
+  }
   p->queue = cosim::PlanQueue<cosim::TendonPlan>(delay_steps);
   const cosim::InputWire* target_wire = rt.self().find_input("target");
   if (!target_wire) {
@@ -90,7 +111,7 @@ void configure(cosim::ParticipantRuntime& rt) {
       cosim::require_finite(m, "state", k);
       const cosim::TendonState x0{m.theta, m.phi, m.psi, m.theta_dot, m.phi_dot, m.psi_dot};
       try {
-        const cosim::TwoPhasePlan made = p->source->plan_from(x0, *request);
+        const cosim::TwoPhasePlan made = p->plan_from(x0, *request);
         const cosim::PlanStamp stamp{p->plans + 1, target_id, k, k + p->queue.delay_steps()};
         cosim::TendonPlan msg = cosim::to_message(made, stamp);  // throws past the bound
         ++p->plans;
@@ -103,7 +124,7 @@ void configure(cosim::ParticipantRuntime& rt) {
                       ctx.t(), made.profile.t_f(), made.profile.cells.size(),
                       static_cast<long long>(stamp.start_step), made.planning_s * 1e3,
                       made.source.c_str());
-        rt.report_event(k, "planning", ev);
+        rt.report_event(k, "planning", ev + (p->plans == 1 ? p->table_note : std::string()));
       } catch (const std::exception& e) {
         rt.report_event(k, "plan_refused",
                         "target " + std::to_string(target_id) +

@@ -1,6 +1,8 @@
 #include "table_plan_source.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <stdexcept>
@@ -26,6 +28,23 @@ TablePlanSource TablePlanSource::build(const WorkspacePartition& partition,
   return TablePlanSource(TrajectoryTable::build(partition, planner),
                          GainTable::build(FullTendonModel{planner.parameters}, partition, gains),
                          planner.parameters);
+}
+
+TwoPhasePlan TablePlanSource::plan_from(const TendonState& x0,
+                                        const TendonJointSetpoint& target) const {
+  const double largest =
+      std::max({std::abs(x0.theta), std::abs(x0.phi), std::abs(x0.psi), std::abs(x0.theta_dot),
+                std::abs(x0.phi_dot), std::abs(x0.psi_dot)});
+  if (!(largest <= kRestTolerance)) {
+    char what[300];
+    std::snprintf(what, sizeof(what),
+                  "the memo's tables hold moves from upright rest only, and the arm is at theta "
+                  "= %.4f, phi = %.4f, psi = %.4f rad, rates %.4f, %.4f, %.4f rad/s (rest: all "
+                  "within %g)",
+                  x0.theta, x0.phi, x0.psi, x0.theta_dot, x0.phi_dot, x0.psi_dot, kRestTolerance);
+    throw std::invalid_argument(what);
+  }
+  return plan(target);
 }
 
 TwoPhasePlan TablePlanSource::plan(const TendonJointSetpoint& target) const {

@@ -34,6 +34,15 @@ class TablePlanSource final : public TwoPhasePlanSource {
   // Throws std::invalid_argument: target outside eq. (6.1) or the partition, or no feasible
   // steady state at the target.
   TwoPhasePlan plan(const TendonJointSetpoint& target) const override;
+  // A planner process asking from the arm's state x0 (issue 18): the tables hold moves from
+  // upright rest only (section 6.1, "the manipulator starts from the upright position at
+  // rest"), so x0 must be at rest there (every angle within kRestTolerance rad, every rate
+  // within kRestTolerance rad/s) and the plan is plan(target). Throws std::invalid_argument
+  // naming the state otherwise.
+  TwoPhasePlan plan_from(const TendonState& x0, const TendonJointSetpoint& target) const;
+  // 1e-3 rad (and rad/s): ours. Well inside what the regulator of phase 2 makes up at the end
+  // of the move (the 0.01 rad of the settle checks), and far below any move's start.
+  static constexpr double kRestTolerance = 1e-3;
 
   const TrajectoryTable& trajectories() const noexcept { return trajectories_; }
   const GainTable& gains() const noexcept { return gains_; }

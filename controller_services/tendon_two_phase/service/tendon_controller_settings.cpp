@@ -19,11 +19,12 @@ TendonLqrOptions tendon_lqr_options_from(const Settings& s) {
   return lqr;
 }
 
-PlannerMethod tendon_planner_method_from(const Settings& s) {
+PlannerMethod tendon_planner_method_from(const Settings& s, std::string_view also_known) {
   const std::string method = s.get_string("planner", "fast");
   if (method == "fast") return PlannerMethod::kFast;
   if (method == "memo") return PlannerMethod::kMemoConjugateGradient;
-  s.fail("planner", "unknown planner method '" + method + "' (known: fast, memo)");
+  s.fail("planner", "unknown planner method '" + method + "' (known: fast, memo" +
+                        std::string(also_known) + ")");
 }
 
 }  // namespace cosim

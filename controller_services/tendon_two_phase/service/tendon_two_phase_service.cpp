@@ -12,7 +12,6 @@
 // Events: `planning` (step 0: how the plan was made, its t_f and the planning time), `phase`
 // (the step phase 2 takes over), `saturation` (first clamp of each motor in phase 2).
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -22,12 +21,9 @@
 
 #include "cosim/core/require_finite.hpp"
 #include "cosim/service_registry/service_entries.hpp"
-#include "full_tendon_model.hpp"
 #include "online_plan_source.hpp"
-#if COSIM_TWO_PHASE_TABLE_MODE
-#include "table_plan_source.hpp"
-#endif
 #include "tendon_controller_settings.hpp"
+#include "tendon_table_settings.hpp"
 #include "tendon_target_settings.hpp"
 #include "two_phase_events.hpp"
 #include "two_phase_supervisor.hpp"
@@ -49,38 +45,9 @@ std::shared_ptr<const cosim::TwoPhasePlanSource> make_source(const cosim::Settin
   po.method = cosim::tendon_planner_method_from(s);
   if (mode == "online") return std::make_shared<cosim::OnlinePlanSource>(po, lqr);
   if (mode == "table") {
-#if COSIM_TWO_PHASE_TABLE_MODE
     // The memo's tables: files made by `tendon_design`, or built now for the partition of
     // figure 6-4 (as read in workspace_partition.hpp) when no file is given.
-    cosim::GainTableOptions go;
-    go.lqr = lqr;
-    const std::string traj_path = s.get_string("table", "");
-    const std::string gain_path = s.get_string("gain_table", "");
-    const auto partition = cosim::WorkspacePartition::memo_figure_6_4();
-    const auto t0 = std::chrono::steady_clock::now();
-    try {
-      cosim::TrajectoryTable traj = traj_path.empty() ? cosim::TrajectoryTable::build(partition, po)
-                                                      : cosim::TrajectoryTable::load(traj_path);
-      cosim::GainTable gains = gain_path.empty() ? cosim::GainTable::build(cosim::FullTendonModel{},
-                                                                           traj.partition(), go)
-                                                 : cosim::GainTable::load(gain_path);
-      char n[200];
-      std::snprintf(
-          n, sizeof(n), "; tables (%s, %d regions) %s in %.1f ms",
-          traj.partition().to_string().c_str(), traj.partition().region_count(),
-          traj_path.empty() && gain_path.empty()   ? "built at start"
-          : traj_path.empty() || gain_path.empty() ? "built / loaded"
-                                                   : "loaded",
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      note = n;
-      return std::make_shared<cosim::TablePlanSource>(std::move(traj), std::move(gains));
-    } catch (const std::exception& e) {
-      s.fail(traj_path.empty() && !gain_path.empty() ? "gain_table" : "table",
-             std::string("cannot use the tables: ") + e.what());
-    }
-#else
-    s.fail("mode", "table mode needs the chapter 6 tables library (not built)");
-#endif
+    return cosim::table_plan_source_from(s, po, lqr, note);
   }
   s.fail("mode", "unknown mode '" + mode + "' (known: online, table)");
 }

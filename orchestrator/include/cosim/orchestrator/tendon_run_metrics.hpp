@@ -16,11 +16,20 @@
 //   diverged            the run stopped before its last step (a domain violation: the arm left
 //                       its working space) or the error norm passed metrics.diverge_bound
 //                       (default 1 rad)
+//
+// A run of several moves (tendon_targets.yaml: the planner's targets come from a
+// tendon_target_schedule) is measured per target, on the rows from the step the target was
+// recorded at (the target signal's CSV) up to the next target's: `targets` lists each one's
+// metrics with settle_time_s counted from its own time, and `target_N_settle_time_s` /
+// `target_N_final_error` give the same flat for `cosim sweep`. At the top level settle_time_s
+// is the slowest target's (null when one never settles), the final error is the last
+// target's at the end of the run, peaks and saturation are over the whole run.
 #include <array>
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <vector>
 
 #include "cosim/core/csv_signal_file.hpp"
 #include "cosim/core/scenario.hpp"
@@ -53,6 +62,27 @@ struct TendonRunMetrics {
 TendonRunMetrics compute_tendon_metrics(const CsvTable& state, const CsvTable* command,
                                         const TendonJointSetpoint& target,
                                         const TendonMetricsOptions& options);
+
+// One target of a run of several moves, measured on its rows (see above).
+struct TendonTargetMetrics {
+  std::int64_t target_id = 0;
+  double at_s = 0;                       // the step the target was recorded at, s
+  double end_s = 0;                      // the time of the segment's last row, s
+  std::optional<double> settle_after_s;  // settle time counted from at_s
+  TendonRunMetrics metrics;
+};
+
+// Splits `state` (and `command`) at the rows of `targets` (a TendonTarget CSV: step, t,
+// target_id, theta, phi, psi; standby rows with shadow = 1 are skipped) and measures each
+// segment against its target. `phase_times_s` are the executor's `phase` events (one per plan):
+// a segment's saturation counts from the first one inside it. Throws std::runtime_error on a
+// missing column.
+std::vector<TendonTargetMetrics> compute_tendon_target_metrics(
+    const CsvTable& state, const CsvTable* command, const CsvTable& targets,
+    const std::vector<double>& phase_times_s, const TendonMetricsOptions& options);
+// The run's metrics of several moves: the top level and `targets` above.
+nlohmann::json tendon_targets_to_json(const std::vector<TendonTargetMetrics>& targets,
+                                      std::int64_t rows, const TendonMetricsOptions& options);
 
 // The run's tendon metrics: the first tendon_plant participant, the target and u_max of the
 // participant driving its command (through any actuator channels in between), the controller's
