@@ -20,6 +20,8 @@ add_library(cosim_orchestrator
   src/replay_command.cpp
   src/kill_command.cpp
   src/swap_command.cpp
+  src/pki_command.cpp
+  src/security_documents.cpp
   src/sweep_plan.cpp
   src/sweep_command.cpp
   studies/cmg_table1_study.cpp

@@ -17,6 +17,7 @@ PACKAGES=(
   gnuplot-nox                         # plots
   python3-pandas python3-matplotlib   # the README's Python snippet (tested: readme_python_test)
   libzstd-dev zlib1g-dev              # recording.mcap: zstd chunks, CRC32
+  openssl                             # cosim pki: keys, certificates, S/MIME signatures
   procps iproute2 coreutils
   ethtool                             # the network test bed (deploy/netns): offload off
 )

@@ -11,6 +11,7 @@ add_library(cosim_core
   signal_flag.cpp
   state_blob.cpp
   liveness.cpp
+  security_dir.cpp
 )
 target_include_directories(cosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_link_libraries(cosim_core PUBLIC cosim_types yaml-cpp PRIVATE cosim_warnings)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cosim/core/sample_lags.hpp"
+#include "cosim/core/security_dir.hpp"
 #include "cosim/core/signal_flag.hpp"
 #include "cosim/core/state_blob.hpp"
 
@@ -36,6 +37,8 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
   TransportOptions topts;
   topts.partition = topics::partition(options_.run_id);
   topts.domain = options_.domain;
+  if (!options_.security_dir.empty())
+    topts.security = security_files_for(options_.security_dir, options_.name);
   transport_ = make_transport(options_.vendor, topts);
 
   announce_writer_ =

@@ -163,7 +163,7 @@ void check_plain_name(const SourceLocation& where, const std::string& prefix,
 
 const std::set<std::string> kTopLevelKeys = {"name",   "description",  "step",    "duration",
                                              "seed",   "participants", "metrics", "swaps",
-                                             "faults", "hosts"};
+                                             "faults", "hosts",        "security"};
 
 std::vector<std::string> split_dots(const std::string& key) {
   std::vector<std::string> parts;
@@ -290,6 +290,23 @@ void parse_faults(Scenario& sc, const YAML::Node& n, const std::string& origin) 
   if (!sc.faults.policy.empty() && sc.faults.policy != "failover" && sc.faults.policy != "abort" &&
       sc.faults.policy != "pause")
     f.fail("policy", "must be failover, abort or pause, got '" + sc.faults.policy + "'");
+}
+
+void parse_security(Scenario& sc, const YAML::Node& n, const std::string& origin) {
+  if (!n.IsDefined() || n.IsNull()) return;
+  if (!n.IsMap())
+    throw ScenarioError(location_of(n, origin),
+                        "security: expected a mapping {dir: PATH} (PATH made by `cosim pki init`)");
+  for (const auto& kv : n)
+    if (kv.first.as<std::string>() != "dir")
+      throw ScenarioError(
+          location_of(kv.first, origin),
+          "security: unknown key '" + kv.first.as<std::string>() + "' (known: dir)");
+  const YAML::Node dir = n["dir"];
+  if (!dir.IsDefined() || !dir.IsScalar() || dir.as<std::string>().empty())
+    throw ScenarioError(location_of(n, origin),
+                        "security: `dir` is missing: the directory `cosim pki init` made");
+  sc.security_dir = dir.as<std::string>();
 }
 
 void parse_hosts(Scenario& sc, const YAML::Node& n, const std::string& origin) {
@@ -567,6 +584,7 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
   parse_faults(sc, root["faults"], origin);
   parse_swaps(sc, root["swaps"], origin);
   parse_hosts(sc, root["hosts"], origin);
+  parse_security(sc, root["security"], origin);
   check_placement(sc);
   return sc;
 }

@@ -10,6 +10,7 @@
 #include "cosim/core/command_line.hpp"
 #include "cosim/core/run_id.hpp"
 #include "cosim/core/run_service.hpp"
+#include "cosim/core/security_dir.hpp"
 #include "cosim/core/signal_flag.hpp"
 
 namespace cosim {
@@ -31,6 +32,9 @@ int service_main(int argc, char** argv, const ServiceEntry& service) {
   app.add_option("--config-timeout", config_timeout_s,
                  "seconds to wait for the orchestrator's run configuration")
       ->capture_default_str();
+  app.add_option("--security", opts.security_dir,
+                 "DDS-Security: the run's directory from `cosim pki init` (this participant's "
+                 "identity is identities/NAME)");
   app.add_flag("--die-with-parent", die_with_parent,
                "exit when the launching process dies (set by cosim run)");
   if (const auto stop = parse_command_line(app, argc, argv, kExitBadConfig)) return *stop;
@@ -49,6 +53,13 @@ int service_main(int argc, char** argv, const ServiceEntry& service) {
     return kExitBadConfig;
   }
   opts.vendor = parse_vendor(vendor);
+  if (!opts.security_dir.empty()) {
+    if (const auto missing =
+            missing_security_file(security_files_for(opts.security_dir, opts.name), opts.name)) {
+      std::fprintf(stderr, "error: --security: cannot read %s\n", missing->c_str());
+      return kExitBadConfig;
+    }
+  }
   if (die_with_parent) prctl(PR_SET_PDEATHSIG, SIGTERM);
   signal_flag().install();
   opts.config_timeout = std::chrono::seconds(config_timeout_s);

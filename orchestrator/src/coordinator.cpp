@@ -57,6 +57,7 @@ Coordinator::Coordinator(Vendor vendor, const RunConfig& config, std::uint32_t d
   TransportOptions topts;
   topts.partition = topics::partition(config.run_id);
   topts.domain = domain;
+  topts.security = options_.security;
   transport_ = make_transport(vendor, topts);
   if (options_.run_id_check.count() > 0) refuse_if_run_id_in_use(options_.run_id_check);
   {

@@ -17,6 +17,7 @@
 #include "cosim/orchestrator/delay_studies.hpp"
 #include "cosim/orchestrator/kill_command.hpp"
 #include "cosim/orchestrator/latency_command.hpp"
+#include "cosim/orchestrator/pki_command.hpp"
 #include "cosim/orchestrator/plot_command.hpp"
 #include "cosim/orchestrator/replay_command.hpp"
 #include "cosim/orchestrator/run_session.hpp"
@@ -38,6 +39,9 @@ void add_run_options(CLI::App& cmd, cosim::RunRequest& rq, std::vector<std::stri
   cmd.add_option("--domain", rq.domain, "DDS domain id")->capture_default_str();
   cmd.add_option("--join-timeout", rq.join_timeout_s, "seconds to wait for every participant")
       ->capture_default_str();
+  cmd.add_option("--security", rq.security_dir,
+                 "DDS-Security: the directory `cosim pki init` made (overrides the scenario's "
+                 "security: {dir})");
   cmd.add_flag("--quiet", rq.quiet, "no progress lines");
   cmd.add_option("--window", rq.window,
                  "STEPS granted at once (lookahead), 1 to " +
@@ -132,6 +136,8 @@ int main(int argc, char** argv) {
   swap->add_option("--dds", swap_cmd.dds, "DDS vendor to ask with (when RUN is a run id)")
       ->check(CLI::IsMember({"fast", "cyclone"}))
       ->capture_default_str();
+  swap->add_option("--security", swap_cmd.security_dir,
+                   "DDS-Security directory of the run (default: the run's, from run.json)");
   swap->add_option("--timeout", swap_cmd.timeout_s, "seconds to wait for the answer")
       ->capture_default_str();
 
@@ -254,6 +260,22 @@ int main(int argc, char** argv) {
                    "TERM, KILL, STOP, CONT, INT, HUP, USR1, USR2 or a number")
       ->capture_default_str();
 
+  cosim::PkiRequest pki_rq;
+  std::vector<std::string> pki_sets;
+  auto* pki = app.add_subcommand(
+      "pki", "DDS-Security for secured runs: a CA, identities and signed documents");
+  pki->require_subcommand(1);
+  auto* pki_init = pki->add_subcommand(
+      "init",
+      "make (or complete) DIR for a scenario: a CA, one identity per participant and for the "
+      "orchestrator and cosim swap, the governance and each identity's permissions from the "
+      "wiring, all signed; existing identities are kept");
+  pki_init->add_option("dir", pki_rq.dir, "the security directory")->required();
+  pki_init->add_option("--scenario", pki_rq.scenario_path, "scenario file (YAML)")->required();
+  pki_init->add_option("--set", pki_sets, "override KEY=VALUE (repeatable)");
+  pki_init->add_option("--days", pki_rq.days, "validity of the certificates and permissions")
+      ->capture_default_str();
+
   if (const auto stop = cosim::parse_command_line(app, argc, argv, cosim::kRunBadInput))
     return *stop;
 
@@ -274,6 +296,15 @@ int main(int argc, char** argv) {
     if (*validate) {
       const auto sc = cosim::load_scenario_file(validate_path, overrides(validate_sets));
       const auto graph = cosim::StepGraph::build(sc);
+      if (!sc.security_dir.empty()) {
+        // The vendors the scenario itself fixes (`dds:`); --dds decides the others at run time.
+        std::vector<std::string> fixed;
+        for (const auto& p : sc.participants) fixed.push_back(p.dds);
+        if (const auto why = cosim::secured_mixed_vendors(sc, fixed)) {
+          std::fprintf(stderr, "error: security: %s\n", why->c_str());
+          return cosim::kRunBadInput;
+        }
+      }
       std::printf("%s: ok: %zu participants, %lld steps of %lld ns; step order:", sc.name.c_str(),
                   sc.participants.size(), static_cast<long long>(sc.steps),
                   static_cast<long long>(sc.step_ns));
@@ -299,6 +330,10 @@ int main(int argc, char** argv) {
       if (bench_rq.event_ports) return cosim::run_event_port_bench(bench_rq);
       return bench_rq.sweep_runs > 0 ? cosim::run_sweep_bench(bench_rq)
                                      : cosim::run_bench(bench_rq);
+    }
+    if (*pki_init) {
+      pki_rq.overrides = overrides(pki_sets);
+      return cosim::run_pki_init(pki_rq);
     }
     if (*swap) return cosim::run_swap_command(swap_cmd);
     if (*plot) return cosim::run_plot_command(plot_rq);

@@ -17,6 +17,7 @@
 #include "cosim/core/participant_runtime.hpp"
 #include "cosim/core/recording_format.hpp"
 #include "cosim/core/run_id.hpp"
+#include "cosim/core/security_dir.hpp"
 #include "cosim/core/signal_flag.hpp"
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/cmg_run_metrics.hpp"
@@ -75,6 +76,29 @@ std::vector<std::string> assign_vendors(const Scenario& sc, const std::string& d
   }
   return v;
 }
+
+}  // namespace
+
+std::optional<std::string> secured_mixed_vendors(const Scenario& sc,
+                                                 const std::vector<std::string>& vendors) {
+  std::string cyclone, fast;
+  for (std::size_t i = 0; i < vendors.size(); ++i) {
+    const std::string who = i < sc.participants.size()
+                                ? "participant '" + sc.participants[i].name + "'"
+                                : std::string("the orchestrator");
+    if (vendors[i] == "cyclone" && cyclone.empty()) cyclone = who;
+    if (vendors[i] == "fast" && fast.empty()) fast = who;
+  }
+  if (cyclone.empty() || fast.empty()) return std::nullopt;
+  return "a secured run needs one DDS vendor for all its processes, and " + cyclone +
+         " is on cyclone while " + fast +
+         " is on fast: Fast DDS 2.9 and Cyclone DDS 0.10 complete the DDS-Security handshake "
+         "only when the Cyclone side initiates it, and which side initiates follows the "
+         "participants' GUIDs (derived from the certificate subjects), so the run would never "
+         "join; run it with --dds cyclone or --dds fast";
+}
+
+namespace {
 
 // Swaps and failovers, step by step: "step 200 (t = 1 s): controller -> controller_b
 // (scheduled)".
@@ -196,6 +220,34 @@ int execute_run(const RunRequest& rq) {
       return kRunBadInput;
     }
   }
+  // DDS-Security: every identity of the run is checked before anything starts.
+  const std::string security_dir = rq.security_dir.empty() ? sc.security_dir : rq.security_dir;
+  std::string security_abs;
+  if (!security_dir.empty()) {
+    if (rq.inproc) {
+      std::fprintf(stderr,
+                   "error: --inproc runs over no network, so it has no DDS-Security: run the "
+                   "secured scenario without --inproc\n");
+      return kRunBadInput;
+    }
+    std::vector<std::string> v = assign_vendors(sc, rq.dds, false);
+    v.push_back(rq.dds == "fast" || rq.dds == "mixed" ? "fast" : "cyclone");  // the orchestrator
+    if (const auto why = secured_mixed_vendors(sc, v)) {
+      std::fprintf(stderr, "error: security: %s\n", why->c_str());
+      return kRunBadInput;
+    }
+    security_abs = fs::absolute(security_dir).lexically_normal().string();
+    std::vector<std::string> identities = {kOrchestratorIdentity};
+    for (const auto& p : sc.participants) identities.push_back(p.name);
+    for (const auto& id : identities)
+      if (const auto missing = missing_security_file(security_files_for(security_abs, id), id)) {
+        std::fprintf(stderr,
+                     "error: security: cannot read %s; make the identities with `cosim pki init "
+                     "%s --scenario %s`\n",
+                     missing->c_str(), security_dir.c_str(), rq.scenario_path.c_str());
+        return kRunBadInput;
+      }
+  }
   RunConfig cfg;
   cfg.run_id = rq.run_id.empty() ? make_run_id(sc.name) : rq.run_id;
   // The id names the DDS partition: a pattern would reach other runs (a generated id carries
@@ -257,6 +309,8 @@ int execute_run(const RunRequest& rq) {
     return kRunBadInput;
   }
   copts.pace = rq.pace;
+  if (!security_abs.empty())
+    copts.security = security_files_for(security_abs, kOrchestratorIdentity);
   if (rq.window < 0 || rq.window > topics::kMaxWindow) {
     std::fprintf(stderr, "error: --window must be 1 to %d (1 = strict lock step), got %d\n",
                  topics::kMaxWindow, rq.window);
@@ -328,11 +382,13 @@ int execute_run(const RunRequest& rq) {
             {"scenario", sc.name},
             {"step_ns", sc.step_ns},
             {"files", run_files(sc, rq.launch && !rq.inproc)}};
+    if (!security_abs.empty()) live["security_dir"] = security_abs;
     rundir->write_file("run.json", live.dump(2) + "\n");
   } catch (const RunDirectoryWriteError& e) {
     write_failures.push_back(e.what());
   }
 
+  const std::string security_flag = security_abs.empty() ? "" : " --security " + security_abs;
   // Processes, or threads of this process (--inproc).
   ProcessLauncher* processes = nullptr;
   InprocLauncher* threads = nullptr;
@@ -381,24 +437,25 @@ int execute_run(const RunRequest& rq) {
           // A host `cosim run` cannot reach: the participant is started there by hand.
           std::string env;
           for (const auto& v : placement->files_of(p).environment()) env += v + " ";
-          std::printf("start %s on %s with:\n  %s%s --name %s --run %s --dds %s --domain %u\n",
+          std::printf("start %s on %s with:\n  %s%s --name %s --run %s --dds %s --domain %u%s\n",
                       p.name.c_str(), placement->where(p).c_str(), env.c_str(),
                       svc->executable.c_str(), p.name.c_str(), cfg.run_id.c_str(),
-                      vendors[i].c_str(), rq.domain);
+                      vendors[i].c_str(), rq.domain, security_flag.c_str());
           std::fflush(stdout);
           continue;
         }
         prefix = *how;
       }
-      const std::vector<std::string> args = {"--name",
-                                             p.name,
-                                             "--run",
-                                             cfg.run_id,
-                                             "--dds",
-                                             vendors[i],
-                                             "--domain",
-                                             std::to_string(rq.domain),
-                                             "--die-with-parent"};
+      std::vector<std::string> args = {"--name",
+                                       p.name,
+                                       "--run",
+                                       cfg.run_id,
+                                       "--dds",
+                                       vendors[i],
+                                       "--domain",
+                                       std::to_string(rq.domain),
+                                       "--die-with-parent"};
+      if (!security_abs.empty()) args.insert(args.end(), {"--security", security_abs});
       try {
         const ChildProcess& c =
             processes->start(p.name, bin + "/" + svc->executable, args,
@@ -428,9 +485,9 @@ int execute_run(const RunRequest& rq) {
     std::printf("run id: %s\nstart each participant with:\n", cfg.run_id.c_str());
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
       const auto& p = sc.participants[i];
-      std::printf("  %s --name %s --run %s --dds %s --domain %u\n",
+      std::printf("  %s --name %s --run %s --dds %s --domain %u%s\n",
                   find_service(p.service)->executable.c_str(), p.name.c_str(), cfg.run_id.c_str(),
-                  vendors[i].c_str(), rq.domain);
+                  vendors[i].c_str(), rq.domain, security_flag.c_str());
     }
     std::fflush(stdout);
   }

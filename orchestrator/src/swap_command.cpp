@@ -17,6 +17,7 @@
 #include "cosim/core/protocol_topics.hpp"
 #include "cosim/core/run_id.hpp"
 #include "cosim/core/scenario.hpp"
+#include "cosim/core/security_dir.hpp"
 #include "cosim/orchestrator/dds_host_config.hpp"
 
 namespace fs = std::filesystem;
@@ -28,6 +29,7 @@ int run_swap_command(const SwapCommand& cmd) {
   std::uint32_t domain = cmd.domain;
   Vendor vendor = parse_vendor(cmd.dds);
   SimTimeNs step_ns = 0;
+  std::string cmd_security = cmd.security_dir;
   if (fs::is_directory(cmd.run)) {
     const fs::path live = fs::path(cmd.run) / "run.json";
     std::ifstream in(live);
@@ -42,6 +44,7 @@ int run_swap_command(const SwapCommand& cmd) {
       domain = j.at("domain").get<std::uint32_t>();
       vendor = parse_vendor(j.at("dds").get<std::string>());
       step_ns = j.value("step_ns", SimTimeNs{0});
+      if (cmd_security.empty()) cmd_security = j.value("security_dir", std::string());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: %s: %s\n", live.c_str(), e.what());
       return 2;
@@ -89,6 +92,14 @@ int run_swap_command(const SwapCommand& cmd) {
   TransportOptions topts;
   topts.partition = topics::partition(run_id);
   topts.domain = domain;
+  if (!cmd_security.empty()) {
+    // A secured run: the swap tool's own identity, allowed to ask for swaps and nothing else.
+    topts.security = security_files_for(cmd_security, kSwapIdentity);
+    if (const auto missing = missing_security_file(topts.security, kSwapIdentity)) {
+      std::fprintf(stderr, "error: security: cannot read %s\n", missing->c_str());
+      return 2;
+    }
+  }
   // A run on several hosts: from one of its hosts, use that host's DDS files (RUN_DIR/dds/HOST,
   // written by cosim run), so that the request reaches the orchestrator by unicast.
   if (fs::is_directory(cmd.run) && fs::exists(fs::path(cmd.run) / "dds")) {

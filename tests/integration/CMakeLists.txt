@@ -16,6 +16,10 @@ target_link_libraries(cosim_stray_writer PRIVATE cosim_core cosim_transport CLI1
 cosim_add_test(NAME swap_failover_integration_test LABEL integration TIMEOUT 900
   SOURCES swap_failover_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
 add_dependencies(swap_failover_integration_test cosim_stray_writer)
+# Issue 14: DDS-Security (cosim pki init, secured runs, strangers refused).
+cosim_add_test(NAME security_integration_test LABEL integration TIMEOUT 900
+  SOURCES security_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+add_dependencies(security_integration_test cosim_stray_writer)
 cosim_add_test(NAME tendon_move_integration_test LABEL integration TIMEOUT 600
   SOURCES tendon_move_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
 cosim_add_test(NAME channel_delay_integration_test LABEL integration TIMEOUT 900

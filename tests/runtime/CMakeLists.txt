@@ -9,6 +9,8 @@ cosim_add_test(NAME orchestrator_unit_test LABEL unit
   SOURCES cmg_run_metrics_test.cpp sweep_plan_test.cpp run_directory_test.cpp placement_test.cpp
     step_pacer_test.cpp service_registry_test.cpp
   LIBS cosim_orchestrator)
+cosim_add_test(NAME security_documents_test LABEL unit
+  SOURCES security_documents_test.cpp LIBS cosim_orchestrator)
 cosim_add_test(NAME tendon_run_metrics_test LABEL unit
   SOURCES tendon_run_metrics_test.cpp LIBS cosim_orchestrator cosim_tendon_lqr)
 cosim_add_test(NAME run_id_unit_test LABEL unit

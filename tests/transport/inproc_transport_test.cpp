@@ -26,7 +26,7 @@ std::string partition_of_test() {
 }
 
 std::unique_ptr<Transport> inproc(const std::string& partition, std::uint32_t domain = 0) {
-  return make_transport(Vendor::inproc, {partition, domain, ""});
+  return make_transport(Vendor::inproc, {partition, domain, "", {}});
 }
 
 template <class T>

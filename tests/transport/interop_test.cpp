@@ -41,8 +41,8 @@ class TransportInterop : public ::testing::TestWithParam<Direction> {
  protected:
   void SetUp() override {
     partition_ = unique_partition("interop");
-    writer_side_ = make_transport(GetParam().from, {partition_, 0, ""});
-    reader_side_ = make_transport(GetParam().to, {partition_, 0, ""});
+    writer_side_ = make_transport(GetParam().from, {partition_, 0, "", {}});
+    reader_side_ = make_transport(GetParam().to, {partition_, 0, "", {}});
   }
 
   // A reader on `reader_side_`, a writer on `writer_side_`, and `value` must arrive unchanged.
@@ -81,7 +81,7 @@ TEST_P(TransportInterop, TransientLocalLateJoinerGetsTheLastDepthSamples) {
   for (StepIndex k = 1; k <= 5; ++k) writer.write(StepGrant{k, k * 10, 1, "", ""});
 
   // A participant created after the writes: a true late joiner.
-  auto late_side = make_transport(GetParam().to, {partition_, 0, ""});
+  auto late_side = make_transport(GetParam().to, {partition_, 0, "", {}});
   Inbox<StepGrant> inbox;
   auto reader = make_reader<StepGrant>(*late_side, "cosim/late", qos, inbox.callback());
   ASSERT_TRUE(inbox.wait_for(3));
@@ -94,7 +94,7 @@ TEST_P(TransportInterop, TransientLocalLateJoinerGetsTheLastDepthSamples) {
 }
 
 TEST_P(TransportInterop, AnotherPartitionIsNotHeard) {
-  auto other_side = make_transport(GetParam().from, {unique_partition("other"), 0, ""});
+  auto other_side = make_transport(GetParam().from, {unique_partition("other"), 0, "", {}});
   Inbox<StepGrant> inbox;
   auto reader = make_reader<StepGrant>(*reader_side_, "cosim/grant", TopicQos{}, inbox.callback());
   auto stranger = make_writer<StepGrant>(*other_side, "cosim/grant", TopicQos{});
@@ -161,8 +161,8 @@ INSTANTIATE_TEST_SUITE_P(AllDirections, TransportInterop,
 
 TEST(TransportMisc, CallbackExceptionsAreContained) {
   const std::string partition = unique_partition("throw");
-  auto t = make_transport(Vendor::cyclone, {partition, 0, ""});
-  auto f = make_transport(Vendor::fast, {partition, 0, ""});
+  auto t = make_transport(Vendor::cyclone, {partition, 0, "", {}});
+  auto f = make_transport(Vendor::fast, {partition, 0, "", {}});
   Inbox<StepGrant> inbox;
   auto thrower = make_reader<StepGrant>(*t, "cosim/grant", TopicQos{},
                                         [](const StepGrant&) { throw std::runtime_error("boom"); });
@@ -175,7 +175,7 @@ TEST(TransportMisc, CallbackExceptionsAreContained) {
 
 TEST(TransportMisc, TopicNameReuseWithAnotherTypeIsRefused) {
   for (Vendor v : {Vendor::fast, Vendor::cyclone}) {
-    auto t = make_transport(v, {unique_partition("clash"), 0, ""});
+    auto t = make_transport(v, {unique_partition("clash"), 0, "", {}});
     auto w = make_writer<StepGrant>(*t, "cosim/x", TopicQos{});
     auto w2 = make_writer<StepGrant>(*t, "cosim/x", TopicQos{});  // same type: reused
     EXPECT_THROW(make_writer<Shutdown>(*t, "cosim/x", TopicQos{}), std::invalid_argument);
@@ -194,8 +194,8 @@ TEST(TransportMisc, NoCallbackAfterReaderIsDestroyed) {
   for (Vendor v : {Vendor::fast, Vendor::cyclone}) {
     SCOPED_TRACE(to_string(v));
     const std::string partition = unique_partition("destroy");
-    auto reader_side = make_transport(v, {partition, 0, ""});
-    auto writer_side = make_transport(v, {partition, 0, ""});
+    auto reader_side = make_transport(v, {partition, 0, "", {}});
+    auto writer_side = make_transport(v, {partition, 0, "", {}});
     std::atomic<int> calls{0};
     std::atomic<bool> destroyed{false};
     std::atomic<bool> called_after_destruction{false};

@@ -73,7 +73,7 @@ int run_echo(cosim::Vendor vendor, const std::string& partition, pid_t parent) {
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (parent > 0 && getppid() != parent) return 1;
 
-  auto transport = cosim::make_transport(vendor, {partition, 0, ""});
+  auto transport = cosim::make_transport(vendor, {partition, 0, "", {}});
   auto pong = cosim::make_writer<cosim::Ping>(*transport, kPongTopic, pingpong_qos());
   std::mutex mutex;
   std::condition_variable cv;
@@ -239,7 +239,7 @@ int run_ping(cosim::Vendor ping_vendor, cosim::Vendor echo_vendor, int count, in
   const pid_t echo = spawn ? spawn_echo(echo_vendor, partition) : 0;
   int rc = 1;
   try {
-    auto transport = cosim::make_transport(ping_vendor, {partition, 0, ""});
+    auto transport = cosim::make_transport(ping_vendor, {partition, 0, "", {}});
     std::vector<double> rtt;
     int mismatched = 0;
     {

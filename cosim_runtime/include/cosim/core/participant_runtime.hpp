@@ -336,6 +336,7 @@ struct ParticipantOptions {
   std::string run_id;
   Vendor vendor = Vendor::cyclone;
   std::uint32_t domain = 0;
+  std::string security_dir;  // DDS-Security: the run's `cosim pki` directory ("" = off)
   std::chrono::milliseconds config_timeout{30000};
   std::chrono::milliseconds ready_timeout{30000};
 };

@@ -100,6 +100,9 @@ struct Scenario {
   std::vector<ScheduledSwap> swaps;
   FaultSettings faults;
   std::vector<HostSpec> hosts;
+  // `security: {dir: PATH}` (issue 14): DDS-Security with the identities `cosim pki init PATH`
+  // made; "" = off. A relative PATH is relative to the directory `cosim run` runs in.
+  std::string security_dir;
   YAML::Node root;  // the resolved document (overrides applied)
 
   const ParticipantSpec* find(const std::string& name) const;

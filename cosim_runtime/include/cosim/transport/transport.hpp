@@ -119,10 +119,24 @@ struct ReaderCallbacks {
   std::function<void(int alive_writers)> on_alive_writers_changed;  // optional
 };
 
+// DDS-Security (issue 14): the files of one identity, as made by `cosim pki init`
+// (cosim/core/security_dir.hpp), given to the vendor's standard plugins: PKI-DH authentication,
+// Permissions access control, AES-GCM-GMAC crypto. Absolute paths; all empty = security off.
+struct SecurityFiles {
+  std::string identity_ca;           // PEM, the CA that signed every identity
+  std::string identity_certificate;  // PEM, this identity's certificate
+  std::string private_key;           // PEM, its key
+  std::string permissions_ca;        // PEM, the CA that signed the documents
+  std::string governance;            // S/MIME-signed governance document
+  std::string permissions;           // S/MIME-signed permissions of this identity
+  bool enabled() const { return !identity_certificate.empty(); }
+};
+
 struct TransportOptions {
   std::string partition;     // one per run: two runs on one host never see each other
   std::uint32_t domain = 0;  // DDS domain id
   std::string config_file;   // vendor XML; empty = deploy default found next to the binaries
+  SecurityFiles security;    // DDS-Security of this participant; off when empty
 };
 
 class Transport {

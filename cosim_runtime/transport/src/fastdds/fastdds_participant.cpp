@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <stdexcept>
+#include <utility>
 
 #include "config_path.hpp"
 
@@ -49,11 +50,31 @@ dds::DomainParticipantQos participant_qos(const TransportOptions& options) {
   return qos;
 }
 
+// The DDS Security specification's builtin plugins under Fast DDS 2.9's property names
+// (dds.sec.auth.plugin = builtin.PKI-DH, ...). Nothing without security.
+void add_security(const SecurityFiles& f, dds::DomainParticipantQos& qos) {
+  if (!f.enabled()) return;
+  const auto file = [](const std::string& path) { return "file://" + path; };  // file:///abs
+  const std::pair<const char*, std::string> props[] = {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", file(f.identity_ca)},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", file(f.identity_certificate)},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", file(f.private_key)},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", file(f.permissions_ca)},
+      {"dds.sec.access.builtin.Access-Permissions.governance", file(f.governance)},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", file(f.permissions)},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"}};
+  for (const auto& [name, value] : props) qos.properties().properties().emplace_back(name, value);
+}
+
 }  // namespace
 
 FastDdsParticipant::FastDdsParticipant(const TransportOptions& options) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant(options.domain, participant_qos(options));
+  dds::DomainParticipantQos qos = participant_qos(options);
+  add_security(options.security, qos);
+  participant_ = factory->create_participant(options.domain, qos);
   if (participant_ == nullptr) throw std::runtime_error("create_participant failed");
 
   dds::PublisherQos pub_qos = participant_->get_default_publisher_qos();

@@ -44,8 +44,9 @@ struct CoordinatorOptions {
   std::chrono::milliseconds step_deadline{10000};  // a step not done by then is a fault
   std::chrono::milliseconds pause_timeout{60000};  // `pause`: wait this long for a replacement
   std::vector<ScheduledSwapRequest> swaps;         // from the scenario
-  double pace = 0;  // > 0: release step k no earlier than k h / pace after the first grant
-  int window = 1;   // steps granted at once (protocol::CoordinatorRules::window)
+  double pace = 0;         // > 0: release step k no earlier than k h / pace after the first grant
+  int window = 1;          // steps granted at once (protocol::CoordinatorRules::window)
+  SecurityFiles security;  // DDS-Security: the orchestrator's identity (off when empty)
 };
 
 struct DriveProgress {

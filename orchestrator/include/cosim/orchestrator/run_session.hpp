@@ -2,6 +2,7 @@
 // One co-simulation run, from a validated scenario to a run directory: launch (or wait for)
 // the participants, drive lock-step time, shut down, compute metrics, write manifest.json and
 // print a summary. Used by `cosim run` (launch = true) and `cosim orchestrate` (launch = false).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct RunRequest {
   // --inproc: every participant a thread of this process over the in-process transport (no
   // DDS); overrides `dds` and the participants' own `dds:`. Only with launch.
   bool inproc = false;
+  // --security DIR: DDS-Security with the identities of `cosim pki init DIR` (overrides the
+  // scenario's `security: {dir}`).
+  std::string security_dir;
 };
 
 // Steps granted at once (protocol::CoordinatorRules::window), 1..topics::kMaxWindow (the data
@@ -48,5 +52,13 @@ enum RunExit : int {
 };
 
 int execute_run(const RunRequest& request);
+
+// A secured run with processes on both vendors cannot join: Fast DDS 2.9 and Cyclone DDS 0.10
+// complete the DDS-Security handshake only when the Cyclone side initiates it, and which side
+// initiates follows the participants' GUIDs (derived from the certificate subjects). The reason,
+// naming a participant of each vendor, when `vendors` (each participant's, and the
+// orchestrator's last, "" when unknown) hold both; nullopt otherwise.
+std::optional<std::string> secured_mixed_vendors(const Scenario& scenario,
+                                                 const std::vector<std::string>& vendors);
 
 }  // namespace cosim

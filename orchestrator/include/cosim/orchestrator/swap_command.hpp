@@ -16,6 +16,9 @@ struct SwapCommand {
   std::uint32_t domain = 0;  // used when `run` is a run id
   std::string dds = "cyclone";
   int timeout_s = 30;
+  // DDS-Security: the run's `cosim pki` directory, identity cosim_swap (default: the run's own,
+  // from RUN_DIR/run.json).
+  std::string security_dir;
 };
 
 // Prints the outcome; returns 0 when the swap was applied, 1 when refused (by the orchestrator,
