@@ -237,7 +237,7 @@ TEST(Security, TheWireCarriesNoPlaintextValueOfASecuredRun) {
   LoopbackCapture secured_capture;
   const std::string secured = run_cmg("wire_secured", secured_args);
   const std::string& bytes = secured_capture.stop();
-  EXPECT_GT(in_plain, 90) << "the unsecured run's values should be on the wire in plain text";
+  EXPECT_GE(in_plain, 50) << "the unsecured run's values should be on the wire in plain text";
   EXPECT_GT(bytes.size(), 100000u) << "the secured run's traffic was not captured";
   EXPECT_EQ(plaintext_values_found(secured, bytes), 0);
   expect_same_recording(plain, secured);

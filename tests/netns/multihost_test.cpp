@@ -85,6 +85,26 @@ TEST(MultiHost, ThreeHostsGiveTheOneHostBytesOnEveryVendor) {
   }
 }
 
+// DDS-Security across the test bed's hosts (issue 14): the same run secured with the
+// identities of `cosim pki init` (each host's processes load theirs) records the one-host bytes.
+TEST(MultiHost, ASecuredRunOnThreeHostsGivesTheOneHostBytes) {
+  std::string why;
+  if (!can_make_namespaces(why)) GTEST_SKIP() << why;
+  Testbed bed("ms" + std::to_string(getpid()));
+  ASSERT_EQ(bed.run("up --hosts 3").exit_code, 0);
+  const std::string reference = one_host_recording("multihost_secured_reference");
+  const std::string pki = scratch_dir("multihost_pki");
+  const auto made = run_cosim({"pki", "init", pki, "--scenario", scenario("cmg_multihost")});
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  for (const std::string dds : {"cyclone", "fast"}) {
+    const std::string out = scratch_dir("multihost_secured_" + dds);
+    const auto r = run_placed(bed, dds, out, "--security " + pki);
+    ASSERT_EQ(r.exit_code, 0) << dds << ": " << r.output;
+    EXPECT_EQ(read_file(out + "/plant.state.csv"), reference) << dds;
+    EXPECT_NE(read_file(out + "/run.json").find("\"security_dir\""), std::string::npos);
+  }
+}
+
 TEST(MultiHost, ADelayedLinkToTheControllerSlowsTheStepsNotTheResults) {
   std::string why;
   if (!can_make_namespaces(why)) GTEST_SKIP() << why;
