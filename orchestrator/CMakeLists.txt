@@ -21,6 +21,7 @@ add_library(cosim_orchestrator
   src/kill_command.cpp
   src/swap_command.cpp
   src/pki_command.cpp
+  src/security_bench.cpp
   src/security_documents.cpp
   src/sweep_plan.cpp
   src/sweep_command.cpp

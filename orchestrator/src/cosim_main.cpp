@@ -114,6 +114,9 @@ int main(int argc, char** argv) {
   bench->add_flag("--event-ports", bench_rq.event_ports,
                   "instead: a TendonPlan's one-way time across DDS, and the cost per step of an "
                   "idle event port (the tendon move with the planner as its own process)");
+  bench->add_flag("--security", bench_rq.security,
+                  "instead: the CMG initial-state case with DDS-Security on against off, per "
+                  "vendor");
 
   cosim::SwapCommand swap_cmd;
   auto* swap = app.add_subcommand(
@@ -328,6 +331,7 @@ int main(int argc, char** argv) {
     if (*bench) {
       if (bench_rq.inproc) return cosim::run_inproc_bench(bench_rq);
       if (bench_rq.event_ports) return cosim::run_event_port_bench(bench_rq);
+      if (bench_rq.security) return cosim::run_security_bench(bench_rq);
       return bench_rq.sweep_runs > 0 ? cosim::run_sweep_bench(bench_rq)
                                      : cosim::run_bench(bench_rq);
     }

@@ -119,9 +119,12 @@ int run_pki_init(const PkiRequest& rq) {
       const fs::path xml = id_dir / "permissions.xml";
       write_text(xml, permissions_xml(g, not_before, not_after));
       sign(ca, ca_key, xml, f.permissions);
-      std::printf("identity     %-20s %s; publishes %zu topics, subscribes %zu\n",
-                  g.identity.c_str(), have ? "kept" : "created", g.publish.size(),
-                  g.subscribe.size());
+      const auto topics = [](std::size_t n) {
+        return std::to_string(n) + (n == 1 ? " topic" : " topics");
+      };
+      std::printf("identity     %-20s %s; may publish %s, subscribe %s\n", g.identity.c_str(),
+                  have ? "kept" : "created", topics(g.publish.size()).c_str(),
+                  topics(g.subscribe.size()).c_str());
     }
   } catch (const OpensslError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -15,6 +15,7 @@ struct BenchRequest {
   int sweep_runs = 0;        // > 0: only the sweep throughput bench (run_sweep_bench), N runs each
   bool inproc = false;       // only the in-process placement against Cyclone (run_inproc_bench)
   bool event_ports = false;  // only the event-port figures (run_event_port_bench)
+  bool security = false;     // only DDS-Security on against off (run_security_bench)
 };
 
 // One `cosim run SCENARIO --quiet` of rq.steps 5 ms steps on `vendor` (placement_flags) into
@@ -38,6 +39,10 @@ int run_sweep_bench(const BenchRequest& request);
 // request.scenario; recording on) as Cyclone processes and as in-process threads
 // (`cosim run --inproc`), best of three alternated runs each, with their ratio.
 int run_inproc_bench(const BenchRequest& request);
+
+// Steps per second of the CMG initial-state case (recording on) secured with DDS-Security against
+// the same run without, per vendor, best of three alternated runs each (security_bench.cpp).
+int run_security_bench(const BenchRequest& request);
 
 // The vendor pairs every bench measures: label, pinging and echoing process's vendor.
 struct VendorPair {
