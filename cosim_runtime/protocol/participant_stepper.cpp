@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "cosim/protocol/window.hpp"
+
 namespace cosim::protocol {
 
 ParticipantStepper::ParticipantStepper(StepperConfig config) : config_(std::move(config)) {
@@ -54,6 +56,7 @@ StepperEffects ParticipantStepper::on_grant(const StepGrant& g) {
     if (g.step > 0) fx.drop_inputs_through = g.step - 1;
   }
   if (g.step > granted_) granted_ = g.step;
+  if (g.step > explicitly_granted_) explicitly_granted_ = g.step;
   return fx;
 }
 
@@ -70,13 +73,16 @@ void ParticipantStepper::on_implied_grant(StepIndex k) {
 
 bool ParticipantStepper::done_due(StepIndex k) const {
   // With a lookahead window, a done every window / 2 steps keeps the orchestrator sliding it
-  // ahead of us; one when every granted step is done (a grant is what we wait for next) and at
-  // the last step, so that nobody waits on a done never sent. A done says every step up to its
-  // own is done. Roles with standbys keep a done per step: it carries the state a swap or a
-  // failover hands over.
+  // ahead of us (done_every: the orchestrator ends its windows on those steps), and one at the
+  // last step. Also one at the step of the latest explicit grant: that grant may end on another
+  // step (step 0, granted alone; the step a replacement redoes), and a grant is then what we
+  // wait for next, so nobody waits on a done never sent. Not at the end of an implied grant (a
+  // sample of step k): that is where a consumer of a feedthrough chain always is, and a done
+  // there would be a done per step. A done says every step up to its own is done. Roles with
+  // standbys keep a done per step: it carries the state a swap or a failover hands over.
   if (config_.window <= 1 || config_.dynamic_roster) return true;
-  const StepIndex every = std::max<StepIndex>(1, config_.window / 2);
-  return k >= granted_ || k + 1 >= config_.steps || (k + 1) % every == 0;
+  return k == explicitly_granted_ || k + 1 >= config_.steps ||
+         (k + 1) % done_every(config_.window) == 0;
 }
 
 StepAction ParticipantStepper::next(const StepInputs& inputs) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "cosim/core/state_blob.hpp"
+#include "cosim/protocol/window.hpp"
 
 namespace cosim::protocol {
 
@@ -219,7 +220,7 @@ void StepCoordinator::maybe_advance(CoordinatorActions& out) {
 }
 
 void StepCoordinator::slide_window(CoordinatorActions& out) {
-  const StepIndex end = std::min<StepIndex>(rules_.steps - 1, current_ + rules_.window - 1);
+  const StepIndex end = window_end(current_, rules_.window, rules_.steps - 1);
   if (end <= granted_end_) return;
   // Swaps land on the first newly granted step (with a window of 1, every step): the roster is
   // bumped before its grant, which then goes to everyone under the new version.

@@ -131,6 +131,25 @@ TEST(ParticipantStepper, WithAWindowDonesComeEveryHalfWindowAndAtTheGrantsEnd) {
   EXPECT_EQ(dones, (std::vector<StepIndex>{11, 15, 19})) << "and the last step";
 }
 
+TEST(ParticipantStepper, WithAWindowTheEndOfAnImpliedGrantIsNoReasonForADone) {
+  // A plant gets its steps granted by the controller's commands (implied grants): it is always
+  // at the end of what it was granted, and a done there would be a done per step.
+  auto c = config(20);
+  c.window = 8;
+  ParticipantStepper s(c);
+  Inputs in;
+  s.on_grant(grant(0));
+  std::vector<StepIndex> dones;
+  for (StepIndex k = 0; k < 12; ++k) {
+    if (k > 0) s.on_implied_grant(k);
+    in.have(k);
+    for (const auto& a : drain(s, in))
+      if (a.rfind("done ", 0) == 0) dones.push_back(std::stoll(a.substr(5)));
+  }
+  EXPECT_EQ(dones, (std::vector<StepIndex>{0, 3, 7, 11}))
+      << "step 0 (its explicit grant's end), then every 4 steps";
+}
+
 TEST(ParticipantStepper, AParticipantWhoseDoneIsImpliedNeverReportsOne) {
   auto c = config(3);
   c.reports_done = false;

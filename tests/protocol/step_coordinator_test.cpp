@@ -552,8 +552,9 @@ TEST(StepCoordinatorWindow, OpensOnlyAfterStepZeroThenSlidesAheadOfTheDones) {
   EXPECT_EQ(out.grants.size(), 4u) << "step 0 alone: a participant starts at its first grant";
   out.clear();
   for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 0), out);
-  // Step 1 is the first not done; the window grants through 1 + 4 - 1 = 4 in one message each.
-  EXPECT_EQ(granted_to(c, out, 4), (std::vector<std::string>{"plant", "recorder"}));
+  // Step 1 is the first not done; the window of 4 would end at 4, and is cut back to 3, the
+  // step where participants report a done (every 4 / 2 steps): one message each.
+  EXPECT_EQ(granted_to(c, out, 3), (std::vector<std::string>{"plant", "recorder"}));
   EXPECT_EQ(out.grants.size(), 2u);
   // Dones run ahead inside the window: the plant and sensor finish 1..3 before the recorder.
   out.clear();
@@ -563,14 +564,16 @@ TEST(StepCoordinatorWindow, OpensOnlyAfterStepZeroThenSlidesAheadOfTheDones) {
   EXPECT_EQ(c.completed(), 1);
   // A done past the window is not real: ignored.
   c.on_done(done("plant", 9), out);
-  // The recorder catches up: each of its dones completes a step and slides the window by one.
+  // The recorder catches up: each of its dones completes a step, and the window slides only
+  // to done steps: 1 done -> through 5; 2 done -> still 5 (no grant); 3 done -> through 7.
   for (StepIndex k = 1; k <= 3; ++k) c.on_done(done("recorder", k), out);
   ASSERT_TRUE(out.completed_step);
   EXPECT_EQ(*out.completed_step, 3);
   EXPECT_EQ(c.completed(), 4);
   EXPECT_EQ(c.current(), 4);
+  EXPECT_EQ(granted_to(c, out, 5), (std::vector<std::string>{"plant", "recorder"}));
   EXPECT_EQ(granted_to(c, out, 7), (std::vector<std::string>{"plant", "recorder"}));
-  EXPECT_EQ(out.grants.size(), 6u);
+  EXPECT_EQ(out.grants.size(), 4u);
   // Dones that arrive together complete several steps in one event, with one grant each.
   out.clear();
   for (StepIndex k = 4; k <= 6; ++k)
@@ -578,8 +581,31 @@ TEST(StepCoordinatorWindow, OpensOnlyAfterStepZeroThenSlidesAheadOfTheDones) {
   EXPECT_FALSE(out.completed_step);
   c.on_done(done("sensor", 6), out);
   EXPECT_EQ(*out.completed_step, 6);
-  EXPECT_EQ(granted_to(c, out, 10), (std::vector<std::string>{"plant", "recorder"}));
+  EXPECT_EQ(granted_to(c, out, 9), (std::vector<std::string>{"plant", "recorder"}));
   EXPECT_EQ(out.grants.size(), 2u);
+}
+
+TEST(StepCoordinatorWindow, EveryWindowEndsOnADoneStepSoDonesAndGrantsComeEveryHalfWindow) {
+  auto r = rules(40);
+  r.window = 8;
+  StepCoordinator c(loop(), r);
+  CoordinatorActions out;
+  c.start(t0, out);
+  std::vector<StepIndex> ends;
+  // Participants report a done only on done steps (k + 1) % 4 == 0, and at step 0, its grant's
+  // end: every grant the coordinator sends in return ends on such a step too.
+  auto report = [&](StepIndex k) {
+    out.clear();
+    for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, k), out);
+    for (const auto& g : out.grants)
+      if (ends.empty() || ends.back() != g.grant.step) ends.push_back(g.grant.step);
+  };
+  report(0);
+  for (StepIndex k = 3; k < 39; k += 4) report(k);
+  report(39);
+  EXPECT_EQ(ends, (std::vector<StepIndex>{7, 11, 15, 19, 23, 27, 31, 35, 39}))
+      << "one grant per 4 steps, never past the last step";
+  EXPECT_TRUE(c.finished());
 }
 
 TEST(StepCoordinatorWindow, NeverGrantsPastTheLastStepAndFinishesExactlyThere) {
@@ -611,7 +637,7 @@ TEST(StepCoordinatorWindow, ResendsStartWithTheStepToDoThenTheWindowEnd) {
   c.tick(t0 + 2s, {}, out);
   ASSERT_EQ(out.grants.size(), 8u);
   EXPECT_EQ(out.grants.front().grant.step, 1);
-  EXPECT_EQ(out.grants.back().grant.step, 4);
+  EXPECT_EQ(out.grants.back().grant.step, 3) << "the window's end, cut back to a done step";
 }
 
 TEST(StepCoordinatorWindow, APausedParticipantsReplacementRestartsAtTheStepNotDone) {

@@ -17,8 +17,8 @@
 //   is here; it says whether this instance is active, a shadow, or swapped out (then it stops).
 //   A handover blob in grant k is imported before outputs(k). Promoted at a step it already
 //   computed as a standby, it republishes that step's outputs.
-// - Dones: every step, or with a lookahead window (RunConfig::window) every window / 2 steps and
-//   whenever it has done every granted step, and at the last step.
+// - Dones: every step, or with a lookahead window (RunConfig::window) every window / 2 steps
+//   (done_every), at the step of its latest explicit grant, and at the last step.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -106,6 +106,7 @@ class ParticipantStepper {
   bool started_ = false;
   bool failed_ = false;
   StepIndex granted_ = -1;
+  StepIndex explicitly_granted_ = -1;  // by a grant message, not by a sample
   StepIndex next_step_ = 0;
   StepIndex early_published_ = -1;  // outputs of this step already published after update(k-1)
   // Where step next_step_ is: its outputs done, updated, its done and early outputs handled.
