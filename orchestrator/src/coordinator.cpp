@@ -194,7 +194,10 @@ void Coordinator::send_locked() {
     out_.clear();
     if (!completed) break;
     t_last_done_ = std::chrono::steady_clock::now();
-    cv_.notify_all();
+    // drive() needs a completed step at once only to release a paced step or to end the run;
+    // otherwise its tick is soon enough, and waking it at every step costs a futex wake and a
+    // context switch per step on the critical path's cores.
+    if (pacer_ || core_.finished() || !core_.failure().empty()) cv_.notify_all();
     if (!pacer_) break;
     pacer_->step_done(step, t_last_done_);
     if (!core_.grant_pending() || t_last_done_ < pacer_->release_time(core_.current() + 1)) break;
