@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -36,13 +37,17 @@ void CsvSignalFile::write_row(StepIndex step, SimTimeNs t_ns, const std::vector<
   if (values.size() != columns_)
     throw std::logic_error(path_ + ": row with " + std::to_string(values.size()) +
                            " values, header has " + std::to_string(columns_));
-  char num[32];
   pending_ += std::to_string(step);
   pending_ += ',';
   pending_ += format_seconds(t_ns);
+  // to_chars with a precision is specified as printf's "%.17g" (the same characters, so the
+  // same bytes as before), but without the locale and stdio machinery: the recorder formats
+  // a dozen values per step, and snprintf was a measurable part of its CPU per step.
+  char num[40];
   for (double v : values) {
-    std::snprintf(num, sizeof(num), ",%.17g", v);
-    pending_ += num;
+    num[0] = ',';
+    const auto r = std::to_chars(num + 1, num + sizeof(num), v, std::chars_format::general, 17);
+    pending_.append(num, r.ptr);
   }
   pending_ += '\n';
   ++rows_pending_;
