@@ -7,7 +7,8 @@
 // (tests/protocol/step_coordinator_test.cpp):
 //
 // Lock step. Step k+1 is granted only when every present participant that reports dones has
-// reported step k done — or, with a window of W steps (CoordinatorRules::window), step k+W.
+// reported step k done — or, with a window of W steps (CoordinatorRules::window), step k+W,
+// cut back to a step where participants report a done (window_end, protocol/window.hpp).
 // Grants after step 0 go only to participants whose grant is not implied (StepRole); step 0,
 // re-sends and steps whose roster changed go to everyone present.
 //
@@ -163,7 +164,7 @@ class StepCoordinator {
   void publish_roster(StepIndex effective_step, CoordinatorActions& out);
   void maybe_advance(CoordinatorActions& out);
   void grant_next(CoordinatorActions& out);  // paced: current_ + 1, then slide_window
-  // Grants up to current_ + window - 1 (swaps of the first newly granted step applied first).
+  // Grants up to window_end(current_) (swaps of the first newly granted step applied first).
   void slide_window(CoordinatorActions& out);
   std::string lost(std::size_t i, const std::string& reason, Time now, CoordinatorActions& out);
   void fail_for(std::size_t i, const std::string& abort);
