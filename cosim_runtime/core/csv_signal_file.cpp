@@ -41,8 +41,8 @@ void CsvSignalFile::write_row(StepIndex step, SimTimeNs t_ns, const std::vector<
   pending_ += ',';
   pending_ += format_seconds(t_ns);
   // to_chars with a precision is specified as printf's "%.17g" (the same characters, so the
-  // same bytes as before), but without the locale and stdio machinery: the recorder formats
-  // a dozen values per step, and snprintf was a measurable part of its CPU per step.
+  // same bytes as before), but without the locale and stdio machinery, which the recorder
+  // would otherwise go through for every value of every row.
   char num[40];
   for (double v : values) {
     num[0] = ',';
