@@ -266,3 +266,27 @@ TEST(Security, AMixedVendorRunIsRefusedWithTheReason) {
             std::string::npos)
       << r.output;
 }
+
+// `cosim swap` on a secured run: it finds the run's security directory in run.json and asks with
+// its own identity (cosim_swap, which may publish swap requests and nothing else); the swap
+// lands where asked.
+TEST(Security, CosimSwapAsksASecuredRunWithItsOwnIdentity) {
+  const std::string pki = scratch_dir("pki_swap");
+  auto r = run_cosim({"pki", "init", pki, "--scenario", scenario("cmg_swap")});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string dir = scratch_dir("secured_swap");
+  const pid_t run =
+      start_background(bin_dir() + "/cosim",
+                       {"run", scenario("cmg_swap"), "--out", dir, "--quiet", "--security", pki,
+                        "--set", "swaps=[]", "--set", "duration=4s", "--pace", "1"},
+                       dir + ".log");
+  ASSERT_TRUE(wait_for_lines(dir + "/plant.state.csv", 50)) << read_file(dir + ".log");
+  r = run_command(bin_dir() + "/cosim swap '" + dir +
+                  "' --role controller --to controller_b --at-step 600");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(wait_exit(run), 0) << read_file(dir + ".log");
+  const auto swaps = events_of_kind(read_manifest(dir), "swap");
+  ASSERT_EQ(swaps.size(), 1u);
+  EXPECT_EQ(swaps[0]["step"], 600);
+  EXPECT_EQ(swaps[0]["mode"], "requested");
+}
