@@ -92,10 +92,9 @@ std::optional<std::string> secured_mixed_vendors(const Scenario& sc,
   if (cyclone.empty() || fast.empty()) return std::nullopt;
   return "a secured run needs one DDS vendor for all its processes, and " + cyclone +
          " is on cyclone while " + fast +
-         " is on fast: Fast DDS 2.9 and Cyclone DDS 0.10 complete the DDS-Security handshake "
-         "only when the Cyclone side initiates it, and which side initiates follows the "
-         "participants' GUIDs (derived from the certificate subjects), so the run would never "
-         "join; run it with --dds cyclone or --dds fast";
+         " is on fast: Cyclone DDS 0.10 cannot read the DDS-Security handshake request of Fast "
+         "DDS 2.9 (\"Failed to convert octet sequence to ASN1 integer\"), so the run would "
+         "never join; run it with --dds cyclone or --dds fast";
 }
 
 namespace {

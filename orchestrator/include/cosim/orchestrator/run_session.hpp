@@ -53,9 +53,12 @@ enum RunExit : int {
 
 int execute_run(const RunRequest& request);
 
-// A secured run with processes on both vendors cannot join: Fast DDS 2.9 and Cyclone DDS 0.10
-// complete the DDS-Security handshake only when the Cyclone side initiates it, and which side
-// initiates follows the participants' GUIDs (derived from the certificate subjects). The reason,
+// A secured run with processes on both vendors cannot join. Cyclone DDS 0.10 fails on every
+// handshake request of Fast DDS 2.9 ("Begin handshake reply failed: Failed to convert octet
+// sequence to ASN1 integer": Fast DDS 2.9.1 sends a DH+MODP-2048-256 public key Cyclone cannot
+// decode, and has no setting to prefer ECDH). Choosing the certificate subjects, which set the
+// GUIDs and so which side initiates, did not help: 8 subjects of a Cyclone participant against
+// Fast DDS ones, 8 runs that never joined (docs/security.md). The reason,
 // naming a participant of each vendor, when `vendors` (each participant's, and the
 // orchestrator's last, "" when unknown) hold both; nullopt otherwise.
 std::optional<std::string> secured_mixed_vendors(const Scenario& scenario,
