@@ -1,6 +1,7 @@
 #include "run_helpers.hpp"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -155,6 +156,13 @@ std::string wait_for_run_id(const std::string& dir) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return "";
+}
+
+void expect_same_file(const std::string& a, const std::string& b) {
+  ASSERT_TRUE(std::filesystem::exists(a)) << a;
+  ASSERT_TRUE(std::filesystem::exists(b)) << b;
+  const auto r = run_command("cmp '" + a + "' '" + b + "'");
+  EXPECT_EQ(r.exit_code, 0) << "cmp " << a << " " << b << ": " << r.output;
 }
 
 }  // namespace cosim::testing

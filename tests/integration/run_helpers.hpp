@@ -28,6 +28,8 @@ std::vector<int> processes_matching(const std::string& needle);
 std::vector<std::string> lines_of(const std::string& text);
 // The manifest's events of one kind ("swap", "failover", ...), in order.
 std::vector<nlohmann::json> events_of_kind(const nlohmann::json& manifest, const std::string& kind);
+// A GoogleTest failure unless both files exist and are byte-identical (cmp), naming them.
+void expect_same_file(const std::string& a, const std::string& b);
 
 // Background processes (for tests that act on a run while it goes on).
 // `exe args...` started in the background, stdout and stderr to `log`, optionally in `cwd`.

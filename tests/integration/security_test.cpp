@@ -46,11 +46,6 @@ std::string run_cmg(const std::string& name, std::vector<std::string> extra) {
   return dir;
 }
 
-void expect_same_file(const std::string& a, const std::string& b) {
-  const auto r = run_command("cmp '" + a + "' '" + b + "'");
-  EXPECT_EQ(r.exit_code, 0) << "cmp " << a << " " << b << ": " << r.output;
-}
-
 void expect_same_recording(const std::string& a, const std::string& b) {
   for (const char* f : {"plant.state.csv", "sensor.measurement.csv", "controller.command.csv"})
     expect_same_file(a + "/" + f, b + "/" + f);

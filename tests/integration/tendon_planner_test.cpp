@@ -30,13 +30,6 @@ std::string run_scenario(const std::string& dir_name, const std::string& scenari
   return dir;
 }
 
-void expect_same_file(const std::string& a, const std::string& b) {
-  ASSERT_TRUE(fs::exists(a)) << a;
-  ASSERT_TRUE(fs::exists(b)) << b;
-  const auto r = run_command("cmp '" + a + "' '" + b + "'");
-  EXPECT_EQ(r.exit_code, 0) << "cmp " << a << " " << b << ": " << r.output;
-}
-
 // (theta, phi) of (alpha, beta) (figure 2-4), independent of the code under test.
 std::pair<double, double> joint(double alpha_deg, double beta_deg) {
   const double a = alpha_deg * std::numbers::pi / 180, b = beta_deg * std::numbers::pi / 180;
