@@ -243,8 +243,14 @@ TEST(Failover, AStalledControllerMissesTheStepDeadlineAndTheStandbyTakesOver) {
   ASSERT_EQ(fo.size(), 1u) << m["events"].dump(1);
   EXPECT_EQ(fo[0]["from"], "controller");
   EXPECT_NE(fo[0]["detail"].get<std::string>().find("missed the step deadline"), std::string::npos);
-  EXPECT_NE(fo[0]["detail"].get<std::string>().find("it waits on the outputs of controller"),
-            std::string::npos);
+  // Who waits on whom depends on where in its step the stop caught the controller: before its
+  // command (the plant waits on it), or after the command but before its done (then it is the
+  // one missing, having read the sensor). The stopped process is named below either way.
+  const std::string detail = fo[0]["detail"];
+  EXPECT_TRUE(detail.find("it waits on the outputs of controller") != std::string::npos ||
+              detail.find("has not reported it (it waits on the outputs of sensor)") !=
+                  std::string::npos)
+      << detail;
   // The one really stuck is named: the controller's process is stopped (the deadline came before
   // the 30 s lease, and the probe says so).
   EXPECT_NE(fo[0]["detail"].get<std::string>().find("'controller' (pid " + std::to_string(victim) +
