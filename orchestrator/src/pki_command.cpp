@@ -19,15 +19,11 @@ namespace fs = std::filesystem;
 namespace cosim {
 namespace {
 
-struct OpensslError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 void openssl(const std::string& args) {
   const ShellResult r = run_shell("openssl " + args);
   if (r.exit_code != 0)
-    throw OpensslError("openssl " + args.substr(0, args.find(' ')) + " failed (exit " +
-                       std::to_string(r.exit_code) + "): " + r.output);
+    throw std::runtime_error("openssl " + args.substr(0, args.find(' ')) + " failed (exit " +
+                             std::to_string(r.exit_code) + "): " + r.output);
 }
 
 void write_text(const fs::path& path, const std::string& text) {
@@ -77,7 +73,8 @@ int run_pki_init(const PkiRequest& rq) {
     return 2;
   }
   const fs::path dir = fs::absolute(rq.dir).lexically_normal();
-  const SecurityFiles layout = security_files_for(dir.string(), "x");
+  // The paths every identity shares (the CA certificate, the governance document).
+  const SecurityFiles layout = security_files_for(dir.string(), kOrchestratorIdentity);
   const fs::path ca = layout.identity_ca;
   const fs::path ca_key = dir / "ca" / "identity_ca_key.pem";
   try {
@@ -126,10 +123,7 @@ int run_pki_init(const PkiRequest& rq) {
                   have ? "kept" : "created", topics(g.publish.size()).c_str(),
                   topics(g.subscribe.size()).c_str());
     }
-  } catch (const OpensslError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // openssl failed, or a file could not be written
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
   }

@@ -219,6 +219,11 @@ int execute_run(const RunRequest& rq) {
       return kRunBadInput;
     }
   }
+  // Each participant's vendor, and this process's (the orchestrator's).
+  const auto vendors = assign_vendors(sc, rq.dds, rq.inproc);
+  const Vendor own_vendor = rq.inproc                               ? Vendor::inproc
+                            : rq.dds == "fast" || rq.dds == "mixed" ? Vendor::fast
+                                                                    : Vendor::cyclone;
   // DDS-Security: every identity of the run is checked before anything starts.
   const std::string security_dir = rq.security_dir.empty() ? sc.security_dir : rq.security_dir;
   std::string security_abs;
@@ -229,8 +234,8 @@ int execute_run(const RunRequest& rq) {
                    "secured scenario without --inproc\n");
       return kRunBadInput;
     }
-    std::vector<std::string> v = assign_vendors(sc, rq.dds, false);
-    v.push_back(rq.dds == "fast" || rq.dds == "mixed" ? "fast" : "cyclone");  // the orchestrator
+    std::vector<std::string> v = vendors;
+    v.push_back(to_string(own_vendor));  // the orchestrator, last
     if (const auto why = secured_mixed_vendors(sc, v)) {
       std::fprintf(stderr, "error: security: %s\n", why->c_str());
       return kRunBadInput;
@@ -276,7 +281,6 @@ int execute_run(const RunRequest& rq) {
   cfg.seed = sc.seed;
   cfg.out_dir = fs::absolute(dir).string();
 
-  const auto vendors = assign_vendors(sc, rq.dds, rq.inproc);
   std::vector<ExpectedParticipant> expected;
   const auto roles = step_roles(sc, graph);
   for (const auto& p : sc.participants) {
@@ -319,9 +323,6 @@ int execute_run(const RunRequest& rq) {
   cfg.window = copts.window;
   // A given id may be a live run's (a generated one has this process's pid and 32 random bits).
   if (!rq.run_id.empty()) copts.run_id_check = kRunIdCheck;
-  const Vendor own_vendor = rq.inproc                               ? Vendor::inproc
-                            : rq.dds == "fast" || rq.dds == "mixed" ? Vendor::fast
-                                                                    : Vendor::cyclone;
   const std::string dds_label = rq.inproc ? to_string(Vendor::inproc) : rq.dds;
 
   nlohmann::json manifest;

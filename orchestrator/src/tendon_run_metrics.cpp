@@ -15,6 +15,12 @@ nlohmann::json opt(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
+void print_peaks(const nlohmann::json& x) {
+  std::printf("peak         I1 %.3f, I2 %.3f, I3 %.3f, I4 %.3f A\n",
+              x["peak_current_I1"].get<double>(), x["peak_current_I2"].get<double>(),
+              x["peak_current_I3"].get<double>(), x["peak_current_I4"].get<double>());
+}
+
 // The rows of `t` with begin <= step < end.
 CsvTable rows_between(const CsvTable& t, double begin, double end) {
   CsvTable out;
@@ -278,9 +284,7 @@ void print_tendon_summary(const nlohmann::json& x) {
       std::printf("settle       %.3f s for the slowest target (within %.3g rad)\n",
                   x["settle_time_s"].get<double>(), x["settle_radius"].get<double>());
     std::printf("final error  %.3e rad from the last target\n", x["final_error"].get<double>());
-    std::printf("peak         I1 %.3f, I2 %.3f, I3 %.3f, I4 %.3f A\n",
-                x["peak_current_I1"].get<double>(), x["peak_current_I2"].get<double>(),
-                x["peak_current_I3"].get<double>(), x["peak_current_I4"].get<double>());
+    print_peaks(x);
     return;
   }
   std::printf("target       theta = %.4f, phi = %.4f, psi = %.4f rad\n",
@@ -295,9 +299,7 @@ void print_tendon_summary(const nlohmann::json& x) {
   std::printf("final error  %.3e rad (theta %.2e, phi %.2e, psi %.2e)\n",
               x["final_error"].get<double>(), x["final_error_theta"].get<double>(),
               x["final_error_phi"].get<double>(), x["final_error_psi"].get<double>());
-  std::printf("peak         I1 %.3f, I2 %.3f, I3 %.3f, I4 %.3f A\n",
-              x["peak_current_I1"].get<double>(), x["peak_current_I2"].get<double>(),
-              x["peak_current_I3"].get<double>(), x["peak_current_I4"].get<double>());
+  print_peaks(x);
   if (!x["saturation_time_s"].is_null()) {
     std::printf("saturation   %.3f s clamped under feedback", x["saturation_time_s"].get<double>());
     if (!x["switch_time_s"].is_null())

@@ -13,8 +13,9 @@ dds_entity_t cyclone_check(dds_entity_t rc, const std::string& what) {
 
 namespace {
 
-// The participant QoS properties of the DDS Security specification (section 9.x, "builtin
-// plugins"), with Cyclone's own names of the plugin libraries it ships
+// The participant QoS properties of the DDS Security specification's builtin plugins
+// (dds.sec.auth.*, dds.sec.access.*, dds.sec.crypto.*), with Cyclone's own names of the plugin
+// libraries it ships
 // (libddsc0debian/libdds_security_{auth,ac,crypto}.so). Null without security.
 std::unique_ptr<dds_qos_t, void (*)(dds_qos_t*)> security_qos(const SecurityFiles& f) {
   std::unique_ptr<dds_qos_t, void (*)(dds_qos_t*)> q(nullptr, dds_delete_qos);
