@@ -18,6 +18,8 @@ PACKAGES=(
   python3-pandas python3-matplotlib   # the README's Python snippet (tested: readme_python_test)
   libzstd-dev zlib1g-dev              # recording.mcap: zstd chunks, CRC32
   openssl                             # cosim pki: keys, certificates, S/MIME signatures
+  python3-dev python3-numpy pybind11-dev  # the `cosim` Python module (service: python)
+  libzip-dev libtinyxml2-dev zip      # FMI 2.0 FMUs (service: fmu): unzip, modelDescription.xml
   procps iproute2 coreutils
   ethtool                             # the network test bed (deploy/netns): offload off
 )
