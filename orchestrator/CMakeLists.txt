@@ -25,6 +25,10 @@ add_library(cosim_orchestrator
   src/security_documents.cpp
   src/sweep_plan.cpp
   src/sweep_command.cpp
+  src/set_up_check.cpp
+  src/live_run.cpp
+  src/inspect_command.cpp
+  src/echo_command.cpp
   studies/cmg_table1_study.cpp
   studies/cmg_table2_study.cpp
   studies/cmg_delay_study.cpp

@@ -37,9 +37,15 @@ void CsvSignalFile::write_row(StepIndex step, SimTimeNs t_ns, const std::vector<
   if (values.size() != columns_)
     throw std::logic_error(path_ + ": row with " + std::to_string(values.size()) +
                            " values, header has " + std::to_string(columns_));
-  pending_ += std::to_string(step);
-  pending_ += ',';
-  pending_ += format_seconds(t_ns);
+  append_csv_row(pending_, step, t_ns, values);
+  ++rows_pending_;
+}
+
+void append_csv_row(std::string& out, StepIndex step, SimTimeNs t_ns,
+                    const std::vector<double>& values) {
+  out += std::to_string(step);
+  out += ',';
+  out += format_seconds(t_ns);
   // to_chars with a precision is specified as printf's "%.17g" (the same characters, so the
   // same bytes as before), but without the locale and stdio machinery, which the recorder
   // would otherwise go through for every value of every row.
@@ -47,10 +53,9 @@ void CsvSignalFile::write_row(StepIndex step, SimTimeNs t_ns, const std::vector<
   for (double v : values) {
     num[0] = ',';
     const auto r = std::to_chars(num + 1, num + sizeof(num), v, std::chars_format::general, 17);
-    pending_.append(num, r.ptr);
+    out.append(num, r.ptr);
   }
-  pending_ += '\n';
-  ++rows_pending_;
+  out += '\n';
 }
 
 void CsvSignalFile::fail(const std::string& what) {

@@ -2,10 +2,11 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdio>
-#include <sstream>
 
+#include "cosim/core/run_config_scenario.hpp"
 #include "cosim/core/sample_lags.hpp"
 #include "cosim/core/security_dir.hpp"
 #include "cosim/core/signal_flag.hpp"
@@ -88,16 +89,35 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
                                " ms (is `cosim run`/`cosim orchestrate` running with this run id "
                                "and DDS domain?)");
   }
-  std::vector<Override> overrides;
-  {
-    std::stringstream ss(config_.overrides);
-    std::string line;
-    while (std::getline(ss, line))
-      if (!line.empty()) overrides.push_back(parse_override(line));
-  }
-  scenario_ = parse_scenario(
-      config_.scenario_yaml,
-      config_.scenario_origin.empty() ? "<run config>" : config_.scenario_origin, overrides);
+  scenario_ = scenario_of(config_);
+  set_up_from_scenario();
+}
+
+ParticipantRuntime::ParticipantRuntime(const Scenario& scenario, const std::string& name,
+                                       CheckOnly) {
+  options_.name = name;
+  // A partition of its own: the check's ports reach no run, and no other check.
+  static std::atomic<unsigned> checks{0};
+  options_.run_id = "check_" + std::to_string(getpid()) + "_" + std::to_string(checks++);
+  options_.vendor = Vendor::inproc;
+  TransportOptions topts;
+  topts.partition = topics::partition(options_.run_id);
+  transport_ = make_transport(options_.vendor, topts);
+  announce_writer_ =
+      make_writer<Announcement>(*transport_, topics::kAnnouncement, topics::announcement_qos());
+  done_writer_ = make_writer<StepDone>(*transport_, topics::kDone, topics::done_qos());
+  event_writer_ = make_writer<ParticipantEvent>(*transport_, topics::kEvent, topics::event_qos());
+  config_.run_id = options_.run_id;
+  config_.scenario_name = scenario.name;
+  config_.scenario_origin = scenario.origin;
+  config_.step_ns = scenario.step_ns;
+  config_.steps = scenario.steps;
+  config_.seed = scenario.seed;
+  scenario_ = scenario;
+  set_up_from_scenario();
+}
+
+void ParticipantRuntime::set_up_from_scenario() {
   self_ = scenario_.find(options_.name);
   if (!self_)
     throw ScenarioError(SourceLocation{config_.scenario_name, 0, 0},
@@ -257,6 +277,72 @@ bool ParticipantRuntime::admits_locked(const std::string& input, const std::stri
   // Without standbys a consumer takes only unmarked samples; with them the roster of the step
   // decides whose sample counts (source_for), so all are kept until then.
   return dynamic_roster_ || !follow_role || !h.shadow;
+}
+
+void ParticipantRuntime::check_declared_input(const std::string& name, TypeId type) const {
+  std::string known;
+  for (const auto& i : service_->inputs) {
+    if (i.name == name) {
+      if (i.type != type)
+        throw ScenarioError(self_->where,
+                            "participant '" + options_.name + "': service " + service_->name +
+                                " creates input '" + name + "' as " + type_name(type) +
+                                ", but its catalog entry declares " + type_name(i.type));
+      return;
+    }
+    known += (known.empty() ? "" : ", ") + i.name;
+  }
+  throw ScenarioError(self_->where, "participant '" + options_.name + "': service " +
+                                        service_->name + " creates input '" + name +
+                                        "', which its catalog entry does not declare (inputs: " +
+                                        (known.empty() ? "none" : known) + ")");
+}
+
+void ParticipantRuntime::check_declared_output(const std::string& name, TypeId type) {
+  std::string known;
+  for (const auto& o : outputs_of(*service_, self_->settings)) {
+    if (o.name == name) {
+      if (o.type != type)
+        throw ScenarioError(self_->where,
+                            "participant '" + options_.name + "': service " + service_->name +
+                                " creates output '" + name + "' as " + type_name(type) +
+                                ", but its catalog entry declares " + type_name(o.type));
+      if (!declared_outputs_.insert(name).second)
+        throw ScenarioError(self_->where, "participant '" + options_.name + "': service " +
+                                              service_->name + " creates output '" + name +
+                                              "' twice");
+      return;
+    }
+    known += (known.empty() ? "" : ", ") + o.name;
+  }
+  throw ScenarioError(self_->where, "participant '" + options_.name + "': service " +
+                                        service_->name + " creates output '" + name +
+                                        "', which its catalog entry does not declare (outputs: " +
+                                        (known.empty() ? "none" : known) + ")");
+}
+
+void ParticipantRuntime::check_ports_complete() const {
+  if (update_fn_ && !service_->has_update)
+    throw ScenarioError(self_->where, "participant '" + options_.name + "': service " +
+                                          service_->name +
+                                          " sets an update() but its catalog entry says it has "
+                                          "none: its done would be implied before its update ran");
+  std::string missing;
+  for (const auto& o : outputs_of(*service_, self_->settings))
+    if (!declared_outputs_.count(o.name)) missing += (missing.empty() ? "" : ", ") + o.name;
+  if (!missing.empty())
+    throw ScenarioError(self_->where, "participant '" + options_.name + "': service " +
+                                          service_->name + " never creates output(s) " + missing +
+                                          " that its catalog entry declares");
+  if (service_->records_signals) return;  // its inputs are the recorded signals
+  for (const auto& w : self_->inputs) {
+    const bool created = std::any_of(inputs_.begin(), inputs_.end(),
+                                     [&](const auto& in) { return in->name() == w.input; });
+    if (!created)
+      throw ScenarioError(w.where, "participant '" + options_.name + "': service " +
+                                       service_->name + " never reads its wired input '" + w.input +
+                                       "'");
+  }
 }
 
 void ParticipantRuntime::report_stray(const std::string& input, const std::string& source,
@@ -426,10 +512,7 @@ void ParticipantRuntime::judge_orchestrator_locked() {
 }
 
 int ParticipantRuntime::run() {
-  if (update_fn_ && !service_->has_update)
-    throw std::logic_error("service " + service_->name +
-                           " sets an update() but the catalog says it has none: its done would "
-                           "be implied before its update ran");
+  check_ports_complete();
   announce(ParticipantState::joined, "");
   {
     // Ready = every reader we depend on has matched its writer(s) and the orchestrator has

@@ -15,12 +15,14 @@
 #include "cosim/orchestrator/channel_study.hpp"
 #include "cosim/orchestrator/cmg_studies.hpp"
 #include "cosim/orchestrator/delay_studies.hpp"
+#include "cosim/orchestrator/inspect_command.hpp"
 #include "cosim/orchestrator/kill_command.hpp"
 #include "cosim/orchestrator/latency_command.hpp"
 #include "cosim/orchestrator/pki_command.hpp"
 #include "cosim/orchestrator/plot_command.hpp"
 #include "cosim/orchestrator/replay_command.hpp"
 #include "cosim/orchestrator/run_session.hpp"
+#include "cosim/orchestrator/set_up_check.hpp"
 #include "cosim/orchestrator/swap_command.hpp"
 #include "cosim/orchestrator/sweep_command.hpp"
 #include "cosim/orchestrator/tendon_studies.hpp"
@@ -143,6 +145,35 @@ int main(int argc, char** argv) {
                    "DDS-Security directory of the run (default: the run's, from run.json)");
   swap->add_option("--timeout", swap_cmd.timeout_s, "seconds to wait for the answer")
       ->capture_default_str();
+
+  // Read-only looks into a live run (what `ros2 topic list / hz / echo` give).
+  auto add_live_run = [](CLI::App* cmd, cosim::LiveRunArgs& target) {
+    cmd->add_option("run", target.run, "the run directory (its run.json) or the run id")
+        ->required();
+    cmd->add_option("--domain", target.domain, "DDS domain (when RUN is a run id)")
+        ->capture_default_str();
+    cmd->add_option("--dds", target.dds, "DDS vendor to listen with (when RUN is a run id)")
+        ->check(CLI::IsMember({"fast", "cyclone"}))
+        ->capture_default_str();
+    cmd->add_option("--timeout", target.timeout_s, "seconds to wait for the run to answer")
+        ->capture_default_str();
+  };
+  cosim::InspectCommand inspect_cmd;
+  auto* inspect = app.add_subcommand(
+      "inspect",
+      "list a live run's participants, signals, sample rates, current step and steps/s "
+      "(read-only)");
+  add_live_run(inspect, inspect_cmd.target);
+  inspect->add_option("--watch", inspect_cmd.watch, "how long to measure the rates over")
+      ->capture_default_str();
+  cosim::EchoCommand echo_cmd;
+  auto* echo = app.add_subcommand(
+      "echo", "print a live run's samples of one signal as the recorder's CSV rows (read-only)");
+  add_live_run(echo, echo_cmd.target);
+  echo->add_option("signal", echo_cmd.signal, "PARTICIPANT.PORT, e.g. plant.state")->required();
+  echo->add_option("--count", echo_cmd.count, "stop after N samples (default: until the run ends)");
+  echo->add_option("--for", echo_cmd.duration, "stop after this long, e.g. 2s");
+  echo->add_flag("--no-header", echo_cmd.no_header, "rows only");
 
   cosim::SweepRequest sweep_rq;
   auto* sweep = app.add_subcommand(
@@ -299,6 +330,7 @@ int main(int argc, char** argv) {
     if (*validate) {
       const auto sc = cosim::load_scenario_file(validate_path, overrides(validate_sets));
       const auto graph = cosim::StepGraph::build(sc);
+      cosim::check_participant_set_ups(sc);
       if (!sc.security_dir.empty()) {
         // The vendors the scenario itself fixes (`dds:`); --dds decides the others at run time.
         std::vector<std::string> fixed;
@@ -340,6 +372,8 @@ int main(int argc, char** argv) {
       return cosim::run_pki_init(pki_rq);
     }
     if (*swap) return cosim::run_swap_command(swap_cmd);
+    if (*inspect) return cosim::run_inspect_command(inspect_cmd);
+    if (*echo) return cosim::run_echo_command(echo_cmd);
     if (*plot) return cosim::run_plot_command(plot_rq);
     if (*replay) return cosim::run_replay_command(replay_rq);
     if (*kill) return cosim::run_kill_command(kill_cmd);

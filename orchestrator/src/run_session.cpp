@@ -27,6 +27,7 @@
 #include "cosim/orchestrator/process_launcher.hpp"
 #include "cosim/orchestrator/run_directory.hpp"
 #include "cosim/orchestrator/run_placement.hpp"
+#include "cosim/orchestrator/set_up_check.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 #include "cosim/orchestrator/tendon_run_metrics.hpp"
 #include "cosim/service_registry/service_registry.hpp"
@@ -194,6 +195,7 @@ int execute_run(const RunRequest& rq) {
     scenario_text = read_scenario_file(rq.scenario_path);
     sc = parse_scenario(scenario_text, rq.scenario_path, rq.overrides);
     graph = StepGraph::build(sc);
+    check_participant_set_ups(sc, SetUpCheckScope::this_host);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kRunBadInput;

@@ -5,66 +5,31 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 #include <thread>
 
 #include "cosim/core/duration.hpp"
 #include "cosim/core/protocol_topics.hpp"
-#include "cosim/core/run_id.hpp"
-#include "cosim/core/scenario.hpp"
 #include "cosim/core/security_dir.hpp"
-#include "cosim/orchestrator/dds_host_config.hpp"
-
-namespace fs = std::filesystem;
+#include "cosim/orchestrator/live_run.hpp"
 
 namespace cosim {
 
 int run_swap_command(const SwapCommand& cmd) {
-  std::string run_id = cmd.run;
-  std::uint32_t domain = cmd.domain;
-  Vendor vendor = parse_vendor(cmd.dds);
-  SimTimeNs step_ns = 0;
-  std::string cmd_security = cmd.security_dir;
-  if (fs::is_directory(cmd.run)) {
-    const fs::path live = fs::path(cmd.run) / "run.json";
-    std::ifstream in(live);
-    if (!in) {
-      std::fprintf(stderr, "error: %s has no run.json: is it the directory of a cosim run?\n",
-                   cmd.run.c_str());
-      return 2;
-    }
-    try {
-      const auto j = nlohmann::json::parse(in);
-      run_id = j.at("run_id").get<std::string>();
-      domain = j.at("domain").get<std::uint32_t>();
-      vendor = parse_vendor(j.at("dds").get<std::string>());
-      step_ns = j.value("step_ns", SimTimeNs{0});
-      if (cmd_security.empty()) cmd_security = j.value("security_dir", std::string());
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s: %s\n", live.c_str(), e.what());
-      return 2;
-    }
-  }
-  if (vendor == Vendor::inproc) {
-    // Its participants and orchestrator are threads of one process: no other process reaches
-    // them (schedule the swap in the scenario's swaps: instead).
-    std::fprintf(stderr,
-                 "error: %s is an in-process run (cosim run --inproc): it cannot be asked from "
-                 "another process; schedule the swap with the scenario's swaps:\n",
-                 cmd.run.c_str());
+  LiveRun live;
+  try {
+    live = find_live_run(cmd.run, cmd.domain, cmd.dds, cmd.security_dir,
+                         "schedule the swap with the scenario's swaps:");
+  } catch (const LiveRunError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   }
-  if (run_id == cmd.run && cmd.run.find('/') != std::string::npos) {
-    std::fprintf(stderr, "error: %s: no such run directory\n", cmd.run.c_str());
-    return 2;
-  }
-  // A run id is a DDS partition, where `*` would match every run: ask exactly one.
-  if (!check_run_id(run_id)) return 2;
+  const std::string& run_id = live.run_id;
+  const std::uint32_t domain = live.domain;
+  const Vendor vendor = live.vendor;
+  const SimTimeNs step_ns = live.step_ns;
   if (cmd.to.empty()) {
     std::fprintf(stderr, "error: --to NAME is required\n");
     return 2;
@@ -90,29 +55,12 @@ int run_swap_command(const SwapCommand& cmd) {
   }
 
   TransportOptions topts;
-  topts.partition = topics::partition(run_id);
-  topts.domain = domain;
-  if (!cmd_security.empty()) {
+  try {
     // A secured run: the swap tool's own identity, allowed to ask for swaps and nothing else.
-    topts.security = security_files_for(cmd_security, kSwapIdentity);
-    if (const auto missing = missing_security_file(topts.security, kSwapIdentity)) {
-      std::fprintf(stderr, "error: security: cannot read %s\n", missing->c_str());
-      return 2;
-    }
-  }
-  // A run on several hosts: from one of its hosts, use that host's DDS files (RUN_DIR/dds/HOST,
-  // written by cosim run), so that the request reaches the orchestrator by unicast.
-  if (fs::is_directory(cmd.run) && fs::exists(fs::path(cmd.run) / "dds")) {
-    try {
-      const Scenario sc = load_scenario_file((fs::path(cmd.run) / "scenario.yaml").string());
-      if (const auto host = local_host_of(sc))
-        topts.config_file =
-            (fs::path(cmd.run) / "dds" / *host /
-             (vendor == Vendor::cyclone ? "cyclonedds.xml" : "fastdds_profiles.xml"))
-                .string();
-    } catch (const std::exception&) {
-      // Not a multi-host run after all: the default configuration.
-    }
+    topts = live_run_transport_options(live, kSwapIdentity);
+  } catch (const LiveRunError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
   }
   auto transport = make_transport(vendor, topts);
   std::mutex mu;

@@ -212,7 +212,8 @@ const ServiceEntry& recorder() {
   static const ServiceEntry entry{
       "recorder",
       "cosim_recorder: writes each recorded signal to SOURCE.PORT.csv and/or recording.mcap",
-      configure};
+      configure,
+      /*check_by_set_up=*/false};
   return entry;
 }
 

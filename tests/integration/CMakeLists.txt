@@ -54,3 +54,6 @@ cosim_add_test(NAME inproc_run_integration_test LABEL integration TIMEOUT 900
 # Issue 18: the tendon planner and regulator as separate processes (event ports).
 cosim_add_test(NAME tendon_planner_integration_test LABEL integration TIMEOUT 900
   SOURCES tendon_planner_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# Issue 15: `cosim inspect` and `cosim echo` on a live run (read-only, over DDS).
+cosim_add_test(NAME inspect_echo_integration_test LABEL integration TIMEOUT 600
+  SOURCES inspect_echo_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)

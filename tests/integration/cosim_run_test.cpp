@@ -328,6 +328,44 @@ INSTANTIATE_TEST_SUITE_P(
                           "FILE:8:1: duplicate key 'step' (first at line 1): YAML "
                           "would keep only one of them");
                     }},
+        // Issue 15: every participant's settings are checked by its own set-up before
+        // anything starts (check_participant_set_ups), with the line the participant prints.
+        RefusedCase{"unknown_plant_model",
+                    "cmg_initial_state",
+                    nullptr,
+                    {"plant.model=warp_drive"},
+                    [](const std::string&) {
+                      return std::string(
+                          "--set plant.model: participant 'plant': 'model' unknown CMG model "
+                          "\"warp_drive\" (known: simplified, nonlinear, gimbal_inertia)");
+                    }},
+        RefusedCase{"delay_steps_with_a_unit",
+                    "cmg_initial_state",
+                    nullptr,
+                    {"sensor.delay_steps=10ms"},
+                    [](const std::string&) {
+                      return std::string(
+                          "--set sensor.delay_steps: participant 'sensor': 'delay_steps' must "
+                          "be an integer, got '10ms'");
+                    }},
+        RefusedCase{"noise_that_is_no_number",
+                    "cmg_initial_state",
+                    nullptr,
+                    {"sensor.noise_std=abc"},
+                    [](const std::string&) {
+                      return std::string(
+                          "--set sensor.noise_std: participant 'sensor': 'noise_std' must be a "
+                          "number, got 'abc'");
+                    }},
+        RefusedCase{"law_gain_out_of_range",
+                    "cmg_initial_state",
+                    nullptr,
+                    {"controller.alpha=-1"},
+                    [](const std::string&) {
+                      return std::string(
+                          "--set controller.alpha: participant 'controller': 'alpha' must be > 0 "
+                          "(rad/s)");
+                    }},
         RefusedCase{"second_document",
                     "cmg_step",
                     [](const std::string& text) { return text + "---\nname: other\n"; },
@@ -419,18 +457,6 @@ TEST(CommandLine, HelpStillExitsZero) {
     EXPECT_EQ(r.exit_code, 0) << command << ": " << r.output;
     EXPECT_NE(r.output.find("Usage:"), std::string::npos) << command << ": " << r.output;
   }
-}
-
-TEST(CosimRun, ParticipantThatFailsAtStartAbortsTheRunNamingIt) {
-  const std::string dir = scratch_dir("plant_fails");
-  const auto r = run_cosim(
-      {"run", scenario("cmg_step"), "--out", dir, "--quiet", "--set", "plant.model=warp_drive"});
-  EXPECT_NE(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("participant 'plant'"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("--set plant.model"), std::string::npos) << r.output;
-  const auto m = read_manifest(dir);
-  EXPECT_EQ(m["status"], "aborted");
-  EXPECT_TRUE(processes_matching(m["run_id"].get<std::string>()).empty());
 }
 
 TEST(CosimOrchestrate, ParticipantsStartedByHandRunTheScenario) {

@@ -160,23 +160,21 @@ TEST(InprocRun, AStepThatFailsMidRunEndsAsOverDdsAndKeepsEveryCompletedStep) {
   }
 }
 
-TEST(InprocRun, ABadSettingFailsAtStartNamingTheParticipantAndTheSetting) {
+// A bad setting is found by the participant's own set-up before anything starts (issue 15:
+// check_participant_set_ups), in-process as over DDS: the same line, exit 2, nothing started.
+TEST(InprocRun, ABadSettingIsRefusedBeforeAnythingStartsNamingTheParticipantAndTheSetting) {
   const std::vector<std::string> bad = {"plant.model=warp_drive"};
   const PlacedRun dds = run_scenario("bad_model", "cmg_step", false, bad);
   const PlacedRun in = run_scenario("bad_model", "cmg_step", true, bad);
-  EXPECT_NE(in.result.exit_code, 0);
-  EXPECT_EQ(in.result.exit_code, dds.result.exit_code) << in.result.output;
-  const auto m = read_manifest(in.dir);
-  EXPECT_EQ(m["status"], "aborted");
-  const std::string failure = m["failure"];
-  EXPECT_NE(failure.find("participant 'plant'"), std::string::npos) << failure;
-  EXPECT_NE(failure.find("--set plant.model"), std::string::npos) << failure;
-  EXPECT_NE(failure.find("its thread exited with code 2"), std::string::npos) << failure;
-  // Every thread ended, the others on the shutdown (none was left running or stopped).
-  ASSERT_EQ(m["participants"].size(), 5u);
-  for (const auto& p : m["participants"])
-    EXPECT_EQ(p["exit_code"], p["name"] == "plant" ? 2 : 0) << p.dump();
-  EXPECT_EQ(read_manifest(dds.dir)["status"], "aborted");
+  EXPECT_EQ(in.result.exit_code, 2) << in.result.output;
+  EXPECT_EQ(dds.result.exit_code, 2) << dds.result.output;
+  EXPECT_EQ(in.result.output, dds.result.output);
+  EXPECT_NE(in.result.output.find("--set plant.model: participant 'plant': 'model' unknown CMG "
+                                  "model \"warp_drive\""),
+            std::string::npos)
+      << in.result.output;
+  EXPECT_FALSE(fs::exists(in.dir + "/manifest.json"));
+  EXPECT_FALSE(fs::exists(dds.dir + "/manifest.json"));
 }
 
 TEST(InprocRun, RefusesAScenarioThatPlacesParticipantsOnHosts) {

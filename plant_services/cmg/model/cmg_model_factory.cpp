@@ -17,7 +17,7 @@ std::unique_ptr<CmgPlantModel> make_cmg_model(const std::string& name, const Cmg
     if (!known.empty()) known += ", ";
     known += n;
   }
-  throw std::invalid_argument("make_cmg_model: unknown CMG model \"" + name +
+  throw std::invalid_argument("unknown CMG model \"" + name +
                               "\" (known: " + known + ")");
 }
 

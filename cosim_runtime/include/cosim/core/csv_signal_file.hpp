@@ -53,6 +53,11 @@ class CsvSignalFile {
   std::string error_;  // the first write error; empty while the file is whole
 };
 
+// Appends one row, `step,t,values...\n`, with exactly the characters the file gets (what
+// `cosim echo` prints is what the recorder writes).
+void append_csv_row(std::string& out, StepIndex step, SimTimeNs t_ns,
+                    const std::vector<double>& values);
+
 // Reads such a file back (for metrics and tests). Throws std::runtime_error naming the file.
 struct CsvTable {
   std::vector<std::string> header;

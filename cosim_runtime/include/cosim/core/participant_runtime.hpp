@@ -346,6 +346,11 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   // Connects and waits for the orchestrator's RunConfig; throws std::runtime_error on timeout,
   // ScenarioError if this participant is not in the scenario.
   explicit ParticipantRuntime(ParticipantOptions options);
+  // A runtime that only checks (`cosim validate`, and `cosim run` before it starts anything):
+  // participant `name` of `scenario` on an in-process transport that nobody else is on. A
+  // service's set-up may run on it, to see what it refuses; run() must not be called.
+  struct CheckOnly {};
+  ParticipantRuntime(const Scenario& scenario, const std::string& name, CheckOnly);
   ~ParticipantRuntime();
   ParticipantRuntime(const ParticipantRuntime&) = delete;
   ParticipantRuntime& operator=(const ParticipantRuntime&) = delete;
@@ -397,6 +402,11 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
 
   // Joins, steps until shutdown, returns an ExitCode.
   int run();
+  // Throws ScenarioError unless the set-up did what the catalog entry declares: every output
+  // and every wired input created (a port the catalog does not know, or of another type, is
+  // refused when it is created), and an update() only if the entry says it has one. run()
+  // checks it first.
+  void check_ports_complete() const;
 
  private:
   template <class T>
@@ -408,6 +418,11 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
     bool feedthrough = false;
   };
   PortWiring wiring_of(const std::string& input) const;
+  // What the constructors share once the scenario is known.
+  void set_up_from_scenario();
+  // A port the set-up creates must be the catalog's, with the catalog's type (ServiceSpec).
+  void check_declared_input(const std::string& name, TypeId type) const;
+  void check_declared_output(const std::string& name, TypeId type);
   static PortWiring signal_wiring(const std::string& signal);
   template <class T, class Port>
   void attach_output(Port& out, const std::string& name);
@@ -467,6 +482,7 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
 
   std::vector<std::unique_ptr<InputPortBase>> inputs_;
   std::vector<std::shared_ptr<OutputPortBase>> outputs_;
+  std::set<std::string> declared_outputs_;  // created by the set-up (checked)
 
   std::function<void(const StepContext&)> outputs_fn_;
   std::function<void(const StepContext&)> update_fn_;
@@ -568,6 +584,7 @@ EventInput<T>& ParticipantRuntime::make_event_input(const std::string& port_name
 
 template <class T>
 EventInput<T>& ParticipantRuntime::event_input(const std::string& name) {
+  check_declared_input(name, TypeIdOf<Stamped<T>>::value);
   const PortWiring w = wiring_of(name);
   return make_event_input<T>(name, w.source, w.port, w.feedthrough, true);
 }
@@ -580,6 +597,7 @@ EventInput<T>& ParticipantRuntime::event_signal_input(const std::string& signal)
 
 template <class T>
 EventOutput<T>& ParticipantRuntime::event_output(const std::string& name) {
+  check_declared_output(name, TypeIdOf<Stamped<T>>::value);
   auto out = std::make_shared<EventOutput<T>>();
   out->port_ = name;
   attach_output<T>(*out, name);
@@ -589,6 +607,7 @@ EventOutput<T>& ParticipantRuntime::event_output(const std::string& name) {
 
 template <class T>
 Input<T>& ParticipantRuntime::input(const std::string& name) {
+  check_declared_input(name, TypeIdOf<Stamped<T>>::value);
   const PortWiring w = wiring_of(name);
   return make_input<T>(name, w.source, w.port, w.feedthrough, true);
 }
@@ -601,6 +620,7 @@ Input<T>& ParticipantRuntime::signal_input(const std::string& signal) {
 
 template <class T>
 Output<T>& ParticipantRuntime::output(const std::string& name) {
+  check_declared_output(name, TypeIdOf<Stamped<T>>::value);
   auto out = std::make_shared<Output<T>>();
   attach_output<T>(*out, name);
   outputs_.push_back(out);

@@ -15,6 +15,10 @@ struct ServiceEntry {
   std::string name;
   std::string about;
   std::function<void(ParticipantRuntime&)> configure;
+  // Whether `cosim validate` may run the set-up to check the settings (on a check-only runtime,
+  // ParticipantRuntime::CheckOnly): false for a set-up with effects outside the process (the
+  // recorder creates the run's files).
+  bool check_by_set_up = true;
 };
 
 }  // namespace cosim
