@@ -45,6 +45,7 @@ enable_testing()
 include(GoogleTest)
 include(cmake/CosimTesting.cmake)
 include(cmake/AddSubdirs.cmake)
+include(cmake/CosimServices.cmake)
 
 # Deploy files (DDS configs, scenarios) are copied next to the binaries: <build>/deploy.
 file(COPY deploy DESTINATION ${CMAKE_BINARY_DIR})

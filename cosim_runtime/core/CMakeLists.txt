@@ -13,6 +13,7 @@ add_library(cosim_core
   liveness.cpp
   security_dir.cpp
   run_config_scenario.cpp
+  service_file.cpp
 )
 target_include_directories(cosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_link_libraries(cosim_core PUBLIC cosim_types yaml-cpp PRIVATE cosim_warnings)

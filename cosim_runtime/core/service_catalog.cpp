@@ -4,6 +4,7 @@
 #include "cosim/core/record_fields.hpp"
 #include "cosim/core/recording_format.hpp"
 #include "cosim/core/scenario.hpp"
+#include "cosim/core/service_file.hpp"
 
 namespace cosim {
 namespace {
@@ -470,8 +471,24 @@ std::optional<TypeId> data_type_named(const std::string& name) {
   return std::nullopt;
 }
 
+// The framework's own entries, then those of the service files (service_file.hpp): a service
+// brought in from its own folder. A file may not redefine a service.
+std::vector<ServiceSpec> full_catalog() {
+  std::vector<ServiceSpec> all = build_catalog();
+  for (auto& f : load_service_files()) {
+    for (const auto& known : all)
+      if (known.name == f.spec.name)
+        throw ScenarioError(SourceLocation{f.path, 0, 0},
+                            "service '" + f.spec.name +
+                                "' is already in the catalog (a service file may not redefine a "
+                                "service)");
+    all.push_back(std::move(f.spec));
+  }
+  return all;
+}
+
 const std::vector<ServiceSpec>& service_catalog() {
-  static const std::vector<ServiceSpec> catalog = build_catalog();
+  static const std::vector<ServiceSpec> catalog = full_catalog();
   return catalog;
 }
 

@@ -14,6 +14,30 @@
 #include "cosim/core/signal_flag.hpp"
 
 namespace cosim {
+namespace {
+
+int check_set_up(const ServiceEntry& service, const std::string& name, const std::string& file,
+                 const std::vector<std::string>& sets) {
+  try {
+    std::vector<Override> overrides;
+    for (const auto& s : sets) overrides.push_back(parse_override(s));
+    const Scenario sc = load_scenario_file(file, overrides);
+    ParticipantRuntime rt(sc, name, ParticipantRuntime::CheckOnly{});
+    if (rt.self().service != service.name)
+      throw ScenarioError(rt.self().where, "participant '" + name + "' is service '" +
+                                               rt.self().service + "', not " + service.name);
+    service.configure(rt);
+    rt.check_ports_complete();
+    return kExitOk;
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: participant '%s': %s\n", name.c_str(), e.what());
+  }
+  return kExitBadConfig;
+}
+
+}  // namespace
 
 int service_main(int argc, char** argv, const ServiceEntry& service) {
   CLI::App app{service.about +
@@ -37,7 +61,15 @@ int service_main(int argc, char** argv, const ServiceEntry& service) {
                  "identity is identities/NAME)");
   app.add_flag("--die-with-parent", die_with_parent,
                "exit when the launching process dies (set by cosim run)");
+  std::string check_scenario;
+  std::vector<std::string> check_sets;
+  app.add_option("--check", check_scenario,
+                 "only check: run this participant's set-up on SCENARIO (no DDS, no run; --run "
+                 "is ignored), print what it refuses and exit 0 or 2 (what `cosim validate` "
+                 "does for a service it does not link)");
+  app.add_option("--set", check_sets, "with --check: override KEY=VALUE (repeatable)");
   if (const auto stop = parse_command_line(app, argc, argv, kExitBadConfig)) return *stop;
+  if (!check_scenario.empty()) return check_set_up(service, opts.name, check_scenario, check_sets);
   // $COSIM_DDS is not checked by CLI11. A service runs on DDS only: `inproc` is a transport
   // no other process can reach, so a process on it would wait for an orchestrator it never sees.
   if (vendor == "inproc") {

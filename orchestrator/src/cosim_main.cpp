@@ -328,9 +328,10 @@ int main(int argc, char** argv) {
       return cosim::execute_run(orch_rq);
     }
     if (*validate) {
-      const auto sc = cosim::load_scenario_file(validate_path, overrides(validate_sets));
+      const auto validate_overrides = overrides(validate_sets);
+      const auto sc = cosim::load_scenario_file(validate_path, validate_overrides);
       const auto graph = cosim::StepGraph::build(sc);
-      cosim::check_participant_set_ups(sc);
+      cosim::check_participant_set_ups(sc, validate_overrides);
       if (!sc.security_dir.empty()) {
         // The vendors the scenario itself fixes (`dds:`); --dds decides the others at run time.
         std::vector<std::string> fixed;

@@ -195,7 +195,7 @@ int execute_run(const RunRequest& rq) {
     scenario_text = read_scenario_file(rq.scenario_path);
     sc = parse_scenario(scenario_text, rq.scenario_path, rq.overrides);
     graph = StepGraph::build(sc);
-    check_participant_set_ups(sc, SetUpCheckScope::this_host);
+    check_participant_set_ups(sc, rq.overrides, SetUpCheckScope::this_host);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kRunBadInput;
@@ -460,7 +460,10 @@ int execute_run(const RunRequest& rq) {
       if (!security_abs.empty()) args.insert(args.end(), {"--security", security_abs});
       try {
         const ChildProcess& c =
-            processes->start(p.name, bin + "/" + svc->executable, args,
+            processes->start(p.name,
+                             svc->executable.starts_with("/") ? svc->executable
+                                                              : bin + "/" + svc->executable,
+                             args,
                              (dir / "logs" / (p.name + ".log")).string(), prefix);
         // Behind a launch prefix the pid may be ssh's, not the participant's: such a
         // participant is judged as remote (the launcher still reports its prefix's exit).

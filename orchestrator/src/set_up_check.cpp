@@ -3,11 +3,13 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
 #include "cosim/core/participant_runtime.hpp"
 #include "cosim/orchestrator/dds_host_config.hpp"
+#include "cosim/orchestrator/shell_command.hpp"
 #include "cosim/service_registry/service_registry.hpp"
 
 namespace cosim {
@@ -43,14 +45,48 @@ class QuietOutput {
   int saved_[2] = {-1, -1};
 };
 
+// A service this program does not link: its own executable checks its set-up (--check).
+void check_by_executable(const Scenario& scenario, const std::vector<Override>& overrides,
+                         const ParticipantSpec& p) {
+  const ServiceSpec* svc = find_service(p.service);
+  if (!svc || svc->executable.empty()) return;
+  const std::string exe =
+      svc->executable.starts_with("/") ? svc->executable : executable_dir() + "/" + svc->executable;
+  if (::access(exe.c_str(), X_OK) != 0) return;  // the launcher names it, if it is run
+  std::string command = shell_quoted(exe) + " --name " + shell_quoted(p.name) +
+                        " --run check --check " + shell_quoted(scenario.origin);
+  for (const auto& o : overrides) command += " --set " + shell_quoted(o.key + "=" + o.value);
+  const ShellResult r = run_shell(command + " </dev/null");
+  if (r.exit_code == 0) return;
+  // Its last `error: ` line is what the participant would say when it starts.
+  std::string said;
+  for (std::size_t at = 0; at < r.output.size();) {
+    const auto end = std::min(r.output.find('\n', at), r.output.size());
+    const std::string line = r.output.substr(at, end - at);
+    if (line.starts_with("error: ")) said = line.substr(7);
+    at = end + 1;
+  }
+  if (said.empty())
+    said = "participant '" + p.name + "': its set-up check (" + exe + " --check) exited with " +
+           std::to_string(r.exit_code);
+  const auto colon = said.find(": ");
+  if (colon == std::string::npos) throw ScenarioError(p.where, said);
+  throw ScenarioError(SourceLocation{said.substr(0, colon), 0, 0}, said.substr(colon + 2));
+}
+
 }  // namespace
 
-void check_participant_set_ups(const Scenario& scenario, SetUpCheckScope scope) {
+void check_participant_set_ups(const Scenario& scenario, const std::vector<Override>& overrides,
+                               SetUpCheckScope scope) {
   const auto here = scenario.hosts.empty() ? std::nullopt : local_host_of(scenario);
   for (const auto& p : scenario.participants) {
     if (scope == SetUpCheckScope::this_host && !p.host.empty() && p.host != here) continue;
     const ServiceEntry* entry = find_linked_service(p.service);
-    if (!entry || !entry->check_by_set_up) continue;
+    if (!entry) {
+      check_by_executable(scenario, overrides, p);
+      continue;
+    }
+    if (!entry->check_by_set_up) continue;
     try {
       const QuietOutput quiet;
       ParticipantRuntime rt(scenario, p.name, ParticipantRuntime::CheckOnly{});

@@ -57,3 +57,6 @@ cosim_add_test(NAME tendon_planner_integration_test LABEL integration TIMEOUT 90
 # Issue 15: `cosim inspect` and `cosim echo` on a live run (read-only, over DDS).
 cosim_add_test(NAME inspect_echo_integration_test LABEL integration TIMEOUT 600
   SOURCES inspect_echo_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# Issue 15: the SDK's worked example (controller_services/cmg_pd), a service of its own folder.
+cosim_add_test(NAME sdk_example_integration_test LABEL integration TIMEOUT 600
+  SOURCES sdk_example_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)

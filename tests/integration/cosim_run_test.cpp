@@ -425,7 +425,8 @@ INSTANTIATE_TEST_SUITE_P(
         CommandLineCase{
             "cosim_unknown_subcommand", "BIN/cosim frobnicate",
             "error: 'frobnicate' is not a command (commands: run orchestrate validate "
-            "services bench swap sweep latency study plot replay kill pki) (see cosim --help)"},
+            "services bench swap inspect echo sweep latency study plot replay kill pki) (see "
+            "cosim --help)"},
         CommandLineCase{"run_without_scenario", "BIN/cosim run",
                         "error: scenario is required (see cosim run --help)"},
         CommandLineCase{"run_unknown_option", "BIN/cosim run SCENARIO --bogus",

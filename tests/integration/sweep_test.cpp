@@ -89,14 +89,15 @@ TEST(Sweep, AGridTimesSeedsIsOneIsolatedRunEachResumableWithAPlot) {
 
 TEST(Sweep, AFailedRunIsARowWithItsFailureAndTheSweepGoesOn) {
   const std::string dir = scratch_dir("sweep_failed");
-  // phi = 1.6 rad is past the tendon arm's singular angle: the plant stops at step 0.
+  // phi = 1.6 rad is past the tendon arm's singular angle: the plant's set-up refuses it, so the
+  // point's run starts nothing (issue 15) and its row says so.
   const auto r = sweep({scenario("tendon_delay"), "--grid", "plant.initial_state.phi=0.0,1.6",
                         "--set", "duration=0.2s", "--out", dir, "--quiet"});
   EXPECT_EQ(r.exit_code, 1) << r.output;
   ASSERT_EQ(csv_rows(dir + "/results.csv").size(), 3u);
   const std::string csv = read_file(dir + "/results.csv");
   EXPECT_NE(csv.find(",completed,0.0,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",aborted,1.6,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",failed,1.6,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("outside its domain"), std::string::npos) << csv;
 }
 

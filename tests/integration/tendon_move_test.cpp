@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "cosim/core/csv_signal_file.hpp"
 #include "run_helpers.hpp"
+
+namespace fs = std::filesystem;
 
 using namespace cosim::testing;
 
@@ -147,12 +150,13 @@ TEST(TendonMove, TableModeUsesTableFilesMadeByTendonDesign) {
   const auto r =
       run_cosim({"run", scenario("tendon_move"), "--out", dir, "--quiet", "--set",
                  "controller.mode=table", "--set", "controller.table=" + tables + "/missing.json"});
-  EXPECT_NE(r.exit_code, 0) << r.output;
-  const std::string log = read_file(dir + "/logs/controller.log");
-  EXPECT_NE(log.find("--set controller.table: participant 'controller': 'table' cannot use the "
-                     "tables"),
+  // Refused by the controller's own set-up before anything starts (issue 15).
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("error: --set controller.table: participant 'controller': 'table' "
+                          "cannot use the tables"),
             std::string::npos)
-      << log;
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/manifest.json"));
 }
 
 TEST(TendonMove, LiveSwapInPhaseOneHandsOverTheSupervisorStateBitForBit) {
@@ -205,27 +209,28 @@ TEST(TendonMove, BackwardDifferenceSensorVariantReachesAndStays) {
 }
 
 TEST(TendonMove, TargetOutsideTheWorkingSpaceNamesTheSettingAndEq61) {
-  // The controller refuses at start with one line naming the setting; the run does not
-  // complete. The line is in the participant's log (and usually in cosim's output, which may
-  // instead report the participant as lost when its liveliness lapses first).
+  // The controller's own set-up refuses it before anything starts (issue 15: cosim run runs
+  // every participant's set-up first), with one line naming the setting; nothing is started.
   const std::string dir = scratch_dir("tendon_move_bad");
   const auto r = run_cosim({"run", scenario("tendon_move"), "--out", dir, "--quiet", "--set",
                             "controller.target.alpha=60"});
-  EXPECT_NE(r.exit_code, 0) << r.output;
-  const std::string log = read_file(dir + "/logs/controller.log");
-  EXPECT_NE(log.find("--set controller.target.alpha: participant 'controller': 'target.alpha' "
-                     "cannot move there"),
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("error: --set controller.target.alpha: participant 'controller': "
+                          "'target.alpha' cannot move there"),
             std::string::npos)
-      << log;
-  EXPECT_NE(log.find("outside the arm's working space of eq. (6.1)"), std::string::npos) << log;
+      << r.output;
+  EXPECT_NE(r.output.find("outside the arm's working space of eq. (6.1)"), std::string::npos)
+      << r.output;
   const std::string dir2 = scratch_dir("tendon_move_bad_mode");
   const auto r2 = run_cosim(
       {"run", scenario("tendon_move"), "--out", dir2, "--quiet", "--set", "controller.mode=tabel"});
-  EXPECT_NE(r2.exit_code, 0) << r2.output;
-  const std::string log2 = read_file(dir2 + "/logs/controller.log");
-  EXPECT_NE(log2.find("--set controller.mode: participant 'controller': 'mode'"), std::string::npos)
-      << log2;
-  EXPECT_NE(log2.find("unknown mode 'tabel' (known: online, table)"), std::string::npos) << log2;
+  EXPECT_EQ(r2.exit_code, 2) << r2.output;
+  EXPECT_NE(r2.output.find("error: --set controller.mode: participant 'controller': 'mode'"),
+            std::string::npos)
+      << r2.output;
+  EXPECT_NE(r2.output.find("unknown mode 'tabel' (known: online, table)"), std::string::npos)
+      << r2.output;
+  EXPECT_FALSE(fs::exists(dir + "/manifest.json"));
 }
 
 }  // namespace

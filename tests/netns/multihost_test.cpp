@@ -30,7 +30,8 @@ CommandResult run_placed(const Testbed& bed, const std::string& dds, const std::
 
 // cmg_multihost for 30 s with `sets`, started on host 1 of `bed` in the background.
 pid_t start_placed(const Testbed& bed, const std::string& out,
-                   const std::vector<std::string>& sets) {
+                   const std::vector<std::string>& sets,
+                   const std::vector<std::string>& options = {}) {
   std::vector<std::string> args = {"netns",
                                    "exec",
                                    bed.ns(1),
@@ -42,6 +43,7 @@ pid_t start_placed(const Testbed& bed, const std::string& out,
                                    "duration=30s",
                                    "--out",
                                    out};
+  args.insert(args.end(), options.begin(), options.end());
   for (const auto& s : sets) args.insert(args.end(), {"--set", s});
   for (int k = 1; k <= 3; ++k)
     args.insert(args.end(),
@@ -257,6 +259,35 @@ TEST(MultiHost, ALiveSwapFromAFourthHostLandsAsIfScheduled) {
   const auto manifest = read_manifest(out);  // kept: the loop reads into it
   for (const auto& e : manifest["events"]) swaps += e["kind"] == "swap";
   EXPECT_EQ(swaps, 1);
+}
+
+// `cosim inspect` and `cosim echo` (issue 15) from a fourth host that runs no participant: the
+// run directory gives them that host's DDS files (unicast discovery across the links), and what
+// they read is the run's: every participant on its own host, and rows byte-identical to the
+// recording.
+TEST(MultiHost, InspectAndEchoFromAFourthHostSeeTheRunOnItsHosts) {
+  std::string why;
+  if (!can_make_namespaces(why)) GTEST_SKIP() << why;
+  Testbed bed("mi" + std::to_string(getpid()));
+  ASSERT_EQ(bed.run("up --hosts 4").exit_code, 0);
+  const std::string out = scratch_dir("multihost_inspect");
+  const pid_t run =
+      start_placed(bed, out, {"hosts.h4={address: 10.77.0.4}", "duration=20s"}, {"--pace", "1"});
+  ASSERT_TRUE(wait_for_lines(out + "/plant.state.csv", 20)) << read_file(out + ".log");
+  const auto inspect = bed.on_host(4, bin_dir() + "/cosim inspect " + out);
+  const auto echo = bed.on_host(4, bin_dir() + "/cosim echo " + out + " plant.state --count 40");
+  ASSERT_EQ(wait_exit(run), 0) << read_file(out + ".log");
+  ASSERT_EQ(inspect.exit_code, 0) << inspect.output;
+  for (const std::string row : {"  plant            plant        active   ready     ",
+                                "  controller       controller   active   ready     "})
+    EXPECT_NE(inspect.output.find(row), std::string::npos) << inspect.output;
+  EXPECT_NE(inspect.output.find("  plant.state                  CmgState"), std::string::npos)
+      << inspect.output;
+  ASSERT_EQ(echo.exit_code, 0) << echo.output;
+  const std::string recorded = read_file(out + "/plant.state.csv");
+  const auto rows = lines_of(echo.output);
+  ASSERT_EQ(rows.size(), 41u) << echo.output;
+  for (const auto& row : rows) EXPECT_NE(recorded.find(row + "\n"), std::string::npos) << row;
 }
 
 TEST(MultiHost, TheTendonMoveWithItsControllerOnAnotherHostIsByteIdentical) {
