@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <map>
 
 #include "cosim/core/csv_signal_file.hpp"
 #include "run_helpers.hpp"
@@ -71,6 +73,61 @@ TEST(SdkExample, TheClosedLoopIsTheCriticallyDampedOscillatorAskedFor) {
   EXPECT_LT(worst_held, 1e-6 * x0);
   EXPECT_LT(worst_continuous, 5e-4 * x0);
   EXPECT_LT(worst_y, 1e-6 * x0);  // the y axis, at rest at 0, stays there
+}
+
+// The example plant (plant_services/cmg_linear/) under the example law: both from their own
+// folders. The linearized platform has none of eq. (23)'s products, so the loop is the held loop
+// above but for the coupling terms the law cancels and this plant lacks (second order in the
+// gimbal angles): within 1e-6 of x0 again. A standby plant takes over mid-run with its state
+// handed over (on_state), and the recording does not change by a bit.
+TEST(SdkExample, TheExamplePlantUnderTheExampleLawIsTheHeldLoop) {
+  const std::string dir = scratch_dir("sdk_example_plant");
+  std::string text = read_file(scenario("cmg_pd"));
+  const std::string plant = text.substr(text.find("  plant:\n"));
+  text.replace(text.find("  plant:\n"), plant.find("  sensor:\n"),
+               "  plant:\n    service: cmg_linear_plant\n"
+               "    initial_state: {theta_x: 7.5e-4}\n"
+               "    inputs: {command: controller.command}\n");
+  const std::string file = dir + ".yaml";
+  std::ofstream(file) << text;
+  auto r = run_cosim({"run", file, "--out", dir, "--quiet"}, 300);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const cosim::CsvTable state = cosim::read_csv_table(dir + "/plant.state.csv");
+  const int x1 = state.require_column("theta_x");
+  const double x0 = 7.5e-4, kp = 0.04, kd = 0.4, h = 0.005;
+  double held_x = x0, held_v = 0, worst = 0;
+  for (const auto& row : state.rows) {
+    worst = std::max(worst, std::abs(row[x1] - held_x));
+    const double a = -kp * held_x - kd * held_v;
+    held_x += h * held_v + h * h / 2 * a;
+    held_v += h * a;
+  }
+  std::printf("largest |x1 - held loop| = %.3g rad\n", worst);
+  EXPECT_LT(worst, 1e-6 * x0);
+  // A standby plant, swapped in at 10 s with the state handed over.
+  const std::string swapped = dir + "_swap";
+  r = run_cosim({"run", file, "--out", swapped, "--quiet", "--set",
+                 "participants.plant_b={service: cmg_linear_plant, role: plant, standby: true, "
+                 "inputs: {command: controller.command}}",
+                 "--set", "swaps=[{at: 10s, role: plant, to: plant_b, strict: true}]"},
+                300);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = read_manifest(swapped);
+  ASSERT_EQ(events_of_kind(m, "swap").size(), 1u) << m.dump();
+  ASSERT_EQ(events_of_kind(m, "handover").size(), 1u) << m.dump();
+  // With a standby each instance is recorded with a `shadow` column: the active rows of the two,
+  // by step, are the run without a standby.
+  std::map<long long, std::string> active;
+  for (const std::string instance : {"plant", "plant_b"}) {
+    const auto lines = lines_of(read_file(swapped + "/" + instance + ".state.csv"));
+    for (std::size_t i = 1; i < lines.size(); ++i)
+      if (lines[i].ends_with(",0"))
+        active[std::stoll(lines[i])] = lines[i].substr(0, lines[i].size() - 2);
+  }
+  const auto lines = lines_of(read_file(dir + "/plant.state.csv"));
+  ASSERT_EQ(active.size() + 1, lines.size());
+  for (std::size_t i = 1; i < lines.size(); ++i)
+    EXPECT_EQ(active[static_cast<long long>(i - 1)], lines[i]) << "step " << i - 1;
 }
 
 }  // namespace
