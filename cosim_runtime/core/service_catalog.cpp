@@ -9,10 +9,12 @@
 namespace cosim {
 namespace {
 
-constexpr TypeId kDataTypes[] = {
-    TypeId::cmg_state,       TypeId::cmg_measurement, TypeId::cmg_command,
-    TypeId::cmg_disturbance, TypeId::cmg_saturation,  TypeId::tendon_state,
-    TypeId::tendon_command,  TypeId::tendon_outputs,  TypeId::channel_draw};
+// The periodic data types of the list (cosim/types/wire_types.hpp), the ones a port is declared
+// with by name (replay_source's outputs, a service file's ports).
+#define COSIM_PERIODIC_ID(Plain, id, idl, FIELDS, kind, shape) \
+  COSIM_WIRE_IF_PERIODIC_##kind(TypeId::id, )
+constexpr TypeId kDataTypes[] = {COSIM_DATA_TYPES(COSIM_PERIODIC_ID)};
+#undef COSIM_PERIODIC_ID
 
 bool never(const Settings&, const std::string&) { return false; }
 bool always(const Settings&, const std::string&) { return true; }
@@ -415,48 +417,16 @@ std::vector<ServiceSpec> build_catalog() {
 
 const char* type_name(TypeId t) {
   switch (t) {
-    case TypeId::run_config:
-      return "RunConfig";
-    case TypeId::announcement:
-      return "Announcement";
-    case TypeId::step_grant:
-      return "StepGrant";
-    case TypeId::step_done:
-      return "StepDone";
-    case TypeId::participant_event:
-      return "ParticipantEvent";
-    case TypeId::roster:
-      return "Roster";
-    case TypeId::shutdown:
-      return "Shutdown";
-    case TypeId::swap_request:
-      return "SwapRequest";
-    case TypeId::swap_reply:
-      return "SwapReply";
-    case TypeId::ping:
-      return "Ping";
-    case TypeId::cmg_state:
-      return "CmgState";
-    case TypeId::cmg_measurement:
-      return "CmgMeasurement";
-    case TypeId::cmg_command:
-      return "CmgCommand";
-    case TypeId::cmg_disturbance:
-      return "CmgDisturbance";
-    case TypeId::cmg_saturation:
-      return "CmgSaturationFlags";
-    case TypeId::tendon_state:
-      return "TendonArmState";
-    case TypeId::tendon_command:
-      return "TendonArmCommand";
-    case TypeId::tendon_outputs:
-      return "TendonArmOutputs";
-    case TypeId::channel_draw:
-      return "ChannelDraw";
-    case TypeId::tendon_target:
-      return "TendonTarget";
-    case TypeId::tendon_plan:
-      return "TendonPlan";
+#define COSIM_PROTOCOL_NAME(Plain, id) \
+  case TypeId::id:                     \
+    return #Plain;
+#define COSIM_DATA_NAME(Plain, id, idl, FIELDS, kind, shape) \
+  case TypeId::id:                                           \
+    return #Plain;
+    COSIM_PROTOCOL_TYPES(COSIM_PROTOCOL_NAME)
+    COSIM_DATA_TYPES(COSIM_DATA_NAME)
+#undef COSIM_DATA_NAME
+#undef COSIM_PROTOCOL_NAME
   }
   return "?";
 }

@@ -13,20 +13,11 @@ IdlSchema idl_schema(TypeId type) {
   // The wire type's IDL name is "cosim::wire::" + the plain type's name (idl/*.idl).
   const std::string name = std::string("cosim::wire::") + type_name(type);
   switch (type) {
-    case TypeId::cmg_state:
-    case TypeId::cmg_measurement:
-    case TypeId::cmg_command:
-    case TypeId::cmg_disturbance:
-    case TypeId::cmg_saturation:
-      return {name, k_cmg_idl};
-    case TypeId::tendon_state:
-    case TypeId::tendon_command:
-    case TypeId::tendon_outputs:
-    case TypeId::tendon_target:
-    case TypeId::tendon_plan:
-      return {name, k_tendon_idl};
-    case TypeId::channel_draw:
-      return {name, k_channel_idl};
+#define COSIM_IDL_CASE(Plain, id, idl, FIELDS, kind, shape) \
+  case TypeId::id:                                          \
+    return {name, k_##idl##_idl};
+    COSIM_DATA_TYPES(COSIM_IDL_CASE)
+#undef COSIM_IDL_CASE
     default:
       break;
   }

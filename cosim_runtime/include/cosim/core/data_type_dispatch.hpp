@@ -1,6 +1,7 @@
 #pragma once
 // Calls f(T{}) with the plain value type T of a data TypeId: the one place where generic code
-// (the recorder) goes from a runtime type id to a compile-time type.
+// (the recorder) goes from a runtime type id to a compile-time type, for every type of the list
+// (cosim/types/wire_types.hpp).
 #include <stdexcept>
 #include <string>
 
@@ -11,39 +12,12 @@ namespace cosim {
 template <class F>
 void with_data_type(TypeId t, F&& f) {
   switch (t) {
-    case TypeId::cmg_state:
-      f(CmgState{});
-      return;
-    case TypeId::cmg_measurement:
-      f(CmgMeasurement{});
-      return;
-    case TypeId::cmg_command:
-      f(CmgCommand{});
-      return;
-    case TypeId::cmg_disturbance:
-      f(CmgDisturbance{});
-      return;
-    case TypeId::cmg_saturation:
-      f(CmgSaturationFlags{});
-      return;
-    case TypeId::tendon_state:
-      f(TendonArmState{});
-      return;
-    case TypeId::tendon_command:
-      f(TendonArmCommand{});
-      return;
-    case TypeId::tendon_outputs:
-      f(TendonArmOutputs{});
-      return;
-    case TypeId::channel_draw:
-      f(ChannelDraw{});
-      return;
-    case TypeId::tendon_target:
-      f(TendonTarget{});
-      return;
-    case TypeId::tendon_plan:
-      f(TendonPlan{});
-      return;
+#define COSIM_DATA_CASE(Plain, id, idl, FIELDS, kind, shape) \
+  case TypeId::id:                                           \
+    f(Plain{});                                              \
+    return;
+    COSIM_DATA_TYPES(COSIM_DATA_CASE)
+#undef COSIM_DATA_CASE
     default:
       break;
   }

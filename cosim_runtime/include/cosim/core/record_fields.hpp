@@ -1,13 +1,10 @@
 #pragma once
 // Field names and values of each data type, in the order of the CSV columns (after step, t).
-// Built from the same X-macros as the structs and the wire conversions. For a type with a
-// sequence (TendonPlan), the fields before it.
+// Built from the same X-macros as the structs and the wire conversions.
 #include <string>
 #include <vector>
 
-#include "cosim/types/channel_types.hpp"
-#include "cosim/types/cmg_types.hpp"
-#include "cosim/types/tendon_types.hpp"
+#include "cosim/types/wire_types.hpp"
 
 namespace cosim {
 
@@ -32,19 +29,13 @@ struct RecordFields;
     }                                                                                        \
   };
 
-COSIM_RECORD_FIELDS(CmgState, COSIM_CMG_STATE_FIELDS)
-COSIM_RECORD_FIELDS(CmgMeasurement, COSIM_CMG_STATE_FIELDS)
-COSIM_RECORD_FIELDS(CmgCommand, COSIM_CMG_COMMAND_FIELDS)
-COSIM_RECORD_FIELDS(CmgDisturbance, COSIM_CMG_DISTURBANCE_FIELDS)
-COSIM_RECORD_FIELDS(CmgSaturationFlags, COSIM_CMG_SATURATION_FIELDS)
-COSIM_RECORD_FIELDS(TendonArmState, COSIM_TENDON_STATE_FIELDS)
-COSIM_RECORD_FIELDS(TendonArmCommand, COSIM_TENDON_COMMAND_FIELDS)
-COSIM_RECORD_FIELDS(TendonArmOutputs, COSIM_TENDON_OUTPUT_FIELDS)
-COSIM_RECORD_FIELDS(ChannelDraw, COSIM_CHANNEL_DRAW_FIELDS)
-COSIM_RECORD_FIELDS(TendonTarget, COSIM_TENDON_TARGET_FIELDS)
-// The plan's fixed fields only: its currents are a sequence, recorded in long form beside it
-// (recorder_service.cpp) and encoded after them (cdr_encoding.hpp).
-COSIM_RECORD_FIELDS(TendonPlan, COSIM_TENDON_PLAN_FIXED_FIELDS)
+// Every type of the list (cosim/types/wire_types.hpp). For a type with a sequence (TendonPlan),
+// the fixed fields only: its currents are recorded in long form beside it (recorder_service.cpp)
+// and encoded after them (cdr_encoding.hpp).
+#define COSIM_RECORD_DATA_TYPE(Plain, id, idl, FIELDS, kind, shape) \
+  COSIM_RECORD_FIELDS(Plain, FIELDS)
+COSIM_DATA_TYPES(COSIM_RECORD_DATA_TYPE)
+#undef COSIM_RECORD_DATA_TYPE
 
 #undef COSIM_RECORD_FIELDS
 #undef COSIM_FIELD_FROM

@@ -20,7 +20,15 @@ const char* type_name(TypeId t);  // "CmgState", ...
 // the writer's next step in every sample (SampleHeader); every other data type is periodic: one
 // sample per step. An event port never implies a grant or a done (step_roles).
 constexpr bool is_event_type(TypeId t) {
-  return t == TypeId::tendon_target || t == TypeId::tendon_plan;
+  switch (t) {
+#define COSIM_EVENT_CASE(Plain, id, idl, FIELDS, kind, shape) \
+  case TypeId::id:                                            \
+    return COSIM_WIRE_IS_EVENT_##kind;
+    COSIM_DATA_TYPES(COSIM_EVENT_CASE)
+#undef COSIM_EVENT_CASE
+    default:
+      return false;
+  }
 }
 
 struct InputSpec {

@@ -12,12 +12,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "cosim/types/channel_types.hpp"
-#include "cosim/types/cmg_types.hpp"
 #include "cosim/types/ping.hpp"
 #include "cosim/types/protocol_types.hpp"
 #include "cosim/types/sample_header.hpp"
-#include "cosim/types/tendon_types.hpp"
+#include "cosim/types/wire_types.hpp"
 
 namespace cosim {
 
@@ -29,60 +27,29 @@ const char* to_string(Vendor v);
 // "fast" | "cyclone" | "inproc"; throws std::invalid_argument
 Vendor parse_vendor(const std::string& s);
 
-// Every wire type, one entry each. Data types travel as Stamped<T>.
+// Every wire type, one entry each (cosim/types/wire_types.hpp). Data types travel as Stamped<T>.
+#define COSIM_PROTOCOL_TYPE_ID(Plain, id) id,
+#define COSIM_DATA_TYPE_ID(Plain, id, idl, FIELDS, kind, shape) id,
 enum class TypeId : std::uint8_t {
-  run_config,
-  announcement,
-  step_grant,
-  step_done,
-  participant_event,
-  roster,
-  shutdown,
-  swap_request,
-  swap_reply,
-  ping,
-  cmg_state,
-  cmg_measurement,
-  cmg_command,
-  cmg_disturbance,
-  cmg_saturation,
-  tendon_state,
-  tendon_command,
-  tendon_outputs,
-  channel_draw,
-  tendon_target,  // event type
-  tendon_plan,    // event type
+  COSIM_PROTOCOL_TYPES(COSIM_PROTOCOL_TYPE_ID) COSIM_DATA_TYPES(COSIM_DATA_TYPE_ID)
 };
+#undef COSIM_DATA_TYPE_ID
+#undef COSIM_PROTOCOL_TYPE_ID
 
 template <class T>
 struct TypeIdOf;
 
-#define COSIM_TYPE_ID(Plain, id)                \
+#define COSIM_TYPE_ID(Wire, id)                 \
   template <>                                   \
-  struct TypeIdOf<Plain> {                      \
+  struct TypeIdOf<Wire> {                       \
     static constexpr TypeId value = TypeId::id; \
   };
-COSIM_TYPE_ID(RunConfig, run_config)
-COSIM_TYPE_ID(Announcement, announcement)
-COSIM_TYPE_ID(StepGrant, step_grant)
-COSIM_TYPE_ID(StepDone, step_done)
-COSIM_TYPE_ID(ParticipantEvent, participant_event)
-COSIM_TYPE_ID(Roster, roster)
-COSIM_TYPE_ID(Shutdown, shutdown)
-COSIM_TYPE_ID(SwapRequest, swap_request)
-COSIM_TYPE_ID(SwapReply, swap_reply)
-COSIM_TYPE_ID(Ping, ping)
-COSIM_TYPE_ID(Stamped<CmgState>, cmg_state)
-COSIM_TYPE_ID(Stamped<CmgMeasurement>, cmg_measurement)
-COSIM_TYPE_ID(Stamped<CmgCommand>, cmg_command)
-COSIM_TYPE_ID(Stamped<CmgDisturbance>, cmg_disturbance)
-COSIM_TYPE_ID(Stamped<CmgSaturationFlags>, cmg_saturation)
-COSIM_TYPE_ID(Stamped<TendonArmState>, tendon_state)
-COSIM_TYPE_ID(Stamped<TendonArmCommand>, tendon_command)
-COSIM_TYPE_ID(Stamped<TendonArmOutputs>, tendon_outputs)
-COSIM_TYPE_ID(Stamped<ChannelDraw>, channel_draw)
-COSIM_TYPE_ID(Stamped<TendonTarget>, tendon_target)
-COSIM_TYPE_ID(Stamped<TendonPlan>, tendon_plan)
+#define COSIM_PROTOCOL_TYPE_ID(Plain, id) COSIM_TYPE_ID(Plain, id)
+#define COSIM_DATA_TYPE_ID(Plain, id, idl, FIELDS, kind, shape) COSIM_TYPE_ID(Stamped<Plain>, id)
+COSIM_PROTOCOL_TYPES(COSIM_PROTOCOL_TYPE_ID)
+COSIM_DATA_TYPES(COSIM_DATA_TYPE_ID)
+#undef COSIM_DATA_TYPE_ID
+#undef COSIM_PROTOCOL_TYPE_ID
 #undef COSIM_TYPE_ID
 
 // QoS is always RELIABLE. Durability and history depth vary per topic kind.

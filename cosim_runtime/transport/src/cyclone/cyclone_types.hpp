@@ -19,28 +19,13 @@ struct CycloneTypes;
     static const dds_topic_descriptor_t* descriptor() { return &cosim_wire_##WireName##_desc; } \
   };
 
-COSIM_CYC_TYPES(RunConfig, RunConfig)
-COSIM_CYC_TYPES(Announcement, Announcement)
-COSIM_CYC_TYPES(StepGrant, StepGrant)
-COSIM_CYC_TYPES(StepDone, StepDone)
-COSIM_CYC_TYPES(ParticipantEvent, ParticipantEvent)
-COSIM_CYC_TYPES(Roster, Roster)
-COSIM_CYC_TYPES(Shutdown, Shutdown)
-COSIM_CYC_TYPES(SwapRequest, SwapRequest)
-COSIM_CYC_TYPES(SwapReply, SwapReply)
-COSIM_CYC_TYPES(Ping, Ping)
-COSIM_CYC_TYPES(Stamped<CmgState>, CmgState)
-COSIM_CYC_TYPES(Stamped<CmgMeasurement>, CmgMeasurement)
-COSIM_CYC_TYPES(Stamped<CmgCommand>, CmgCommand)
-COSIM_CYC_TYPES(Stamped<CmgDisturbance>, CmgDisturbance)
-COSIM_CYC_TYPES(Stamped<CmgSaturationFlags>, CmgSaturationFlags)
-COSIM_CYC_TYPES(Stamped<TendonArmState>, TendonArmState)
-COSIM_CYC_TYPES(Stamped<TendonArmCommand>, TendonArmCommand)
-COSIM_CYC_TYPES(Stamped<TendonArmOutputs>, TendonArmOutputs)
-COSIM_CYC_TYPES(Stamped<ChannelDraw>, ChannelDraw)
-COSIM_CYC_TYPES(Stamped<TendonTarget>, TendonTarget)
-COSIM_CYC_TYPES(Stamped<TendonPlan>, TendonPlan)
-
+#define COSIM_CYC_PROTOCOL_TYPES(Plain, id) COSIM_CYC_TYPES(Plain, Plain)
+#define COSIM_CYC_DATA_TYPES(Plain, id, idl, FIELDS, kind, shape) \
+  COSIM_CYC_TYPES(Stamped<Plain>, Plain)
+COSIM_PROTOCOL_TYPES(COSIM_CYC_PROTOCOL_TYPES)
+COSIM_DATA_TYPES(COSIM_CYC_DATA_TYPES)
+#undef COSIM_CYC_DATA_TYPES
+#undef COSIM_CYC_PROTOCOL_TYPES
 #undef COSIM_CYC_TYPES
 
 }  // namespace cosim::cyclone_wire

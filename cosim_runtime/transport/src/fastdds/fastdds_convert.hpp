@@ -95,8 +95,9 @@ inline void header_to_wire(const char* type, const SampleHeader& in, wire::Sampl
   COSIM_WIRE_SAMPLE_HEADER_FIELDS(COSIM_FAST_TO)
 }
 
-inline void header_from_wire(const wire::SampleHeader& in,
-                             SampleHeader& out){COSIM_WIRE_SAMPLE_HEADER_FIELDS(COSIM_FAST_FROM)}
+inline void header_from_wire(const wire::SampleHeader& in, SampleHeader& out) {
+  COSIM_WIRE_SAMPLE_HEADER_FIELDS(COSIM_FAST_FROM)
+}
 #define COSIM_FAST_STAMPED_CONVERSION(Plain, FIELDS)                  \
   inline void to_wire(const Stamped<Plain>& in, wire::Plain& out) {   \
     header_to_wire(#Plain, in.header, out.hdr());                     \
@@ -107,19 +108,19 @@ inline void header_from_wire(const wire::SampleHeader& in,
     FIELDS(COSIM_FAST_FROM_DOUBLE)                                    \
   }
 
-COSIM_FAST_STAMPED_CONVERSION(CmgState, COSIM_CMG_STATE_FIELDS) COSIM_FAST_STAMPED_CONVERSION(
-    CmgMeasurement, COSIM_CMG_STATE_FIELDS) COSIM_FAST_STAMPED_CONVERSION(CmgCommand,
-                                                                          COSIM_CMG_COMMAND_FIELDS)
-    COSIM_FAST_STAMPED_CONVERSION(CmgDisturbance, COSIM_CMG_DISTURBANCE_FIELDS)
-        COSIM_FAST_STAMPED_CONVERSION(CmgSaturationFlags, COSIM_CMG_SATURATION_FIELDS)
-            COSIM_FAST_STAMPED_CONVERSION(TendonArmState, COSIM_TENDON_STATE_FIELDS)
-                COSIM_FAST_STAMPED_CONVERSION(TendonArmCommand, COSIM_TENDON_COMMAND_FIELDS)
-                    COSIM_FAST_STAMPED_CONVERSION(TendonArmOutputs, COSIM_TENDON_OUTPUT_FIELDS)
-                        COSIM_FAST_STAMPED_CONVERSION(ChannelDraw, COSIM_CHANNEL_DRAW_FIELDS)
-                            COSIM_FAST_STAMPED_CONVERSION(TendonTarget, COSIM_TENDON_TARGET_FIELDS)
+// Every type of the list (cosim/types/wire_types.hpp) whose shape is `fixed`; a `sequence` one is
+// converted by hand below.
+#define COSIM_FAST_CONVERSION_fixed(Plain, FIELDS) COSIM_FAST_STAMPED_CONVERSION(Plain, FIELDS)
+#define COSIM_FAST_CONVERSION_sequence(Plain, FIELDS)
+#define COSIM_FAST_DATA_CONVERSION(Plain, id, idl, FIELDS, kind, shape) \
+  COSIM_FAST_CONVERSION_##shape(Plain, FIELDS)
+COSIM_DATA_TYPES(COSIM_FAST_DATA_CONVERSION)
+#undef COSIM_FAST_DATA_CONVERSION
+#undef COSIM_FAST_CONVERSION_sequence
+#undef COSIM_FAST_CONVERSION_fixed
 
-    // TendonPlan: the fixed fields, then the currents.
-    inline void to_wire(const Stamped<TendonPlan>& in, wire::TendonPlan& out) {
+// TendonPlan: the fixed fields, then the currents.
+inline void to_wire(const Stamped<TendonPlan>& in, wire::TendonPlan& out) {
   static_assert(kMaxPlanCells * 4 == wire_fields::kPlanCurrentsBound);
   header_to_wire("TendonPlan", in.header, out.hdr());
   COSIM_TENDON_PLAN_FIXED_FIELDS(COSIM_FAST_TO_DOUBLE)

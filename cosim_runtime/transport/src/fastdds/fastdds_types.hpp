@@ -19,28 +19,13 @@ struct FastTypes;
     using PubSub = wire::WireName##PubSubType; \
   };
 
-COSIM_FAST_TYPES(RunConfig, RunConfig)
-COSIM_FAST_TYPES(Announcement, Announcement)
-COSIM_FAST_TYPES(StepGrant, StepGrant)
-COSIM_FAST_TYPES(StepDone, StepDone)
-COSIM_FAST_TYPES(ParticipantEvent, ParticipantEvent)
-COSIM_FAST_TYPES(Roster, Roster)
-COSIM_FAST_TYPES(Shutdown, Shutdown)
-COSIM_FAST_TYPES(SwapRequest, SwapRequest)
-COSIM_FAST_TYPES(SwapReply, SwapReply)
-COSIM_FAST_TYPES(Ping, Ping)
-COSIM_FAST_TYPES(Stamped<CmgState>, CmgState)
-COSIM_FAST_TYPES(Stamped<CmgMeasurement>, CmgMeasurement)
-COSIM_FAST_TYPES(Stamped<CmgCommand>, CmgCommand)
-COSIM_FAST_TYPES(Stamped<CmgDisturbance>, CmgDisturbance)
-COSIM_FAST_TYPES(Stamped<CmgSaturationFlags>, CmgSaturationFlags)
-COSIM_FAST_TYPES(Stamped<TendonArmState>, TendonArmState)
-COSIM_FAST_TYPES(Stamped<TendonArmCommand>, TendonArmCommand)
-COSIM_FAST_TYPES(Stamped<TendonArmOutputs>, TendonArmOutputs)
-COSIM_FAST_TYPES(Stamped<ChannelDraw>, ChannelDraw)
-COSIM_FAST_TYPES(Stamped<TendonTarget>, TendonTarget)
-COSIM_FAST_TYPES(Stamped<TendonPlan>, TendonPlan)
-
+#define COSIM_FAST_PROTOCOL_TYPES(Plain, id) COSIM_FAST_TYPES(Plain, Plain)
+#define COSIM_FAST_DATA_TYPES(Plain, id, idl, FIELDS, kind, shape) \
+  COSIM_FAST_TYPES(Stamped<Plain>, Plain)
+COSIM_PROTOCOL_TYPES(COSIM_FAST_PROTOCOL_TYPES)
+COSIM_DATA_TYPES(COSIM_FAST_DATA_TYPES)
+#undef COSIM_FAST_DATA_TYPES
+#undef COSIM_FAST_PROTOCOL_TYPES
 #undef COSIM_FAST_TYPES
 
 }  // namespace cosim::fastdds_wire

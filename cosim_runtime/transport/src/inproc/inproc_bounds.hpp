@@ -51,16 +51,15 @@ inline void check_header(const char* type, [[maybe_unused]] const SampleHeader& 
 
 #define COSIM_INPROC_STAMPED_CHECK(Plain) \
   inline void check(const Stamped<Plain>& in) { check_header(#Plain, in.header); }
-COSIM_INPROC_STAMPED_CHECK(CmgState)
-COSIM_INPROC_STAMPED_CHECK(CmgMeasurement)
-COSIM_INPROC_STAMPED_CHECK(CmgCommand)
-COSIM_INPROC_STAMPED_CHECK(CmgDisturbance)
-COSIM_INPROC_STAMPED_CHECK(CmgSaturationFlags)
-COSIM_INPROC_STAMPED_CHECK(TendonArmState)
-COSIM_INPROC_STAMPED_CHECK(TendonArmCommand)
-COSIM_INPROC_STAMPED_CHECK(TendonArmOutputs)
-COSIM_INPROC_STAMPED_CHECK(ChannelDraw)
-COSIM_INPROC_STAMPED_CHECK(TendonTarget)
+#define COSIM_INPROC_SHAPE_fixed(Plain) COSIM_INPROC_STAMPED_CHECK(Plain)
+#define COSIM_INPROC_SHAPE_sequence(Plain)
+#define COSIM_INPROC_DATA_CHECK(Plain, id, idl, FIELDS, kind, shape) \
+  COSIM_INPROC_SHAPE_##shape(Plain)
+// Every `fixed` type of the list (cosim/types/wire_types.hpp); a `sequence` one by hand below.
+COSIM_DATA_TYPES(COSIM_INPROC_DATA_CHECK)
+#undef COSIM_INPROC_DATA_CHECK
+#undef COSIM_INPROC_SHAPE_sequence
+#undef COSIM_INPROC_SHAPE_fixed
 inline void check(const Stamped<TendonPlan>& in) {
   check_header("TendonPlan", in.header);
   wire_bounds::check_sequence("TendonPlan", "currents", in.value.currents.size(),
