@@ -31,6 +31,13 @@ find_package(spdlog REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+# The `cosim` Python module (cosim_runtime/python) and the interpreter python participants run
+# with: Debian's, where python3-numpy is, not whichever python3 is first on PATH (a pyenv).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "interpreter of the cosim module")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development)
+find_package(pybind11 CONFIG)
 
 # Warnings are errors for the project's own code (generated IDL code gets its own flags).
 add_library(cosim_warnings INTERFACE)

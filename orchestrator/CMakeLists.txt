@@ -1,5 +1,6 @@
 add_library(cosim_orchestrator
   src/process_launcher.cpp
+  src/participant_command.cpp
   src/inproc_launcher.cpp
   src/coordinator.cpp
   src/cmg_run_metrics.cpp
@@ -36,6 +37,14 @@ add_library(cosim_orchestrator
   studies/tendon_delay_margin_study.cpp
 )
 target_include_directories(cosim_orchestrator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Python participants run with the interpreter the `cosim` module was built for.
+if(Python3_EXECUTABLE)
+  set(cosim_python_executable ${Python3_EXECUTABLE})
+else()
+  set(cosim_python_executable /usr/bin/python3)
+endif()
+set_source_files_properties(src/participant_command.cpp PROPERTIES
+  COMPILE_DEFINITIONS COSIM_PYTHON_EXECUTABLE="${cosim_python_executable}")
 target_link_libraries(cosim_orchestrator PUBLIC cosim_core cosim_protocol cosim_transport nlohmann_json::nlohmann_json
   Threads::Threads cosim_service_registry PRIVATE cosim_cmg_time_optimal_law cosim_cmg_polar_law cosim_tendon_target_settings
   cosim_tendon_lqr

@@ -3,6 +3,7 @@ add_library(cosim_core
   settings.cpp
   scenario.cpp
   service_catalog.cpp
+  python_service_spec.cpp
   step_graph.cpp
   sample_lags.cpp
   channel_settings.cpp

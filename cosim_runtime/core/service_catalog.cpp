@@ -1,6 +1,7 @@
 #include "cosim/core/service_catalog.hpp"
 
 #include "cosim/core/channel_settings.hpp"
+#include "cosim/core/python_service_spec.hpp"
 #include "cosim/core/record_fields.hpp"
 #include "cosim/core/recording_format.hpp"
 #include "cosim/core/scenario.hpp"
@@ -140,12 +141,7 @@ std::vector<OutputSpec> replay_source_outputs(const Settings& s) {
   for (const auto& port : outs.keys()) {
     const std::string type = outs.get_string(port, "");
     const auto t = data_type_named(type);
-    if (!t) {
-      std::string known;
-      for (const TypeId d : kDataTypes)
-        known += (known.empty() ? "" : ", ") + std::string(type_name(d));
-      outs.fail(port, "unknown data type '" + type + "' (known: " + known + ")");
-    }
+    if (!t) outs.fail(port, "unknown data type '" + type + "' (known: " + known_data_types() + ")");
     out.push_back({port, *t});
   }
   return out;
@@ -407,6 +403,7 @@ std::vector<ServiceSpec> build_catalog() {
        true,
        true,
        check_recorder},
+      python_service_spec(),
   };
 }
 
@@ -462,6 +459,20 @@ const char* type_name(TypeId t) {
 
 std::vector<OutputSpec> outputs_of(const ServiceSpec& service, const Settings& settings) {
   return service.outputs_from_settings ? service.outputs_from_settings(settings) : service.outputs;
+}
+
+std::vector<InputSpec> inputs_of(const ServiceSpec& service, const ParticipantSpec& participant,
+                                 const Scenario& scenario) {
+  return service.inputs_from_wiring ? service.inputs_from_wiring(participant, scenario)
+                                    : service.inputs;
+}
+
+std::vector<TypeId> data_types() { return {std::begin(kDataTypes), std::end(kDataTypes)}; }
+
+std::string known_data_types() {
+  std::string known;
+  for (const TypeId d : kDataTypes) known += (known.empty() ? "" : ", ") + std::string(type_name(d));
+  return known;
 }
 
 std::optional<TypeId> data_type_named(const std::string& name) {

@@ -98,12 +98,13 @@ StepGraph StepGraph::build(const Scenario& sc) {
       check_links(p);
       continue;
     }
+    const std::vector<InputSpec> inputs = inputs_of(svc, p, sc);
     for (const auto& w : p.inputs) {
-      auto it = std::find_if(svc.inputs.begin(), svc.inputs.end(),
+      auto it = std::find_if(inputs.begin(), inputs.end(),
                              [&](const InputSpec& i) { return i.name == w.input; });
-      if (it == svc.inputs.end()) {
+      if (it == inputs.end()) {
         std::string list;
-        for (const auto& i : svc.inputs) list += (list.empty() ? "" : ", ") + i.name;
+        for (const auto& i : inputs) list += (list.empty() ? "" : ", ") + i.name;
         throw ScenarioError(w.where, "participant '" + p.name + "': service " + svc.name +
                                          " has no input '" + w.input +
                                          "' (inputs: " + (list.empty() ? "none" : list) + ")");
@@ -127,7 +128,7 @@ StepGraph StepGraph::build(const Scenario& sc) {
                           is_event_type(out->type)});
     }
     check_links(p);
-    for (const auto& i : svc.inputs)
+    for (const auto& i : inputs)
       if (i.required && !p.find_input(i.name))
         throw ScenarioError(p.where, "participant '" + p.name + "': required input '" + i.name +
                                          "' (" + type_name(i.type) +

@@ -44,16 +44,34 @@ ProcessLauncher::~ProcessLauncher() {
 const ChildProcess& ProcessLauncher::start(const std::string& name, const std::string& executable,
                                            const std::vector<std::string>& args,
                                            const std::string& log_path,
-                                           const std::vector<std::string>& prefix) {
+                                           const std::vector<std::string>& prefix,
+                                           const std::vector<std::string>& environment) {
   // Behind a prefix (ssh, ip netns exec) the executable may be another machine's path.
   if (prefix.empty() && access(executable.c_str(), X_OK) != 0)
     throw std::runtime_error("participant '" + name + "': executable not found: " + executable);
   std::vector<std::string> argv_s = prefix;
+  if (!prefix.empty() && !environment.empty()) {
+    argv_s.push_back("env");
+    argv_s.insert(argv_s.end(), environment.begin(), environment.end());
+  }
   argv_s.push_back(executable);
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // The child's environment, built before fork (the child of a threaded process may only make
+  // async-signal-safe calls, which setenv is not).
+  std::vector<std::string> env_s = environment;
+  for (char** e = environ; *e; ++e) {
+    const std::string entry = *e;
+    const std::string var = entry.substr(0, entry.find('='));
+    bool replaced = false;
+    for (const auto& v : environment) replaced = replaced || v.substr(0, v.find('=')) == var;
+    if (!replaced) env_s.push_back(entry);
+  }
+  std::vector<char*> envp;
+  for (auto& e : env_s) envp.push_back(e.data());
+  envp.push_back(nullptr);
   if (!pump_thread_.joinable()) {
     if (pipe2(wake_, O_CLOEXEC) != 0)
       throw std::runtime_error("pipe failed: " + std::string(std::strerror(errno)));
@@ -87,7 +105,7 @@ const ChildProcess& ProcessLauncher::start(const std::string& name, const std::s
     // on its output, not a signal that would cut its own last writes short.
     signal(SIGPIPE, SIG_IGN);
     if (prefix.empty())
-      execv(executable.c_str(), argv.data());
+      execve(executable.c_str(), argv.data(), envp.data());
     else
       execvp(argv[0], argv.data());  // the prefix's program, found on PATH
     _exit(127);

@@ -23,6 +23,7 @@
 #include "cosim/orchestrator/cmg_run_metrics.hpp"
 #include "cosim/orchestrator/coordinator.hpp"
 #include "cosim/orchestrator/inproc_launcher.hpp"
+#include "cosim/orchestrator/participant_command.hpp"
 #include "cosim/orchestrator/plot_command.hpp"
 #include "cosim/orchestrator/process_launcher.hpp"
 #include "cosim/orchestrator/run_directory.hpp"
@@ -404,7 +405,13 @@ int execute_run(const RunRequest& rq) {
   }
   if (threads)
     for (const auto& p : sc.participants)
-      if (!find_linked_service(p.service)) {
+      if (p.service == "python") {
+        std::fprintf(stderr,
+                     "error: --inproc runs participants as threads of this process, but '%s' is "
+                     "a python participant (a process of its own): run it without --inproc\n",
+                     p.name.c_str());
+        return kRunBadInput;
+      } else if (!find_linked_service(p.service)) {
         std::fprintf(stderr, "error: service '%s' of participant '%s' is not linked into cosim\n",
                      p.service.c_str(), p.name.c_str());
         return kRunAborted;
@@ -429,7 +436,7 @@ int execute_run(const RunRequest& rq) {
     const std::string bin = executable_dir();
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
       const auto& p = sc.participants[i];
-      const ServiceSpec* svc = find_service(p.service);
+      const ParticipantCommand command = participant_command(p, sc, bin);
       std::vector<std::string> prefix;
       if (placement) {
         const auto how = placement->launch_prefix(p);
@@ -439,14 +446,15 @@ int execute_run(const RunRequest& rq) {
           for (const auto& v : placement->files_of(p).environment()) env += v + " ";
           std::printf("start %s on %s with:\n  %s%s --name %s --run %s --dds %s --domain %u%s\n",
                       p.name.c_str(), placement->where(p).c_str(), env.c_str(),
-                      svc->executable.c_str(), p.name.c_str(), cfg.run_id.c_str(),
+                      command.shell_line().c_str(), p.name.c_str(), cfg.run_id.c_str(),
                       vendors[i].c_str(), rq.domain, security_flag.c_str());
           std::fflush(stdout);
           continue;
         }
         prefix = *how;
       }
-      std::vector<std::string> args = {"--name",
+      std::vector<std::string> args = command.args;
+      args.insert(args.end(), {"--name",
                                        p.name,
                                        "--run",
                                        cfg.run_id,
@@ -454,12 +462,13 @@ int execute_run(const RunRequest& rq) {
                                        vendors[i],
                                        "--domain",
                                        std::to_string(rq.domain),
-                                       "--die-with-parent"};
+                                       "--die-with-parent"});
       if (!security_abs.empty()) args.insert(args.end(), {"--security", security_abs});
       try {
         const ChildProcess& c =
-            processes->start(p.name, bin + "/" + svc->executable, args,
-                             (dir / "logs" / (p.name + ".log")).string(), prefix);
+            processes->start(p.name, command.program, args,
+                             (dir / "logs" / (p.name + ".log")).string(), prefix,
+                             command.environment);
         // Behind a launch prefix the pid may be ssh's, not the participant's: such a
         // participant is judged as remote (the launcher still reports its prefix's exit).
         if (prefix.empty())
@@ -486,7 +495,8 @@ int execute_run(const RunRequest& rq) {
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
       const auto& p = sc.participants[i];
       std::printf("  %s --name %s --run %s --dds %s --domain %u%s\n",
-                  find_service(p.service)->executable.c_str(), p.name.c_str(), cfg.run_id.c_str(),
+                  participant_command(p, sc, executable_dir()).shell_line().c_str(),
+                  p.name.c_str(), cfg.run_id.c_str(),
                   vendors[i].c_str(), rq.domain, security_flag.c_str());
     }
     std::fflush(stdout);

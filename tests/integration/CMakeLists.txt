@@ -54,3 +54,9 @@ cosim_add_test(NAME inproc_run_integration_test LABEL integration TIMEOUT 900
 # Issue 18: the tendon planner and regulator as separate processes (event ports).
 cosim_add_test(NAME tendon_planner_integration_test LABEL integration TIMEOUT 900
   SOURCES tendon_planner_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# Issue 15: python participants (the `cosim` module) as controller, swapped in and failed over to.
+if(TARGET cosim_python)
+  cosim_add_test(NAME python_participant_integration_test LABEL integration TIMEOUT 900
+    SOURCES python_participant_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+  add_dependencies(python_participant_integration_test cosim_python)
+endif()

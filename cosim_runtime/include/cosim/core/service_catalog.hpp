@@ -14,6 +14,7 @@
 namespace cosim {
 
 struct Scenario;
+struct ParticipantSpec;
 
 const char* type_name(TypeId t);  // "CmgState", ...
 // An event type is carried only when its value changes (a plan, a target), with a promise of
@@ -71,12 +72,23 @@ struct ServiceSpec {
   // Outputs that depend on the settings (replay_source: `outputs: {state: CmgState}`), used
   // instead of `outputs` when set. Throws ScenarioError naming the key.
   std::function<std::vector<OutputSpec>(const Settings& settings)> outputs_from_settings = nullptr;
+  // Inputs that depend on the participant (python: its `inputs:` wiring, each of the wired
+  // output's type), used instead of `inputs` when set. Throws ScenarioError naming the key.
+  std::function<std::vector<InputSpec>(const ParticipantSpec& participant,
+                                       const Scenario& scenario)>
+      inputs_from_wiring = nullptr;
 };
 
 // The outputs of a participant of `service` with these settings.
 std::vector<OutputSpec> outputs_of(const ServiceSpec& service, const Settings& settings);
+// The inputs of `participant` (of `service`) in `scenario`.
+std::vector<InputSpec> inputs_of(const ServiceSpec& service, const ParticipantSpec& participant,
+                                 const Scenario& scenario);
 // The data type called `name` ("CmgState", ...), or nothing.
 std::optional<TypeId> data_type_named(const std::string& name);
+// Every data type (the ones ports carry), and their names as a list for error messages.
+std::vector<TypeId> data_types();
+std::string known_data_types();
 
 const std::vector<ServiceSpec>& service_catalog();
 const ServiceSpec* find_service(const std::string& name);

@@ -32,9 +32,12 @@ class ProcessLauncher final : public ParticipantLauncher {
   // With a `prefix` (e.g. {"ip", "netns", "exec", "NS"} or {"ssh", "user@host"}, then
   // {"env", "VAR=VALUE", ...}) the child runs `prefix... executable args...`: the pid is the
   // prefix's process (the same as the participant's for ip netns exec and env, which exec).
+  // `environment` ("VAR=VALUE") is set over the inherited one (behind a prefix: by `env`
+  // after it, so that it reaches the other side of an ssh).
   const ChildProcess& start(const std::string& name, const std::string& executable,
                             const std::vector<std::string>& args, const std::string& log_path,
-                            const std::vector<std::string>& prefix = {});
+                            const std::vector<std::string>& prefix = {},
+                            const std::vector<std::string>& environment = {});
   // Reaps exited children; returns the ones that exited since the last call, each with its log
   // complete (copied up to the child's last write).
   std::vector<ChildProcess> poll() override;
