@@ -48,9 +48,12 @@ std::vector<InputSpec> python_inputs(const ParticipantSpec& p, const Scenario& s
   return in;
 }
 
+// `feedthrough:` is true, false, or a list (Settings::child would take only a mapping).
+bool feedthrough_is_flag(const Settings& s) { return s.node()["feedthrough"].IsScalar(); }
+
 bool python_feedthrough(const Settings& s, const std::string& input) {
   if (!s.has("feedthrough")) return true;
-  if (s.child("feedthrough").node().IsScalar()) return s.get_bool("feedthrough", true);
+  if (feedthrough_is_flag(s)) return s.get_bool("feedthrough", true);
   for (const auto& name : s.get_string_list("feedthrough"))
     if (name == input) return true;
   return false;
@@ -65,9 +68,8 @@ void check_python(const Settings& s, const Scenario& sc) {
     s.fail("script", "cannot read '" + script +
                          "' (a relative path is relative to the scenario file's directory)");
   python_outputs(s);
-  if (s.has("settings") && !s.child("settings").node().IsMap())
-    s.fail("settings", "must be a mapping of the script's own settings, e.g. {alpha: 0.087}");
-  if (s.has("feedthrough") && !s.child("feedthrough").node().IsScalar()) {
+  s.child("settings");  // fails naming the key unless a mapping
+  if (s.has("feedthrough") && !feedthrough_is_flag(s)) {
     const Settings wired = s.child("inputs");
     for (const auto& name : s.get_string_list("feedthrough"))
       if (!wired.has(name))

@@ -471,7 +471,8 @@ std::vector<TypeId> data_types() { return {std::begin(kDataTypes), std::end(kDat
 
 std::string known_data_types() {
   std::string known;
-  for (const TypeId d : kDataTypes) known += (known.empty() ? "" : ", ") + std::string(type_name(d));
+  for (const TypeId d : kDataTypes)
+    known += (known.empty() ? "" : ", ") + std::string(type_name(d));
   return known;
 }
 

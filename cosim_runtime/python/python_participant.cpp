@@ -61,7 +61,7 @@ class PyParticipant {
   ParticipantRuntime& rt() const { return *rt_; }
 
   py::dict settings() const {
-    const YAML::Node& n = rt_->settings().child("settings").node();
+    const YAML::Node n = rt_->settings().child("settings").node();
     return n && n.IsMap() ? py::reinterpret_borrow<py::dict>(to_python(n)) : py::dict();
   }
 

@@ -1,6 +1,7 @@
 #include "python_values.hpp"
 
 #include <pybind11/numpy.h>
+#include <pybind11/stl.h>
 
 #include "cosim/core/data_type_dispatch.hpp"
 #include "cosim/core/service_catalog.hpp"

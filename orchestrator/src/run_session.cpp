@@ -219,6 +219,14 @@ int execute_run(const RunRequest& rq) {
       std::fprintf(stderr, "error: --inproc needs `cosim run`: it starts the participants\n");
       return kRunBadInput;
     }
+    for (const auto& p : sc.participants)
+      if (p.service == "python") {
+        std::fprintf(stderr,
+                     "error: --inproc runs participants as threads of this process, but '%s' is "
+                     "a python participant (a process of its own): run it without --inproc\n",
+                     p.name.c_str());
+        return kRunBadInput;
+      }
   }
   // Each participant's vendor, and this process's (the orchestrator's).
   const auto vendors = assign_vendors(sc, rq.dds, rq.inproc);
@@ -405,13 +413,7 @@ int execute_run(const RunRequest& rq) {
   }
   if (threads)
     for (const auto& p : sc.participants)
-      if (p.service == "python") {
-        std::fprintf(stderr,
-                     "error: --inproc runs participants as threads of this process, but '%s' is "
-                     "a python participant (a process of its own): run it without --inproc\n",
-                     p.name.c_str());
-        return kRunBadInput;
-      } else if (!find_linked_service(p.service)) {
+      if (!find_linked_service(p.service)) {
         std::fprintf(stderr, "error: service '%s' of participant '%s' is not linked into cosim\n",
                      p.service.c_str(), p.name.c_str());
         return kRunAborted;
@@ -454,21 +456,13 @@ int execute_run(const RunRequest& rq) {
         prefix = *how;
       }
       std::vector<std::string> args = command.args;
-      args.insert(args.end(), {"--name",
-                                       p.name,
-                                       "--run",
-                                       cfg.run_id,
-                                       "--dds",
-                                       vendors[i],
-                                       "--domain",
-                                       std::to_string(rq.domain),
-                                       "--die-with-parent"});
+      args.insert(args.end(), {"--name", p.name, "--run", cfg.run_id, "--dds", vendors[i],
+                               "--domain", std::to_string(rq.domain), "--die-with-parent"});
       if (!security_abs.empty()) args.insert(args.end(), {"--security", security_abs});
       try {
-        const ChildProcess& c =
-            processes->start(p.name, command.program, args,
-                             (dir / "logs" / (p.name + ".log")).string(), prefix,
-                             command.environment);
+        const ChildProcess& c = processes->start(p.name, command.program, args,
+                                                 (dir / "logs" / (p.name + ".log")).string(),
+                                                 prefix, command.environment);
         // Behind a launch prefix the pid may be ssh's, not the participant's: such a
         // participant is judged as remote (the launcher still reports its prefix's exit).
         if (prefix.empty())
@@ -495,9 +489,8 @@ int execute_run(const RunRequest& rq) {
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
       const auto& p = sc.participants[i];
       std::printf("  %s --name %s --run %s --dds %s --domain %u%s\n",
-                  participant_command(p, sc, executable_dir()).shell_line().c_str(),
-                  p.name.c_str(), cfg.run_id.c_str(),
-                  vendors[i].c_str(), rq.domain, security_flag.c_str());
+                  participant_command(p, sc, executable_dir()).shell_line().c_str(), p.name.c_str(),
+                  cfg.run_id.c_str(), vendors[i].c_str(), rq.domain, security_flag.c_str());
     }
     std::fflush(stdout);
   }

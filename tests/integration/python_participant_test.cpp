@@ -135,17 +135,17 @@ TEST(PythonParticipant, APythonExceptionFailsTheStepWithThePythonMessage) {
   EXPECT_TRUE(processes_matching(read_manifest(dir)["run_id"].get<std::string>()).empty());
 }
 
-TEST(PythonParticipant, ValidateRefusesAMissingScriptAnUnknownTypeAndAnEventType) {
+TEST(PythonParticipant, ValidateRefusesAMissingScriptAnUnknownTypeAndBadKeys) {
   const std::string file = scenario("cmg_python_controller");
   EXPECT_EQ(run_cosim({"validate", file}).exit_code, 0);
   struct Case {
     std::string set, expect;
   };
   for (const Case& c : std::vector<Case>{
-           {"controller.script=no_such_law.py", "script: cannot read"},
-           {"controller.outputs.command=CmgCommandz", "unknown data type 'CmgCommandz'"},
-           {"controller.outputs.command=TendonPlan", "is of event type TendonPlan"},
-           {"controller.feedthrough=[command]", "feedthrough: names 'command'"}}) {
+           {"controller.script=no_such_law.py", "'script' cannot read"},
+           {"controller.outputs.command=CmgCommandz", "'command' unknown data type 'CmgCommandz'"},
+           {"controller.settings=7", "'settings' must be a mapping of key: value"},
+           {"controller.feedthrough=[command]", "'feedthrough' names 'command'"}}) {
     const auto r = run_cosim({"validate", file, "--set", c.set});
     EXPECT_EQ(r.exit_code, 2) << c.set << ": " << r.output;
     EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.set << ": " << r.output;

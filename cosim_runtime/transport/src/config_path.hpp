@@ -1,7 +1,8 @@
 #pragma once
 // Where a backend's vendor XML comes from: options.config_file, else the vendor's environment
 // variable (then the vendor reads it itself), else the deploy default copied next to the
-// binaries, <dir of /proc/self/exe>/../deploy/dds/<file>.
+// binaries, <dir of /proc/self/exe>/../deploy/dds/<file> (or beside the shared object holding
+// the transport, for the `cosim` Python module in <build>/python).
 #include <optional>
 #include <string>
 
