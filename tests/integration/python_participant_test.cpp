@@ -34,11 +34,12 @@ const std::string& cpp_reference(const std::vector<std::string>& sets = {}) {
              run_scenario("cmg_initial_state", "py_ref_" + std::to_string(done.size()), sets);
 }
 
-// A recording's rows without their last column (`shadow`, which says which instance was
-// active): the values alone.
+// A recording's rows without the column `shadow` (last; only a role with several instances
+// has it: it says whether the row's instance was a standby then): the values alone.
 std::vector<std::string> values_of(const std::string& csv) {
-  std::vector<std::string> out;
-  for (const auto& line : lines_of(read_file(csv))) out.push_back(line.substr(0, line.rfind(',')));
+  std::vector<std::string> out = lines_of(read_file(csv));
+  if (out.empty() || !out[0].ends_with(",shadow")) return out;
+  for (auto& line : out) line = line.substr(0, line.rfind(','));
   return out;
 }
 
