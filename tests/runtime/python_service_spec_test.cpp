@@ -49,7 +49,9 @@ TEST(PythonServiceSpec, InputsAreTheWiringTypedByTheWiredOutput) {
   EXPECT_EQ(in[0].name, "measurement");
   EXPECT_EQ(in[0].type, TypeId::cmg_measurement);
   for (const auto& e : g.edges())
-    if (e.consumer == "controller") EXPECT_TRUE(e.feedthrough);
+    if (e.consumer == "controller") {
+      EXPECT_TRUE(e.feedthrough);
+    }
 }
 
 TEST(PythonServiceSpec, AnOutputOfTheWrongTypeIsRefusedAtTheConsumer) {
