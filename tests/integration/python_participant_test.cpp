@@ -16,9 +16,10 @@ using namespace cosim::testing;
 namespace {
 
 std::string run_scenario(const std::string& name, const std::string& dir_name,
-                         const std::vector<std::string>& sets = {}) {
+                         const std::vector<std::string>& sets = {},
+                         const std::string& dds = "cyclone") {
   const std::string dir = scratch_dir(dir_name);
-  std::vector<std::string> args = {"run", scenario(name), "--out", dir, "--quiet"};
+  std::vector<std::string> args = {"run", scenario(name), "--out", dir, "--quiet", "--dds", dds};
   for (const auto& s : sets) args.insert(args.end(), {"--set", s});
   const auto r = run_cosim(args, 300);
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -52,16 +53,19 @@ std::vector<int> shadow_column(const std::string& csv) {
 
 }  // namespace
 
+// On each vendor, and mixed (the python participant on Cyclone, its neighbours on Fast DDS).
 TEST(PythonParticipant, PythonTimeOptimalLawRecordsTheCppLawsBytes) {
   const std::string& ref = cpp_reference();
-  const std::string dir = run_scenario("cmg_python_controller", "py_controller");
-  for (const char* f : {"plant.state.csv", "plant.saturation.csv", "sensor.measurement.csv",
-                        "controller.command.csv"})
-    expect_same_file(dir + "/" + f, ref + "/" + f);
-  const auto m = read_manifest(dir);
-  EXPECT_EQ(m["status"], "completed");
-  EXPECT_EQ(m["steps"], 600);
-  EXPECT_TRUE(processes_matching(m["run_id"].get<std::string>()).empty());
+  for (const std::string dds : {"cyclone", "fast", "mixed"}) {
+    const std::string dir = run_scenario("cmg_python_controller", "py_controller_" + dds, {}, dds);
+    for (const char* f : {"plant.state.csv", "plant.saturation.csv", "sensor.measurement.csv",
+                          "controller.command.csv"})
+      expect_same_file(dir + "/" + f, ref + "/" + f);
+    const auto m = read_manifest(dir);
+    EXPECT_EQ(m["status"], "completed") << dds;
+    EXPECT_EQ(m["steps"], 600) << dds;
+    EXPECT_TRUE(processes_matching(m["run_id"].get<std::string>()).empty()) << dds;
+  }
 }
 
 TEST(PythonParticipant, LiveSwapFromTheCppLawToThePythonLawAndBackIsByteIdentical) {
