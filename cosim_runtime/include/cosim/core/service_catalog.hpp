@@ -86,7 +86,8 @@ std::vector<InputSpec> inputs_of(const ServiceSpec& service, const ParticipantSp
                                  const Scenario& scenario);
 // The data type called `name` ("CmgState", ...), or nothing.
 std::optional<TypeId> data_type_named(const std::string& name);
-// Every data type (the ones ports carry), and their names as a list for error messages.
+// The periodic data types (one sample per step: what replay_source and python ports carry, not
+// the event types), and their names as a list for error messages.
 std::vector<TypeId> data_types();
 std::string known_data_types();
 
