@@ -9,3 +9,9 @@ pybind11_add_module(cosim_python MODULE NO_EXTRAS
 set_target_properties(cosim_python PROPERTIES OUTPUT_NAME cosim
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(cosim_python PRIVATE cosim_participant cosim_warnings)
+
+# The module's value classes and the Python CMG law, in Python (no run).
+add_test(NAME cosim_python_module_test
+  COMMAND ${Python3_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/tests -v)
+set_tests_properties(cosim_python_module_test PROPERTIES LABELS unit
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")

@@ -99,8 +99,9 @@ class PyParticipant {
           py::gil_scoped_release release;
           out = &rt_->output<T>(name);
         }
-        port.publish = [out, name](const StepContext& ctx, py::handle value) {
-          out->publish(ctx, value_from<T>(value, name));
+        port.publish = [out, what = "output '" + name + "'"](const StepContext& ctx,
+                                                             py::handle value) {
+          out->publish(ctx, value_from<T>(value, what));
         };
       });
       return port;

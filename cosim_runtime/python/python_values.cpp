@@ -46,6 +46,10 @@ void bind_value(py::module_& m, const char* name) {
         return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
       },
       "The fields as a numpy array, in `fields` order.");
+  cls.def_static(
+      "of", [type](const py::object& v) { return value_from<T>(v, type + ".of()"); },
+      "What Output.publish makes of a value: an instance, a mapping of every field, or the "
+      "numbers in field order.");
   cls.def("to_list", [](const T& v) { return F::values(v); });
   cls.def("to_dict", [](const T& v) {
     py::dict d;
