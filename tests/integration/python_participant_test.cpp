@@ -5,9 +5,12 @@
 // order, so every recording is byte-identical to the C++ run's.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <fstream>
 #include <random>
+#include <thread>
 
 #include "run_helpers.hpp"
 
@@ -164,4 +167,35 @@ TEST(PythonParticipant, InprocRefusesAPythonParticipantInOneLine) {
       run_cosim({"run", scenario("cmg_python_controller"), "--out", dir, "--quiet", "--inproc"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("'controller' is a python participant"), std::string::npos) << r.output;
+}
+
+// `cosim orchestrate` prints each participant's command line, the python one with its
+// interpreter, script and PYTHONPATH: started as printed (by a shell), they make the same run.
+TEST(PythonParticipant, ThePrintedCommandLinesStartTheRunByHand) {
+  const std::string& ref = cpp_reference();
+  const std::string dir = scratch_dir("py_by_hand");
+  const std::string run_id = "pyhand_" + std::to_string(::getpid());
+  const pid_t orchestrator = start_background(
+      bin_dir() + "/cosim",
+      {"orchestrate", scenario("cmg_python_controller"), "--run", run_id, "--out", dir, "--quiet"},
+      dir + ".log");
+  std::vector<std::string> lines;
+  for (int i = 0; i < 300 && lines.size() < 6; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    lines = lines_of(read_file(dir + ".log"));
+  }
+  ASSERT_GE(lines.size(), 6u) << read_file(dir + ".log");
+  EXPECT_NE(lines[4].find("PYTHONPATH="), std::string::npos) << lines[4];
+  EXPECT_NE(lines[4].find("/cmg_time_optimal.py --name controller --run " + run_id),
+            std::string::npos)
+      << lines[4];
+  std::vector<pid_t> participants;
+  for (std::size_t i = 2; i < 6; ++i)
+    participants.push_back(start_background(
+        "/bin/sh", {"-c", "PATH='" + bin_dir() + "':$PATH; export PATH; " + lines[i]},
+        dir + ".participant" + std::to_string(i) + ".log"));
+  EXPECT_EQ(wait_exit(orchestrator), 0) << read_file(dir + ".log");
+  for (const pid_t pid : participants) EXPECT_EQ(wait_exit(pid), 0);
+  expect_same_file(dir + "/plant.state.csv", ref + "/plant.state.csv");
+  expect_same_file(dir + "/controller.command.csv", ref + "/controller.command.csv");
 }
