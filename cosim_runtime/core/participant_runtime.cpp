@@ -281,7 +281,7 @@ bool ParticipantRuntime::admits_locked(const std::string& input, const std::stri
 
 void ParticipantRuntime::check_declared_input(const std::string& name, TypeId type) const {
   std::string known;
-  for (const auto& i : service_->inputs) {
+  for (const auto& i : inputs_of(*service_, *self_, scenario_)) {
     if (i.name == name) {
       if (i.type != type)
         throw ScenarioError(self_->where,

@@ -60,3 +60,9 @@ cosim_add_test(NAME inspect_echo_integration_test LABEL integration TIMEOUT 600
 # Issue 15: the SDK's worked example (controller_services/cmg_pd), a service of its own folder.
 cosim_add_test(NAME sdk_example_integration_test LABEL integration TIMEOUT 600
   SOURCES sdk_example_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# Issue 15: python participants (the `cosim` module) as controller, swapped in and failed over to.
+if(TARGET cosim_python)
+  cosim_add_test(NAME python_participant_integration_test LABEL integration TIMEOUT 900
+    SOURCES python_participant_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+  add_dependencies(python_participant_integration_test cosim_python)
+endif()
