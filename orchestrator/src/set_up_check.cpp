@@ -9,6 +9,7 @@
 
 #include "cosim/core/participant_runtime.hpp"
 #include "cosim/orchestrator/dds_host_config.hpp"
+#include "cosim/orchestrator/participant_command.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 #include "cosim/service_registry/service_registry.hpp"
 
@@ -45,16 +46,26 @@ class QuietOutput {
   int saved_[2] = {-1, -1};
 };
 
-// A service this program does not link: its own executable checks its set-up (--check).
+// A service this program does not link (a service file's, a python script): its own process
+// checks its set-up (--check), started as the run would start it (participant_command).
 void check_by_executable(const Scenario& scenario, const std::vector<Override>& overrides,
                          const ParticipantSpec& p) {
-  const ServiceSpec* svc = find_service(p.service);
-  if (!svc || svc->executable.empty()) return;
-  const std::string exe =
-      svc->executable.starts_with("/") ? svc->executable : executable_dir() + "/" + svc->executable;
+  if (!find_service(p.service)) return;
+  ParticipantCommand how;
+  try {
+    how = participant_command(p, scenario, executable_dir());
+  } catch (const std::exception&) {
+    return;  // what the catalog's check_settings already refused, or the launcher will name
+  }
+  const std::string& exe = how.program;
   if (::access(exe.c_str(), X_OK) != 0) return;  // the launcher names it, if it is run
-  std::string command = shell_quoted(exe) + " --name " + shell_quoted(p.name) +
-                        " --run check --check " + shell_quoted(scenario.origin);
+  std::string command;
+  for (const auto& v : how.environment) command += shell_quoted(v) + " ";
+  if (!how.environment.empty()) command = "env " + command;
+  command += shell_quoted(exe);
+  for (const auto& a : how.args) command += " " + shell_quoted(a);
+  command += " --name " + shell_quoted(p.name) + " --run check --check " +
+             shell_quoted(scenario.origin);
   for (const auto& o : overrides) command += " --set " + shell_quoted(o.key + "=" + o.value);
   const ShellResult r = run_shell(command + " </dev/null");
   if (r.exit_code == 0) return;
