@@ -15,4 +15,4 @@ target_link_libraries(cosim_service_registry
     cosim_service_tendon_constant_current cosim_service_tendon_lqr_regulator
     cosim_service_tendon_two_phase cosim_service_tendon_planner cosim_service_tendon_plan_executor
     cosim_service_tendon_target_schedule cosim_service_tendon_sensor cosim_service_tendon_actuator
-    cosim_service_recorder cosim_service_replay_source cosim_warnings)
+    cosim_service_recorder cosim_service_replay_source cosim_service_fmu cosim_warnings)

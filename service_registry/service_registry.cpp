@@ -23,7 +23,8 @@ const std::vector<const ServiceEntry*>& linked_services() {
                                                        &services::tendon_sensor(),
                                                        &services::tendon_actuator(),
                                                        &services::recorder(),
-                                                       &services::replay_source()};
+                                                       &services::replay_source(),
+                                                       &services::fmu()};
   return all;
 }
 

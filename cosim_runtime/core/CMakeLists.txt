@@ -12,9 +12,10 @@ add_library(cosim_core
   state_blob.cpp
   liveness.cpp
   security_dir.cpp
+  fmu_settings.cpp
 )
 target_include_directories(cosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
-target_link_libraries(cosim_core PUBLIC cosim_types yaml-cpp PRIVATE cosim_warnings)
+target_link_libraries(cosim_core PUBLIC cosim_types yaml-cpp PRIVATE cosim_fmu_loader cosim_warnings)
 
 # The participant side of the protocol (needs a DDS transport).
 add_library(cosim_participant participant_runtime.cpp run_service.cpp service_main.cpp)

@@ -1,6 +1,7 @@
 #include "cosim/core/service_catalog.hpp"
 
 #include "cosim/core/channel_settings.hpp"
+#include "cosim/core/fmu_settings.hpp"
 #include "cosim/core/record_fields.hpp"
 #include "cosim/core/recording_format.hpp"
 #include "cosim/core/scenario.hpp"
@@ -393,6 +394,27 @@ std::vector<ServiceSpec> build_catalog() {
        check_replay_source,
        nullptr,
        replay_source_outputs},
+      // An FMI 2.0 co-simulation FMU (docs/fmu.md). Its inputs are the plant convention, a
+      // command and an optional disturbance (both optional: an FMU may take neither); its
+      // outputs are declared in the scenario, as replay_source's. No direct feedthrough: the
+      // outputs of step k are read at t_k, before the step's doStep.
+      {"fmu",
+       "cosim_fmu",
+       "an FMI 2.0 co-simulation FMU, stepped with fmi2DoStep (ports mapped to its variables)",
+       {{"command", TypeId::cmg_command, false}, {"disturbance", TypeId::cmg_disturbance, false}},
+       {},
+       {{"fmu", SettingKind::string,
+         "PATH.fmu (relative to the scenario's directory, else to <build>/fmu/)"},
+        {"outputs", SettingKind::mapping, "PORT: TYPE for each output, e.g. {state: CmgState}"},
+        {"variables", SettingKind::mapping,
+         "PORT: {FIELD: VARIABLE}, the FMU variable of each field (default: the field's name)"},
+        {"parameters", SettingKind::mapping, "VARIABLE: number, set before initialization"}},
+       never,
+       false,
+       true,
+       check_fmu_settings,
+       nullptr,
+       fmu_outputs},
       {"recorder",
        "cosim_recorder",
        "writes every recorded signal to SOURCE.PORT.csv and/or recording.mcap in the run "

@@ -54,3 +54,7 @@ cosim_add_test(NAME inproc_run_integration_test LABEL integration TIMEOUT 900
 # Issue 18: the tendon planner and regulator as separate processes (event ports).
 cosim_add_test(NAME tendon_planner_integration_test LABEL integration TIMEOUT 900
   SOURCES tendon_planner_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+# Issue 15: FMI 2.0 co-simulation FMUs as participants (the CMG plant FMU against cmg_plant).
+cosim_add_test(NAME fmu_plant_integration_test LABEL integration TIMEOUT 900
+  SOURCES fmu_plant_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+add_dependencies(fmu_plant_integration_test cmg_plant_fmu)

@@ -26,5 +26,6 @@ const ServiceEntry& tendon_sensor();
 const ServiceEntry& tendon_actuator();
 const ServiceEntry& recorder();
 const ServiceEntry& replay_source();
+const ServiceEntry& fmu();
 
 }  // namespace cosim::services
