@@ -1,5 +1,7 @@
 #include "cosim/core/fmu_settings.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
@@ -29,7 +31,34 @@ std::vector<std::string> fields_of(TypeId t) {
   return names;
 }
 
+// A key with a dot is one YAML key ("initial_state.theta_x"): Settings would read it as a path.
+void flatten(const Settings& map, const std::string& prefix,
+             std::vector<std::pair<std::string, double>>& out) {
+  for (const auto& key : map.keys()) {
+    const std::string name = prefix.empty() ? key : prefix + "." + key;
+    const YAML::Node& node = map.node();
+    const YAML::Node value = node[key];
+    if (key.find('.') == std::string::npos && value.IsMap()) {
+      flatten(map.child(key), name, out);
+      continue;
+    }
+    double v = 0;
+    try {
+      v = value.as<double>();
+    } catch (const YAML::Exception&) {
+      map.fail(key, "must be a number, got '" + (value.IsScalar() ? value.Scalar() : "") + "'");
+    }
+    out.emplace_back(name, v);
+  }
+}
+
 }  // namespace
+
+std::vector<std::pair<std::string, double>> fmu_parameters(const Settings& s) {
+  std::vector<std::pair<std::string, double>> out;
+  flatten(s.child("parameters"), "", out);
+  return out;
+}
 
 std::string resolve_fmu_path(const Settings& s, const Scenario& sc) {
   const std::string given = s.get_string("fmu", "");
@@ -95,13 +124,11 @@ void check_fmu_settings(const Settings& s, const Scenario& sc) {
       }
     }
   }
-  const Settings params = s.child("parameters");
-  for (const auto& name : params.keys()) {
-    params.get_double(name, 0.0);  // a number
+  for (const auto& [name, value] : fmu_parameters(s)) {
     try {
       md.real(name, "fmu file " + path);
     } catch (const std::runtime_error& e) {
-      params.fail(name, e.what());
+      s.fail("parameters", e.what());
     }
   }
 }

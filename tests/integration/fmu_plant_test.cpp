@@ -5,6 +5,7 @@
 // state inside a step). And `cosim validate` refuses a missing FMU naming `fmu`.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ void expect_same_recording(const std::string& a, const std::string& b) {
 // The CMG initial-state case with a delayed actuator between the law and the plant, its plant
 // native or the FMU: `plant_yaml` is the plant's mapping.
 std::string actuator_scenario(const std::string& dir, const std::string& plant_yaml) {
+  std::filesystem::create_directories(dir);
   const std::string path = dir + "/scenario.yaml";
   std::ofstream(path) << "name: cmg_actuator_delay\nstep: 5ms\nduration: 2s\nseed: 1\n"
                          "participants:\n  plant:\n"
@@ -51,6 +53,28 @@ TEST(FmuPlant, SameBytesAsTheNativePlant) {
   run_ok(scenario("cmg_initial_state"), native);
   run_ok(scenario("cmg_fmu_plant"), fmu);
   expect_same_recording(native, fmu);
+}
+
+// Every participant a thread of `cosim` (the FMU dlopened into it): the same bytes again.
+TEST(FmuPlant, SameBytesInProcess) {
+  const std::string native = scratch_dir("fmu_plant_inproc_native");
+  const std::string fmu = scratch_dir("fmu_plant_inproc_fmu");
+  run_ok(scenario("cmg_initial_state"), native, {"--set", "duration=1s"});
+  run_ok(scenario("cmg_fmu_plant"), fmu, {"--inproc", "--set", "duration=1s"});
+  expect_same_recording(native, fmu);
+}
+
+// An FMU call that fails ends the run in one line naming the call, its status and the FMU's
+// message (here fmi2ExitInitializationMode refusing an unknown model index).
+TEST(FmuPlant, FailingFmuCallIsNamed) {
+  const std::string dir = scratch_dir("fmu_plant_bad_model");
+  const auto r = run_cosim({"run", scenario("cmg_fmu_plant"), "--out", dir, "--quiet", "--set",
+                            "plant.parameters.model=7"});
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("fmi2ExitInitializationMode returned fmi2Error: "
+                          "model must be 0, 1 or 2"),
+            std::string::npos)
+      << r.output;
 }
 
 // A 7.5 ms sensor delay at a 5 ms step: the sensor asks for x(t_k - 2.5 ms), so the plant cuts

@@ -131,9 +131,8 @@ void configure(cosim::ParticipantRuntime& rt) {
   auto p = std::make_shared<FmuParticipant>();
   const std::string path = cosim::resolve_fmu_path(s, rt.scenario());
   p->fmu = std::make_unique<FmuInstance>(path, rt.self().name);
-  const cosim::Settings params = s.child("parameters");
-  for (const auto& name : params.keys())
-    p->fmu->set_real(p->fmu->value_references({name}), {params.get_double(name, 0.0)});
+  for (const auto& [name, value] : cosim::fmu_parameters(s))
+    p->fmu->set_real(p->fmu->value_references({name}), {value});
   p->fmu->setup_experiment(0.0);
   p->fmu->enter_initialization_mode();
   p->fmu->exit_initialization_mode();
