@@ -93,6 +93,8 @@ std::vector<std::string> fmu_port_variables(const Settings& s, const std::string
 
 void check_fmu_settings(const Settings& s, const Scenario& sc) {
   const std::string path = resolve_fmu_path(s, sc);
+  // Named as the scenario names it: the resolved path may be <build>/fmu/'s, absolute.
+  const std::string named = "fmu file " + s.get_string("fmu", "");
   fmu::ModelDescription md;
   try {
     md = fmu::read_model_description(path);
@@ -115,7 +117,7 @@ void check_fmu_settings(const Settings& s, const Scenario& sc) {
     const auto vars = fmu_port_variables(s, port, fields);
     for (std::size_t i = 0; i < vars.size(); ++i) {
       try {
-        md.real(vars[i], "fmu file " + path);
+        md.real(vars[i], named);
       } catch (const std::runtime_error& e) {
         const std::string why =
             std::string(e.what()) + " for field " + fields[i] + " of port '" + port + "'";
@@ -126,7 +128,7 @@ void check_fmu_settings(const Settings& s, const Scenario& sc) {
   }
   for (const auto& [name, value] : fmu_parameters(s)) {
     try {
-      md.real(name, "fmu file " + path);
+      md.real(name, named);
     } catch (const std::runtime_error& e) {
       s.fail("parameters", e.what());
     }

@@ -3,3 +3,7 @@ cosim_add_test(NAME fmu_loader_test LABEL unit
   SOURCES fmu_loader_test.cpp
   LIBS cosim_fmu_loader cosim_cmg_model)
 add_dependencies(fmu_loader_test cmg_plant_fmu)
+cosim_add_test(NAME fmu_settings_test LABEL unit
+  SOURCES fmu_settings_test.cpp
+  LIBS cosim_core)
+add_dependencies(fmu_settings_test cmg_plant_fmu)
