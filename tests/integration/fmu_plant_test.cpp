@@ -106,6 +106,30 @@ TEST(FmuPlant, SameBytesWithSubStepCommandParts) {
   expect_same_file(native + "/run/actuator.command.csv", fmu + "/run/actuator.command.csv");
 }
 
+// The demo (cmg_step: a 25 ft-lb step disturbance) with the FMU as the plant: the disturbance
+// input mapped to m_x, m_y, m_z, the same bytes as cmg_plant's.
+TEST(FmuPlant, SameBytesWithTheDisturbanceWired) {
+  const std::string native = scratch_dir("fmu_plant_step_native");
+  const std::string fmu = scratch_dir("fmu_plant_step_fmu");
+  run_ok(scenario("cmg_step"), native);
+  std::filesystem::create_directories(fmu);
+  const std::string yaml = fmu + "/cmg_step_fmu.yaml";
+  std::ofstream(yaml) << "name: cmg_step_fmu\nstep: 5ms\nduration: 1.9s\nseed: 1\n"
+                         "participants:\n"
+                         "  plant:\n    service: fmu\n    fmu: cmg_plant.fmu\n"
+                         "    outputs: {state: CmgState}\n"
+                         "    inputs: {command: controller.command, disturbance: "
+                         "disturbance.torque}\n"
+                         "  sensor:\n    service: cmg_sensor\n    inputs: {state: plant.state}\n"
+                         "  controller:\n    service: cmg_time_optimal\n"
+                         "    inputs: {measurement: sensor.measurement}\n"
+                         "  disturbance:\n    service: cmg_disturbance\n    preset: step25\n"
+                         "  recorder:\n    service: recorder\n";
+  run_ok(yaml, fmu + "/run");
+  expect_same_recording(native, fmu + "/run");
+  expect_same_file(native + "/disturbance.torque.csv", fmu + "/run/disturbance.torque.csv");
+}
+
 TEST(FmuPlant, ValidateRefusesAMissingFmuNamingTheKey) {
   const auto r = run_cosim({"validate", scenario("cmg_fmu_plant"), "--set", "plant.fmu=nope.fmu"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
