@@ -64,8 +64,8 @@ void check_by_executable(const Scenario& scenario, const std::vector<Override>& 
   if (!how.environment.empty()) command = "env " + command;
   command += shell_quoted(exe);
   for (const auto& a : how.args) command += " " + shell_quoted(a);
-  command += " --name " + shell_quoted(p.name) + " --run check --check " +
-             shell_quoted(scenario.origin);
+  command +=
+      " --name " + shell_quoted(p.name) + " --run check --check " + shell_quoted(scenario.origin);
   for (const auto& o : overrides) command += " --set " + shell_quoted(o.key + "=" + o.value);
   const ShellResult r = run_shell(command + " </dev/null");
   if (r.exit_code == 0) return;

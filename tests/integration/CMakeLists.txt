@@ -66,3 +66,7 @@ if(TARGET cosim_python)
     SOURCES python_participant_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
   add_dependencies(python_participant_integration_test cosim_python)
 endif()
+# Issue 15: FMI 2.0 co-simulation FMUs as participants (the CMG plant FMU against cmg_plant).
+cosim_add_test(NAME fmu_plant_integration_test LABEL integration TIMEOUT 900
+  SOURCES fmu_plant_test.cpp run_helpers.cpp LIBS cosim_core nlohmann_json::nlohmann_json)
+add_dependencies(fmu_plant_integration_test cmg_plant_fmu)
