@@ -17,21 +17,13 @@
 namespace cosim {
 
 int run_echo_command(const EchoCommand& cmd) {
-  LiveRun live;
   SimTimeNs for_ns = 0;
   try {
-    live = find_live_run(cmd.target.run, cmd.target.domain, cmd.target.dds, "",
-                         "record the signal instead (the recorder's record: key)");
-    if (!live.security_dir.empty())
-      throw LiveRunError(
-          "the run is secured (DDS-Security): no identity of its `cosim pki` directory may read "
-          "every topic, so its samples cannot be echoed");
-    if (!cmd.duration.empty()) {
-      for_ns = parse_duration(cmd.duration);
-      if (for_ns <= 0) throw LiveRunError("--for must be longer than 0 s");
-    }
+    if (!cmd.duration.empty()) for_ns = parse_duration(cmd.duration);
+    if (!cmd.duration.empty() && for_ns <= 0)
+      throw std::invalid_argument("must be longer than 0 s");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    std::fprintf(stderr, "error: --for: %s\n", e.what());
     return 2;
   }
   const auto dot = cmd.signal.find('.');
@@ -42,14 +34,12 @@ int run_echo_command(const EchoCommand& cmd) {
   const std::string source = cmd.signal.substr(0, dot);
   const std::string port = cmd.signal.substr(dot + 1);
 
-  auto transport = make_transport(live.vendor, live_run_transport_options(live, ""));
-  const auto found =
-      wait_for_run_config(*transport, live.run_id, std::chrono::seconds(cmd.target.timeout_s));
-  if (!found) {
-    std::fprintf(stderr, "error: no run '%s' on DDS domain %u (%s) answered within %d s\n",
-                 live.run_id.c_str(), live.domain, to_string(live.vendor), cmd.target.timeout_s);
-    return 3;
-  }
+  int exit_code = 0;
+  auto listener = listen_to_live_run(cmd.target, "its samples cannot be echoed", exit_code);
+  if (!listener) return exit_code;
+  const LiveRun& live = listener->run;
+  Transport* transport = listener->transport.get();
+  const LiveRunConfig* found = &listener->found;
   const Scenario& sc = found->scenario;
   const ParticipantSpec* p = sc.find(source);
   const ServiceSpec* svc = p ? find_service(p->service) : nullptr;

@@ -68,31 +68,21 @@ Snapshot snapshot(RunView& v) {
 }  // namespace
 
 int run_inspect_command(const InspectCommand& cmd) {
-  LiveRun live;
   SimTimeNs watch_ns = 0;
   try {
-    live = find_live_run(cmd.target.run, cmd.target.domain, cmd.target.dds, "",
-                         "its progress is on its own terminal");
-    if (!live.security_dir.empty())
-      throw LiveRunError(
-          "the run is secured (DDS-Security): no identity of its `cosim pki` directory may read "
-          "every topic, so it cannot be inspected");
     watch_ns = parse_duration(cmd.watch);
-    if (watch_ns <= 0) throw LiveRunError("--watch must be longer than 0 s");
+    if (watch_ns <= 0) throw std::invalid_argument("must be longer than 0 s");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    std::fprintf(stderr, "error: --watch: %s\n", e.what());
     return 2;
   }
-  auto transport = make_transport(live.vendor, live_run_transport_options(live, ""));
-  const auto found =
-      wait_for_run_config(*transport, live.run_id, std::chrono::seconds(cmd.target.timeout_s));
-  if (!found) {
-    std::fprintf(stderr, "error: no run '%s' on DDS domain %u (%s) answered within %d s\n",
-                 live.run_id.c_str(), live.domain, to_string(live.vendor), cmd.target.timeout_s);
-    return 3;
-  }
-  const Scenario& sc = found->scenario;
-  const RunConfig& config = found->config;
+  int exit_code = 0;
+  auto listener = listen_to_live_run(cmd.target, "it cannot be inspected", exit_code);
+  if (!listener) return exit_code;
+  const LiveRun& live = listener->run;
+  Transport* transport = listener->transport.get();
+  const Scenario& sc = listener->found.scenario;
+  const RunConfig& config = listener->found.config;
 
   RunView view;
   std::vector<std::unique_ptr<RawReader>> readers;

@@ -1,6 +1,7 @@
 #include "cosim/orchestrator/live_run.hpp"
 
 #include <condition_variable>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -97,6 +98,35 @@ std::optional<LiveRunConfig> wait_for_run_config(Transport& transport, const std
   lock.unlock();
   reader = {};  // no callback into this frame once it returns
   return LiveRunConfig{config, scenario_of(config)};
+}
+
+std::optional<LiveRunListener> listen_to_live_run(const LiveRunArgs& target,
+                                                  const std::string& what, int& exit_code) {
+  LiveRunListener l;
+  try {
+    l.run = find_live_run(target.run, target.domain, target.dds, "",
+                          "use its own terminal and recording instead");
+    if (!l.run.security_dir.empty())
+      throw LiveRunError(
+          "the run is secured (DDS-Security): no identity of its `cosim pki` directory may read "
+          "every topic, so " +
+          what);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    exit_code = 2;
+    return std::nullopt;
+  }
+  l.transport = make_transport(l.run.vendor, live_run_transport_options(l.run, ""));
+  auto found =
+      wait_for_run_config(*l.transport, l.run.run_id, std::chrono::seconds(target.timeout_s));
+  if (!found) {
+    std::fprintf(stderr, "error: no run '%s' on DDS domain %u (%s) answered within %d s\n",
+                 l.run.run_id.c_str(), l.run.domain, to_string(l.run.vendor), target.timeout_s);
+    exit_code = 3;
+    return std::nullopt;
+  }
+  l.found = std::move(*found);
+  return l;
 }
 
 }  // namespace cosim

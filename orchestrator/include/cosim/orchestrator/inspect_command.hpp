@@ -10,17 +10,11 @@
 // Both only subscribe: they publish nothing on the run's partition, so the lock step does not
 // wait on them (an extra reader of a KEEP_LAST topic never blocks its writer) and the
 // orchestrator does not see them. RUN is a run directory or a run id, as for `cosim swap`.
-#include <cstdint>
 #include <string>
 
-namespace cosim {
+#include "cosim/orchestrator/live_run.hpp"
 
-struct LiveRunArgs {
-  std::string run;           // a run directory (with run.json) or a run id
-  std::uint32_t domain = 0;  // when `run` is a run id
-  std::string dds = "cyclone";
-  int timeout_s = 10;  // to find the run (its configuration)
-};
+namespace cosim {
 
 struct InspectCommand {
   LiveRunArgs target;

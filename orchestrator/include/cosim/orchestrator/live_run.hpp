@@ -4,6 +4,7 @@
 // or from a bare run id, with the domain and vendor given on the command line.
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -50,5 +51,25 @@ struct LiveRunConfig {
 };
 std::optional<LiveRunConfig> wait_for_run_config(Transport& transport, const std::string& run_id,
                                                  std::chrono::milliseconds timeout);
+
+// What the read-only tools (`cosim inspect`, `cosim echo`) are told of a run on the command line.
+struct LiveRunArgs {
+  std::string run;           // a run directory (with run.json) or a run id
+  std::uint32_t domain = 0;  // when `run` is a run id
+  std::string dds = "cyclone";
+  int timeout_s = 10;  // to find the run (its configuration)
+};
+
+// A read-only tool listening to a run: a transport on its partition, and its configuration.
+struct LiveRunListener {
+  LiveRun run;
+  std::unique_ptr<Transport> transport;
+  LiveRunConfig found;
+};
+// Refuses a secured run (no identity may read every topic: `what` cannot be done) and an
+// in-process one, then waits for the run's configuration. On failure prints one line and sets
+// `exit_code` (2: bad input, 3: no run answered).
+std::optional<LiveRunListener> listen_to_live_run(const LiveRunArgs& target,
+                                                  const std::string& what, int& exit_code);
 
 }  // namespace cosim
