@@ -264,7 +264,7 @@ TEST(MultiHost, ALiveSwapFromAFourthHostLandsAsIfScheduled) {
 // `cosim inspect` and `cosim echo` (issue 15) from a fourth host that runs no participant: the
 // run directory gives them that host's DDS files (unicast discovery across the links), and what
 // they read is the run's: every participant on its own host, and rows byte-identical to the
-// recording.
+// recording, which is the one-host recording of a run nobody looked at.
 TEST(MultiHost, InspectAndEchoFromAFourthHostSeeTheRunOnItsHosts) {
   std::string why;
   if (!can_make_namespaces(why)) GTEST_SKIP() << why;
@@ -288,6 +288,8 @@ TEST(MultiHost, InspectAndEchoFromAFourthHostSeeTheRunOnItsHosts) {
   const auto rows = lines_of(echo.output);
   ASSERT_EQ(rows.size(), 41u) << echo.output;
   for (const auto& row : rows) EXPECT_NE(recorded.find(row + "\n"), std::string::npos) << row;
+  // Looked at, the run kept the bytes of a run nobody looked at.
+  EXPECT_EQ(recorded, one_host_recording("multihost_inspect_reference", "20s"));
 }
 
 TEST(MultiHost, TheTendonMoveWithItsControllerOnAnotherHostIsByteIdentical) {
