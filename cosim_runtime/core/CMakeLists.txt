@@ -16,6 +16,7 @@ add_library(cosim_core
   fmu_settings.cpp
   run_config_scenario.cpp
   service_file.cpp
+  settings_keys.cpp
 )
 target_include_directories(cosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_link_libraries(cosim_core PUBLIC cosim_types yaml-cpp PRIVATE cosim_fmu_loader cosim_warnings)

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cosim/core/duration.hpp"
+#include "cosim/core/settings_keys.hpp"
 
 namespace cosim {
 namespace {
@@ -44,15 +45,6 @@ double probability(const Settings& s, const std::string& key, double fallback) {
   if (!(p >= 0.0 && p <= 1.0))
     s.fail(key, "must be a probability in [0, 1], got " + s.get_string(key, ""));
   return p;
-}
-
-void only_keys(const Settings& s, const std::string& what, const std::vector<std::string>& known) {
-  for (const auto& k : s.keys())
-    if (std::find(known.begin(), known.end(), k) == known.end()) {
-      std::string list;
-      for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-      s.fail(k, "is not a key of " + what + " (known: " + list + ")");
-    }
 }
 
 // Numbers of a file, one row per line: either one number per line, or a CSV whose header names

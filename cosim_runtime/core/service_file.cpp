@@ -8,6 +8,7 @@
 #include <map>
 
 #include "cosim/core/scenario.hpp"
+#include "cosim/core/settings_keys.hpp"
 
 namespace fs = std::filesystem;
 
@@ -19,16 +20,6 @@ const std::map<std::string, SettingKind> kKinds = {
     {"boolean", SettingKind::boolean},   {"string", SettingKind::string},
     {"duration", SettingKind::duration}, {"mapping", SettingKind::mapping},
     {"list", SettingKind::list}};
-
-void only_keys(const Settings& s, const std::vector<std::string>& allowed,
-               const std::string& what) {
-  for (const auto& k : s.keys())
-    if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      s.fail(k, "is not a key of " + what + " (known: " + list + ")");
-    }
-}
 
 TypeId data_type_of(const Settings& s, const std::string& key, const std::string& name) {
   const auto t = data_type_named(name);
@@ -48,8 +39,8 @@ ServiceSpec parse_service_file(const std::string& text, const std::string& origi
   if (!root.IsMap())
     throw ScenarioError(SourceLocation{origin, 1, 1}, "a service file is a mapping");
   const Settings s(root, origin, "service file");
-  only_keys(s, {"name", "executable", "description", "inputs", "outputs", "settings", "has_update"},
-            "a service file");
+  only_keys(s, "a service file",
+            {"name", "executable", "description", "inputs", "outputs", "settings", "has_update"});
   ServiceSpec spec;
   spec.name = s.get_string("name", "");
   if (spec.name.empty()) s.fail("name", "missing: the service's name (what scenarios say)");
@@ -63,7 +54,7 @@ ServiceSpec parse_service_file(const std::string& text, const std::string& origi
     bool through = true;
     if (inputs.node()[port].IsMap()) {
       const Settings i = inputs.child(port);
-      only_keys(i, {"type", "feedthrough", "required"}, "an input");
+      only_keys(i, "an input", {"type", "feedthrough", "required"});
       in.type = data_type_of(i, "type", i.get_string("type", ""));
       in.required = i.get_bool("required", true);
       through = i.get_bool("feedthrough", true);
@@ -82,7 +73,7 @@ ServiceSpec parse_service_file(const std::string& text, const std::string& origi
   const Settings settings = s.child("settings");
   for (const auto& key : settings.keys()) {
     const Settings k = settings.child(key);
-    only_keys(k, {"kind", "help"}, "a setting");
+    only_keys(k, "a setting", {"kind", "help"});
     const std::string kind = k.get_string("kind", "string");
     const auto it = kKinds.find(kind);
     if (it == kKinds.end())

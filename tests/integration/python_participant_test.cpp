@@ -47,13 +47,6 @@ std::vector<std::string> values_of(const std::string& csv) {
   return out;
 }
 
-std::vector<int> shadow_column(const std::string& csv) {
-  std::vector<int> out;
-  const auto lines = lines_of(read_file(csv));
-  for (std::size_t i = 1; i < lines.size(); ++i) out.push_back(lines[i].back() == '1' ? 1 : 0);
-  return out;
-}
-
 }  // namespace
 
 // On each vendor, and mixed (the python participant on Cyclone, its neighbours on Fast DDS).

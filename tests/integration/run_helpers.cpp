@@ -158,6 +158,13 @@ std::string wait_for_run_id(const std::string& dir) {
   return "";
 }
 
+std::vector<int> shadow_column(const std::string& csv) {
+  std::vector<int> out;
+  const auto lines = lines_of(read_file(csv));
+  for (std::size_t k = 1; k < lines.size(); ++k) out.push_back(lines[k].back() == '1' ? 1 : 0);
+  return out;
+}
+
 void expect_same_file(const std::string& a, const std::string& b) {
   ASSERT_TRUE(std::filesystem::exists(a)) << a;
   ASSERT_TRUE(std::filesystem::exists(b)) << b;

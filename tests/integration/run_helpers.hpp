@@ -28,6 +28,8 @@ std::vector<int> processes_matching(const std::string& needle);
 std::vector<std::string> lines_of(const std::string& text);
 // The manifest's events of one kind ("swap", "failover", ...), in order.
 std::vector<nlohmann::json> events_of_kind(const nlohmann::json& manifest, const std::string& kind);
+// Column `shadow` of a per-instance recording (a role with standbys), one entry per row.
+std::vector<int> shadow_column(const std::string& csv);
 // A GoogleTest failure unless both files exist and are byte-identical (cmp), naming them.
 void expect_same_file(const std::string& a, const std::string& b);
 

@@ -63,14 +63,6 @@ int kill_participant_after(const std::string& dir, std::size_t rows, const std::
   return victim;
 }
 
-// Column `shadow` of a per-instance recording, one entry per row.
-std::vector<int> shadow_column(const std::string& csv) {
-  std::vector<int> out;
-  const auto lines = lines_of(read_file(csv));
-  for (std::size_t i = 1; i < lines.size(); ++i) out.push_back(lines[i].back() == '1' ? 1 : 0);
-  return out;
-}
-
 // A reference recording: the scenario without swaps or faults.
 const std::string& reference_run(const std::string& name, const std::vector<std::string>& sets) {
   static std::map<std::string, std::string> done;

@@ -12,6 +12,7 @@
 #include "cmg_plant_stepper.hpp"
 #include "cosim/core/record_fields.hpp"
 #include "fmu_instance.hpp"
+#include "fmu_test_support.hpp"
 #include "model_description.hpp"
 
 namespace fs = std::filesystem;
@@ -19,28 +20,14 @@ using cosim::fmu::FmuInstance;
 
 namespace {
 
-std::string project_fmu() {
-  const char* bin = std::getenv("COSIM_BIN_DIR");
-  return (fs::path(bin && *bin ? bin : COSIM_DEFAULT_BIN_DIR) / ".." / "fmu" / "cmg_plant.fmu")
-      .lexically_normal()
-      .string();
-}
+using cosim::fmu_testing::error_of;
+using cosim::fmu_testing::project_fmu;
 
 std::string scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("fmu_loader_test_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
-}
-
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 TEST(FmuLoader, ReadsTheProjectFmusModelDescription) {

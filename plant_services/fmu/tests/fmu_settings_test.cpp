@@ -10,31 +10,18 @@
 #include <string>
 
 #include "cosim/core/scenario.hpp"
+#include "fmu_test_support.hpp"
 
 namespace fs = std::filesystem;
 
 namespace cosim {
 namespace {
 
+using cosim::fmu_testing::error_of;
+using cosim::fmu_testing::project_fmu;
+
 Settings settings_of(const std::string& yaml) {
   return Settings(YAML::Load(yaml), "test.yaml", "participant 'plant'");
-}
-
-std::string project_fmu() {
-  const char* bin = std::getenv("COSIM_BIN_DIR");
-  return (fs::path(bin && *bin ? bin : COSIM_DEFAULT_BIN_DIR) / ".." / "fmu" / "cmg_plant.fmu")
-      .lexically_normal()
-      .string();
-}
-
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 TEST(FmuSettings, DottedAndNestedParameterKeysNameOneVariable) {
