@@ -16,3 +16,7 @@ add_dependencies(transport_pingpong_test cosim_pingpong)
 cosim_add_test(NAME transport_inproc_test LABEL unit
   SOURCES inproc_transport_test.cpp
   LIBS cosim_transport Threads::Threads)
+
+cosim_add_test(NAME transport_inproc_delivery_test LABEL unit
+  SOURCES inproc_delivery_test.cpp
+  LIBS cosim_transport_internal Threads::Threads)

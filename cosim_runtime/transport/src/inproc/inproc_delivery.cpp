@@ -25,11 +25,15 @@ void InprocDelivery::post_sample(std::shared_ptr<InprocEndpoint> reader, std::ui
                                  InprocSample sample, std::int32_t depth) {
   {
     std::lock_guard lock(queue_->mu);
-    auto& b = reader->backlog_[writer];
-    ++b.queued;
-    // The reader's history is full: the oldest undelivered sample of this writer goes.
-    if (b.queued - b.dropped > std::max<std::int32_t>(depth, 1)) ++b.dropped;
-    queue_->items.push_back(Item{std::move(reader), writer, std::move(sample), 0});
+    auto& history = reader->history_[writer];
+    history.push_back(std::move(sample));
+    // The reader's history is full: the oldest undelivered sample of this writer goes, and the
+    // item queued for it delivers the next one instead.
+    if (std::ssize(history) > std::max<std::int32_t>(depth, 1)) {
+      history.pop_front();
+      return;
+    }
+    queue_->items.push_back(Item{std::move(reader), writer, true, 0});
   }
   queue_->cv.notify_one();
 }
@@ -37,9 +41,14 @@ void InprocDelivery::post_sample(std::shared_ptr<InprocEndpoint> reader, std::ui
 void InprocDelivery::post_alive(std::shared_ptr<InprocEndpoint> reader, int alive_writers) {
   {
     std::lock_guard lock(queue_->mu);
-    queue_->items.push_back(Item{std::move(reader), 0, nullptr, alive_writers});
+    queue_->items.push_back(Item{std::move(reader), 0, false, alive_writers});
   }
   queue_->cv.notify_one();
+}
+
+std::size_t InprocDelivery::queued() const {
+  std::lock_guard lock(queue_->mu);
+  return queue_->items.size();
 }
 
 void InprocDelivery::loop(const std::shared_ptr<Queue>& q) {
@@ -55,26 +64,20 @@ void InprocDelivery::loop(const std::shared_ptr<Queue>& q) {
     }
     Item item = std::move(q->items.front());
     q->items.pop_front();
-    bool drop = false;
+    InprocSample sample;
     if (item.sample) {
-      // FIFO per writer and reader: the item delivered now is the oldest one queued of its
-      // writer, so it is the one a full history dropped.
-      auto it = item.reader->backlog_.find(item.writer);
-      --it->second.queued;
-      if (it->second.dropped > 0) {
-        --it->second.dropped;
-        drop = true;
-      }
-      if (it->second.queued == 0) item.reader->backlog_.erase(it);
+      auto it = item.reader->history_.find(item.writer);
+      sample = std::move(it->second.front());
+      it->second.pop_front();
+      if (it->second.empty()) item.reader->history_.erase(it);
     }
     lock.unlock();
-    if (!drop) {
-      if (item.sample)
-        item.reader->deliver_sample(item.sample.get());
-      else
-        item.reader->deliver_alive(item.alive);
-    }
-    item = Item{};  // the last reference to an endpoint or sample goes outside the lock
+    if (sample)
+      item.reader->deliver_sample(sample.get());
+    else
+      item.reader->deliver_alive(item.alive);
+    sample.reset();  // the last reference to an endpoint or sample goes outside the lock
+    item = Item{};
     lock.lock();
   }
 }

@@ -6,9 +6,12 @@
 // to each other would deadlock.
 //
 // Order: one FIFO per Transport, so what one writer sends one reader arrives in the order it
-// was written (and, stronger than DDS promises, in write order across the Transport's readers).
+// was written (and, while no history overflows, in write order across the Transport's readers).
 // KEEP_LAST: a reader holds at most `depth` undelivered samples of each writer; one more drops
-// the oldest, as a DDS reader's history of that depth would.
+// the oldest, as a DDS reader's history of that depth would. The sample itself sits in the
+// reader's history and the queue holds one "deliver the oldest of this writer" item per sample
+// there, so a writer faster than the delivery thread neither grows the queue without bound nor
+// starves the reader behind a run of samples that are only to be dropped.
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -37,16 +40,18 @@ class InprocDelivery {
   void post_sample(std::shared_ptr<InprocEndpoint> reader, std::uint64_t writer,
                    InprocSample sample, std::int32_t depth);
   void post_alive(std::shared_ptr<InprocEndpoint> reader, int alive_writers);
+  // Items waiting for the thread (the bound on it is what a test checks).
+  std::size_t queued() const;
 
  private:
   struct Item {
     std::shared_ptr<InprocEndpoint> reader;
     std::uint64_t writer = 0;
-    InprocSample sample;  // null: a liveliness change
+    bool sample = false;  // false: a liveliness change
     int alive = 0;
   };
   struct Queue {
-    std::mutex mu;
+    mutable std::mutex mu;
     std::condition_variable cv;
     std::deque<Item> items;
     bool stop = false;

@@ -1,9 +1,11 @@
 #pragma once
-// The receiving end of one in-process reader: its callbacks behind a guard, and how many
-// samples of each writer wait for it in its Transport's delivery queue (KEEP_LAST accounting).
+// The receiving end of one in-process reader: its callbacks behind a guard, and its history: the
+// undelivered samples of each writer, at most `depth` of them (KEEP_LAST).
 // Shared by the reader, its topic and the queued items, so a queued item never dangles; once
 // close() has returned (the reader's destructor) nothing is called back any more.
 #include <cstdint>
+#include <deque>
+#include <memory>
 #include <string>
 #include <unordered_map>
 
@@ -34,13 +36,9 @@ class InprocEndpoint {
 
  private:
   friend class InprocDelivery;
-  // Per writer: samples queued, and how many of the oldest of them are to be dropped. Touched
-  // only under the delivery queue's mutex (each endpoint belongs to one delivery queue).
-  struct Backlog {
-    std::int32_t queued = 0;
-    std::int32_t dropped = 0;
-  };
-  std::unordered_map<std::uint64_t, Backlog> backlog_;
+  // Per writer, oldest first. Touched only under the delivery queue's mutex (each endpoint
+  // belongs to one delivery queue). The queue holds one item per sample held here.
+  std::unordered_map<std::uint64_t, std::deque<std::shared_ptr<const void>>> history_;
 
   std::string topic_;
   ReaderCallbacks cbs_;
