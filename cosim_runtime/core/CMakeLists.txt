@@ -11,6 +11,8 @@ add_library(cosim_core
   run_id.cpp
   signal_flag.cpp
   state_blob.cpp
+  hex_text.cpp
+  record_batch.cpp
   liveness.cpp
   security_dir.cpp
   fmu_settings.cpp

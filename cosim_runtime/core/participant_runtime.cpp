@@ -127,12 +127,25 @@ void ParticipantRuntime::set_up_from_scenario() {
   role_ = step_roles(scenario_, StepGraph::build(scenario_)).at(options_.name);
   dynamic_roster_ = scenario_.has_standbys();
   multi_instance_ = scenario_.members_of(self_->role).size() > 1;
+  // The ports of ours that a recorder records: their samples also go into record batches.
+  for (const auto& p : scenario_.participants) {
+    const ServiceSpec* svc = find_service(p.service);
+    if (!svc || !svc->records_signals) continue;
+    for (const auto& signal : recorded_signals(scenario_, p)) {
+      const auto dot = signal.find('.');
+      if (signal.substr(0, dot) == options_.name) recorded_ports_.insert(signal.substr(dot + 1));
+    }
+  }
+  if (!recorded_ports_.empty())
+    record_writer_ =
+        make_writer<RecordBatch>(*transport_, topics::record(options_.name), topics::record_qos());
   {
     protocol::StepperConfig sc;
     sc.name = options_.name;
     sc.steps = config_.steps;
     sc.window = config_.window;
     sc.reports_done = role_.reports_done;
+    sc.records = !recorded_ports_.empty();
     sc.dynamic_roster = dynamic_roster_;
     sc.multi_instance = multi_instance_;
     sc.initially_active = !self_->standby;
@@ -375,8 +388,50 @@ void ParticipantRuntime::apply_locked(const protocol::StepperEffects& fx) {
   if (fx.drop_inputs_through)
     for (const auto& in : inputs_) in->drop_through(*fx.drop_inputs_through);
   // Promoted at a step already computed as a standby: make that step's outputs count.
-  if (fx.republish)
+  if (fx.republish) {
     for (auto& o : outputs_) o->republish(*fx.republish);
+    // At once, as the data topics carry it: the recorder may be waiting on that step.
+    flush_records_locked(*fx.republish);
+  }
+}
+
+void ParticipantRuntime::flush_records_locked(StepIndex k) {
+  if (record_batch_.empty()) return;
+  RecordBatch b;
+  b.source = options_.name;
+  b.last_step = k;
+  b.entries = record_batch_.take();
+  record_writer_.write(b);
+}
+
+ParticipantRuntime::RecordFeed& ParticipantRuntime::record_feed(const std::string& source) {
+  auto& slot = record_feeds_[source];
+  if (!slot) {
+    slot = std::make_unique<RecordFeed>();
+    slot->source = source;
+    RecordFeed* feed = slot.get();
+    feed->reader =
+        make_reader<RecordBatch>(*transport_, topics::record(source), topics::record_qos(),
+                                 [this, feed](const RecordBatch& b) { on_record_batch(*feed, b); });
+  }
+  return *slot;
+}
+
+void ParticipantRuntime::on_record_batch(RecordFeed& feed, const RecordBatch& b) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (failed_) return;
+  try {
+    // Each entry as the data sample it stands for, in the order they were written.
+    for_each_record_entry(b.entries,
+                          [&](const std::string& port, const std::uint8_t* data, std::size_t size) {
+                            auto it = feed.ports.find(port);
+                            if (it != feed.ports.end()) it->second(data, size);
+                          });
+  } catch (const std::invalid_argument& e) {
+    stepper_->fail();
+    fail_locked(stepper_->next_step(),
+                options_.name + ": a record batch from '" + feed.source + "': " + e.what());
+  }
 }
 
 void ParticipantRuntime::on_roster(const Roster& r) {
@@ -446,10 +501,14 @@ void ParticipantRuntime::execute_locked(const protocol::StepAction& a) {
       if (update_fn_) update_fn_(context(a.step));
       for (const auto& in : inputs_) in->drop_through(a.step);
       break;
+    case Kind::flush_records:
+      flush_records_locked(a.step);
+      break;
     case Kind::report_done: {
       // Done before the early outputs of the next step: it is on the step's critical path
       // (done -> orchestrator -> grant), while those outputs are needed only once the grant
       // has made that trip.
+      if (before_done_fn_) before_done_fn_(a.step);
       StepDone d;
       d.step = a.step;
       d.name = options_.name;

@@ -421,7 +421,7 @@ std::vector<ServiceSpec> build_catalog() {
        {},
        {},
        {{"record", SettingKind::list, "signals to record, e.g. [plant.state]; default all"},
-        {"flush_every", SettingKind::integer, "flush the CSVs every N steps (default 1)"},
+        {"flush_every", SettingKind::integer, "flush the CSVs every N steps (default: before each done it reports)"},
         {"format", SettingKind::string,
          "csv (default: SOURCE.PORT.csv) | mcap (recording.mcap) | both"}},
        never,

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "cosim/core/hex_text.hpp"
+
 namespace cosim {
 namespace {
 
@@ -19,13 +21,6 @@ std::uint32_t get_u32(const std::vector<std::uint8_t>& in, std::size_t& at) {
   return v;
 }
 
-int hex_digit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
 }  // namespace
 
 std::string encode_state_blob(const StateBlob& blob) {
@@ -36,24 +31,13 @@ std::string encode_state_blob(const StateBlob& blob) {
   put_u32(bytes, blob.version);
   put_u32(bytes, static_cast<std::uint32_t>(blob.payload.size()));
   bytes.insert(bytes.end(), blob.payload.begin(), blob.payload.end());
-  static const char* digits = "0123456789abcdef";
   std::string hex;
-  hex.reserve(bytes.size() * 2);
-  for (std::uint8_t b : bytes) {
-    hex.push_back(digits[b >> 4]);
-    hex.push_back(digits[b & 0xf]);
-  }
+  append_hex(hex, bytes.data(), bytes.size());
   return hex;
 }
 
 StateBlob decode_state_blob(const std::string& hex) {
-  if (hex.size() % 2 != 0) throw std::invalid_argument("state blob: odd number of hex digits");
-  std::vector<std::uint8_t> bytes(hex.size() / 2);
-  for (std::size_t i = 0; i < bytes.size(); ++i) {
-    const int hi = hex_digit(hex[2 * i]), lo = hex_digit(hex[2 * i + 1]);
-    if (hi < 0 || lo < 0) throw std::invalid_argument("state blob: not hex text");
-    bytes[i] = static_cast<std::uint8_t>(hi << 4 | lo);
-  }
+  const std::vector<std::uint8_t> bytes = bytes_of_hex(hex, "state blob");
   if (bytes.size() < 5 || !std::equal(kMagic, kMagic + 4, bytes.begin()))
     throw std::invalid_argument("state blob: missing the CSB1 magic");
   std::size_t at = 4;

@@ -111,6 +111,7 @@ StepAction ParticipantStepper::next(const StepInputs& inputs) {
       return {Kind::update, k, ""};
     }
     if (!done_handled_) {
+      if (config_.records && !records_flushed_ && done_due(k)) return {Kind::flush_records, k, ""};
       done_handled_ = true;
       if (config_.reports_done && done_due(k)) return {Kind::report_done, k, ""};
     }
@@ -119,7 +120,7 @@ StepAction ParticipantStepper::next(const StepInputs& inputs) {
     const bool may_publish_early = !(config_.dynamic_roster && config_.multi_instance);
     const bool early = !inputs.any_feedthrough() && may_publish_early && k + 1 < config_.steps;
     next_step_ = k + 1;
-    outputs_done_ = updated_ = done_handled_ = false;
+    outputs_done_ = updated_ = done_handled_ = records_flushed_ = false;
     if (early) return {Kind::early_outputs, k + 1, ""};
   }
   return {};
@@ -136,6 +137,9 @@ void ParticipantStepper::done(const StepAction& a) {
       break;
     case Kind::early_outputs:
       early_published_ = a.step;
+      break;
+    case Kind::flush_records:
+      records_flushed_ = true;
       break;
     case Kind::wait:
     case Kind::import_state:

@@ -58,12 +58,13 @@ std::vector<IdentityGrants> grants_of(const Scenario& sc) {
     for (const auto& o : svc->outputs) add(g.publish, topics::data(owner, o.name));
     for (const auto& t : {topics::kAnnouncement, topics::kDone, topics::kEvent}) add(g.publish, t);
     add(g.publish, topics::alive(p.name));
+    add(g.publish, topics::record(p.name));  // its record batches, recorded or not
     for (const auto& t : {topics::kRunConfig, topics::kOrchestrator, topics::kOrchestratorAlive,
                           topics::kAdmission, topics::kRoster, topics::kShutdown})
       add(g.subscribe, t);
     add(g.subscribe, topics::grant(p.name));
     if (svc->records_signals)
-      add(g.subscribe, topics::data("*", "*"));
+      add(g.subscribe, topics::record("*"));  // a recorder reads record batches only
     else
       for (const auto& w : p.inputs)
         add(g.subscribe, topics::data(sc.topic_owner(w.source), w.port));

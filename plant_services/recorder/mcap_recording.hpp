@@ -6,7 +6,7 @@
 //   - per recorded signal one Channel, topic SOURCE.PORT (the CSV's name), message encoding
 //     `cdr`, metadata: the DDS topic it travels on and whether it is recorded per instance;
 //   - per DDS sample of the signal one Message: the XCDR1 bytes it travels as
-//     (cdr_encoding.hpp), log_time = publish_time = the simulated time of its step in ns,
+//     (cosim/core/xcdr1.hpp), log_time = publish_time = the simulated time of its step in ns,
 //     sequence = the channel's message count so far; a sample of several parts (sub-step
 //     values, SampleHeader) is one message per part, all at the step's time, in part order;
 //   - an Attachment `scenario.yaml` (application/yaml): the resolved scenario, as the run
@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "cdr_encoding.hpp"
+#include "cosim/core/xcdr1.hpp"
 #include "cosim/core/scenario.hpp"
 #include "cosim/types/protocol_types.hpp"
 #include "mcap_writer.hpp"

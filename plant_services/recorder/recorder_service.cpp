@@ -1,8 +1,11 @@
 // cosim_recorder: a lock-step participant that writes every recorded signal, by its `format`
 // setting (csv by default, mcap, or both):
 //
-// csv:  <out_dir>/SOURCE.PORT.csv, one row per step, flushed every `flush_every` steps
-//       (default 1), so that a run that ends early keeps every completed step on disk.
+// csv:  <out_dir>/SOURCE.PORT.csv, one row per step, flushed before each done the recorder
+//       reports (every step in strict lock step, every window / 2 steps with a lookahead
+//       window), so that a run that ends early keeps every completed step on disk: a step is
+//       completed only once the recorder's done of it arrived. `flush_every: N` flushes every
+//       N steps instead.
 // mcap: <out_dir>/recording.mcap (mcap_recording.hpp): per signal a channel with the IDL
 //       type as its omgidl schema, every sample as the XCDR1 bytes DDS carries it in, log
 //       time = publish time = the step's simulated time.
@@ -98,13 +101,20 @@ RecordedSignal record_event_signal(cosim::ParticipantRuntime& rt, const std::str
 struct Recorder {
   std::vector<RecordedSignal> signals;
   std::unique_ptr<cosim::recording::McapRecording> mcap;
-  std::int64_t flush_every = 1;
+  void flush() {
+    for (auto& s : signals) {
+      if (s.file) s.file->flush();
+      if (s.cells_file) s.cells_file->flush();
+    }
+  }
+  std::int64_t flush_every = 0;  // 0: before each done
 };
 
 void configure(cosim::ParticipantRuntime& rt) {
   auto rec = std::make_shared<Recorder>();
-  rec->flush_every = rt.settings().get_int("flush_every", 1);
-  if (rec->flush_every < 1) rt.settings().fail("flush_every", "must be >= 1");
+  rec->flush_every = rt.settings().get_int("flush_every", 0);
+  if (rt.settings().has("flush_every") && rec->flush_every < 1)
+    rt.settings().fail("flush_every", "must be >= 1");
   const cosim::RecordingFormats formats = cosim::recording_formats(rt.settings());
   const std::filesystem::path dir = rt.config().out_dir.empty() ? "." : rt.config().out_dir;
   std::filesystem::create_directories(dir);
@@ -170,11 +180,8 @@ void configure(cosim::ParticipantRuntime& rt) {
           if (s.cells_file) s.cells_file->sync();
         }
         if (rec->mcap) rec->mcap->finish();
-      } else if ((ctx.step + 1) % rec->flush_every == 0) {
-        for (auto& s : rec->signals) {
-          if (s.file) s.file->flush();
-          if (s.cells_file) s.cells_file->flush();
-        }
+      } else if (rec->flush_every > 0 && (ctx.step + 1) % rec->flush_every == 0) {
+        rec->flush();
       }
     } catch (const cosim::CsvWriteError& e) {
       rt.report_event(ctx.step, "write_failed", e.what());
@@ -184,6 +191,15 @@ void configure(cosim::ParticipantRuntime& rt) {
       throw;
     }
   });
+  if (rec->flush_every == 0)
+    rt.on_before_done([rec, &rt](cosim::StepIndex k) {
+      try {
+        rec->flush();
+      } catch (const cosim::CsvWriteError& e) {
+        rt.report_event(k, "write_failed", e.what());
+        throw;
+      }
+    });
   rt.on_finish([rec] {
     // Every file gets its chance to be written out; the first error is the one reported.
     std::optional<std::runtime_error> first;

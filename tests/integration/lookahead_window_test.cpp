@@ -50,7 +50,7 @@ TEST(LookaheadWindow, TheDemoIsByteIdenticalForEveryWindowAndVendor) {
   // cmg_step has a disturbance source with no inputs: inside a window it runs ahead.
   const std::string strict = run_with_window("cmg_step", 1, "cyclone");
   for (const char* dds : {"cyclone", "fast", "mixed"})
-    for (const int w : {2, 8}) expect_same_csvs(strict, run_with_window("cmg_step", w, dds));
+    for (const int w : {2, 8, 32}) expect_same_csvs(strict, run_with_window("cmg_step", w, dds));
 }
 
 TEST(LookaheadWindow, SubStepPartsOfAJitterySensorAreByteIdentical) {
@@ -78,14 +78,14 @@ TEST(LookaheadWindow, RunsWithStandbysAndPacedRunsKeepStrictLockStep) {
   const std::string plain = scratch_dir("window_default");
   r = run_cosim({"run", scenario("cmg_step"), "--out", plain, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(read_manifest(plain)["window"], 8);
+  EXPECT_EQ(read_manifest(plain)["window"], 32);
 }
 
 TEST(LookaheadWindow, AWindowPastTheDataTopicsDepthIsRefused) {
   const auto r =
-      run_cosim({"run", scenario("cmg_step"), "--out", scratch_dir("window_9"), "--window", "9"});
+      run_cosim({"run", scenario("cmg_step"), "--out", scratch_dir("window_33"), "--window", "33"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("--window must be 1 to 8 (1 = strict lock step), got 9"),
+  EXPECT_NE(r.output.find("--window must be 1 to 32 (1 = strict lock step), got 33"),
             std::string::npos)
       << r.output;
 }

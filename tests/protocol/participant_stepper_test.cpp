@@ -49,7 +49,8 @@ std::vector<std::string> drain(ParticipantStepper& s, const StepInputs& in) {
   for (int guard = 0; guard < 1000; ++guard) {
     const StepAction a = s.next(in);
     if (a.kind == Kind::wait) return out;
-    static const char* names[] = {"wait", "import", "outputs", "update", "done", "early", "stop"};
+    static const char* names[] = {"wait",   "import", "outputs", "update",
+                                  "record", "done",   "early",   "stop"};
     out.push_back(std::string(names[static_cast<int>(a.kind)]) + " " + std::to_string(a.step));
     if (a.kind == Kind::stop) return out;
     s.done(a);
@@ -159,6 +160,52 @@ TEST(ParticipantStepper, AParticipantWhoseDoneIsImpliedNeverReportsOne) {
   in.have(0);
   s.on_grant(grant(0));
   EXPECT_EQ(drain(s, in), (Steps{"outputs 0", "update 0"}));
+}
+
+// Recorded outputs go to the recorder in one batch per done interval, whether the participant
+// reports dones or not (a sensor, a controller: their dones are implied), and before the done:
+// the recorder can complete step k once every batch through k is there.
+TEST(ParticipantStepper, RecordedSamplesAreSentWhereADoneIsDueBeforeIt) {
+  auto c = config(10);
+  c.window = 8;
+  c.records = true;
+  ParticipantStepper s(c);
+  Inputs in;
+  for (StepIndex k = 0; k < 10; ++k) in.have(k);
+  s.on_grant(grant(0));
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 0", "update 0", "record 0", "done 0", "early 1"}));
+  s.on_grant(grant(9));
+  std::vector<std::string> flushes;
+  for (const auto& a : drain(s, in))
+    if (a.rfind("record ", 0) == 0 || a.rfind("done ", 0) == 0) flushes.push_back(a);
+  EXPECT_EQ(flushes, (Steps{"record 3", "done 3", "record 7", "done 7", "record 9", "done 9"}));
+}
+
+TEST(ParticipantStepper, AParticipantWhoseDoneIsImpliedStillSendsItsRecordedSamples) {
+  auto c = config(6);
+  c.window = 4;
+  c.reports_done = false;
+  c.records = true;
+  ParticipantStepper s(c);
+  Inputs in;
+  in.has_feedthrough = true;
+  for (StepIndex k = 0; k < 6; ++k) in.have(k);
+  s.on_grant(grant(0));
+  for (StepIndex k = 1; k < 6; ++k) s.on_implied_grant(k);
+  EXPECT_EQ(drain(s, in),
+            (Steps{"outputs 0", "update 0", "record 0", "outputs 1", "update 1", "record 1",
+                   "outputs 2", "update 2", "outputs 3", "update 3", "record 3", "outputs 4",
+                   "update 4", "outputs 5", "update 5", "record 5"}))
+      << "at its explicit grant (0), every 2 steps, and the last step; never a done";
+}
+
+TEST(ParticipantStepper, WithoutRecordedOutputsNothingIsSentToTheRecorder) {
+  auto c = config(3);
+  ParticipantStepper s(c);
+  Inputs in;
+  for (StepIndex k = 0; k < 3; ++k) in.have(k);
+  s.on_grant(grant(0));
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 0", "update 0", "done 0", "early 1"}));
 }
 
 TEST(ParticipantStepper, AFailedStepStopsEverything) {

@@ -55,8 +55,13 @@ TEST(SecurityDocuments, EachParticipantPublishesOnlyItsOwnOutputsAndReadsOnlyIts
   // The standby of the role gets the role's output topic (its topic owner is the role).
   EXPECT_TRUE(has(of(all, "controller_b").publish, "cosim/d/controller/command"));
   EXPECT_TRUE(has(of(all, "controller").publish, "cosim/d/controller/command"));
-  EXPECT_TRUE(has(of(all, "recorder").subscribe, "cosim/d/*/*"));
-  EXPECT_TRUE(of(all, "recorder").publish.size() == 4u);  // protocol topics only
+  // Recorded samples travel in record batches: each participant writes its own, the recorder
+  // reads them all and no data topic.
+  EXPECT_TRUE(has(sensor.publish, "cosim/r/sensor"));
+  EXPECT_FALSE(has(sensor.publish, "cosim/r/plant"));
+  EXPECT_TRUE(has(of(all, "recorder").subscribe, "cosim/r/*"));
+  EXPECT_FALSE(has(of(all, "recorder").subscribe, "cosim/d/*/*"));
+  EXPECT_TRUE(of(all, "recorder").publish.size() == 5u);  // protocol topics only
 }
 
 TEST(SecurityDocuments, OnlyTheOrchestratorGrantsAndOnlyTheSwapToolAsksForSwaps) {

@@ -89,6 +89,11 @@
   X(payload, arr, 0)              \
   X(padding, str, 0)
 
+#define COSIM_WIRE_RECORD_BATCH_FIELDS(X) \
+  X(source, str, 64)                      \
+  X(last_step, num, 0)                    \
+  X(entries, str, 0)
+
 // SampleHeader: plain Stamped<T>::header travels as member `hdr` (see idl/sample_header.idl).
 #define COSIM_WIRE_SAMPLE_HEADER_FIELDS(X) \
   X(step, num, 0)                          \

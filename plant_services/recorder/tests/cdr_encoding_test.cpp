@@ -1,9 +1,9 @@
-// The bytes the recorder stores for a sample (cdr_encoding.hpp) are the bytes DDS carries:
+// The bytes the recorder stores for a sample (cosim/core/xcdr1.hpp) are the bytes DDS carries:
 // for every data type, equal to Fast DDS's generated serializer's payload and to the
 // serialized sample Cyclone DDS hands a reader (written and taken through a real Cyclone
 // writer and reader in this process: the serdata a local reader gets is the writer's own).
 // Each with several header values (source lengths that move the alignment, shadow, parts).
-#include "cdr_encoding.hpp"
+#include "cosim/core/xcdr1.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

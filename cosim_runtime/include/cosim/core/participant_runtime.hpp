@@ -31,6 +31,7 @@
 
 #include "cosim/core/liveness.hpp"
 #include "cosim/core/protocol_topics.hpp"
+#include "cosim/core/record_batch.hpp"
 #include "cosim/core/scenario.hpp"
 #include "cosim/core/service_catalog.hpp"
 #include "cosim/core/step_graph.hpp"
@@ -95,6 +96,10 @@ class InputPortBase {
   std::string source_;          // the wired participant
   bool follow_role_ = false;    // take the sample of whichever instance of its role is active
   SourceResolver* resolver_ = nullptr;
+  // A recorder's input: its samples come in the source's record batches, not from a reader of
+  // the data topic (ParticipantRuntime::record_feed).
+  const Reader<RecordBatch>* batch_reader_ = nullptr;
+  int batch_matched_writers() const { return batch_reader_->matched_writers(); }
 };
 
 template <class T>
@@ -125,7 +130,10 @@ class Input final : public InputPortBase {
   void drop_through(StepIndex k) override {
     samples_.erase(samples_.begin(), samples_.upper_bound(k));
   }
-  int matched_writers() const override { return reader_ ? reader_.matched_writers() : 0; }
+  int matched_writers() const override {
+    if (batch_reader_) return batch_matched_writers();
+    return reader_ ? reader_.matched_writers() : 0;
+  }
 
  private:
   friend class ParticipantRuntime;
@@ -200,7 +208,10 @@ class EventInput final : public InputPortBase {
       std::erase_if(s.values, [&](const auto& v) { return !s.timeline.values().count(v.first); });
     }
   }
-  int matched_writers() const override { return reader_ ? reader_.matched_writers() : 0; }
+  int matched_writers() const override {
+    if (batch_reader_) return batch_matched_writers();
+    return reader_ ? reader_.matched_writers() : 0;
+  }
 
  private:
   friend class ParticipantRuntime;
@@ -253,18 +264,25 @@ class Output final : public OutputPortBase {
           Stamped<T>{SampleHeader{ctx.step, *name_, !*active_, extra[i - 1].offset_ns, i, parts},
                      extra[i - 1].value};
     if (*active_ || *shadow_)
-      for (const auto& s : last_) writer_.write(s);
+      for (const auto& s : last_) write(s);
   }
   void republish(StepIndex k) override {
     if (last_.empty() || last_.front().header.step != k) return;
     for (auto& s : last_) {
       s.header.shadow = false;
-      writer_.write(s);
+      write(s);
     }
   }
 
  private:
   friend class ParticipantRuntime;
+  // To the port's topic, and into the participant's record batch when a recorder records it.
+  void write(const Stamped<T>& s) {
+    writer_.write(s);
+    if (record_) record_->add(port_, s);
+  }
+  std::string port_;
+  RecordBatchBuilder* record_ = nullptr;
   const std::string* name_ = nullptr;
   const bool* active_ = nullptr;  // this instance is its role's active one at this step
   const bool* shadow_ = nullptr;  // a standby publishes (marked) rather than stays silent
@@ -298,7 +316,7 @@ class EventOutput final : public OutputPortBase {
       // is its promise, re-sent as it stands (a stream that starts here accepts it).
       Stamped<T> s{
           SampleHeader{k, *name_, false, 0, 0, 1, std::max(promise_.promised(), k + 1), true}, T{}};
-      writer_.write(s);
+      write(s);
       ++promises_;
       told_ = true;
     }
@@ -314,12 +332,17 @@ class EventOutput final : public OutputPortBase {
   void send(StepIndex step, StepIndex next_step, bool promise_only, const T& value) {
     promise_.check(step, next_step);
     Stamped<T> s{SampleHeader{step, *name_, !*active_, 0, 0, 1, next_step, promise_only}, value};
-    const bool write = *active_ || *shadow_;
-    if (write) writer_.write(s);  // throws WireBoundError: nothing promised
+    const bool written = *active_ || *shadow_;
+    if (written) write(s);  // throws WireBoundError: nothing promised
     promise_.sent(step, next_step);
-    told_ = write;  // a written sample carries the promise as it now stands
+    told_ = written;  // a written sample carries the promise as it now stands
     ++(promise_only ? promises_ : values_);
   }
+  void write(const Stamped<T>& s) {  // as Output::write
+    writer_.write(s);
+    if (record_) record_->add(port_, s);
+  }
+  RecordBatchBuilder* record_ = nullptr;
   std::string port_;
   bool told_ = true;  // consumers hold the current promise (false: a silent standby's)
   std::int64_t values_ = 0;
@@ -368,6 +391,7 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   template <class T>
   Input<T>& input(const std::string& name);
   // Subscribes to an arbitrary signal "source.port" (the recorder's way in): needed for update.
+  // Its samples come in the source's record batches (RecordBatch), not from the data topic.
   template <class T>
   Input<T>& signal_input(const std::string& signal);
   template <class T>
@@ -388,6 +412,10 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   void on_outputs(std::function<void(const StepContext&)> f) { outputs_fn_ = std::move(f); }
   void on_update(std::function<void(const StepContext&)> f) { update_fn_ = std::move(f); }
   void on_finish(std::function<void()> f) { finish_fn_ = std::move(f); }
+  // Runs on the step thread right before this participant reports step k done: what must be
+  // on disk before the orchestrator may count step k completed (the recorder flushes its files
+  // here, once per done rather than once per step). An exception fails step k.
+  void on_before_done(std::function<void(StepIndex)> f) { before_done_fn_ = std::move(f); }
   // State handover (swap, failover): `export_fn` gives the participant's internal state after a
   // step, `import_fn` takes one exported by another instance of the same service and `version`.
   // Both run on the step thread. A service with no memory says so with declare_memoryless().
@@ -409,9 +437,29 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   void check_ports_complete() const;
 
  private:
+  // `from_batches`: a recorder's input, fed by the source's record batches (record_feed).
   template <class T>
   Input<T>& make_input(const std::string& port_name, const std::string& source,
-                       const std::string& source_port, bool feedthrough, bool follow_role);
+                       const std::string& source_port, bool feedthrough, bool follow_role,
+                       bool from_batches);
+  // What a sample arriving on an input does (under mu_), whether it came from the data topic
+  // or in a record batch.
+  template <class T>
+  void take_sample_locked(Input<T>& in, const Stamped<T>& s);
+  template <class T>
+  void take_event_locked(EventInput<T>& in, const Stamped<T>& s);
+  // The record batches of participant `source`, read once for all the inputs that record it:
+  // each entry goes to the port it names. A recorded port's samples reach the recorder only
+  // this way (the recorder has no reader of the data topics).
+  struct RecordFeed {
+    std::string source;
+    Reader<RecordBatch> reader;
+    std::map<std::string, std::function<void(const std::uint8_t*, std::size_t)>> ports;
+  };
+  RecordFeed& record_feed(const std::string& source);
+  void on_record_batch(RecordFeed& feed, const RecordBatch& b);
+  // Sends the recorded samples written since the last batch (flush_records).
+  void flush_records_locked(StepIndex k);
   // Where an input reads from (the scenario's wire, or a recorder's "source.port" signal).
   struct PortWiring {
     std::string source, port;
@@ -437,7 +485,7 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   template <class T>
   EventInput<T>& make_event_input(const std::string& port_name, const std::string& source,
                                   const std::string& source_port, bool feedthrough,
-                                  bool follow_role);
+                                  bool follow_role, bool from_batches);
   void announce(ParticipantState state, const std::string& detail);
   void on_grant(const StepGrant& g);
   // Asks the stepper what to do next and does it, until it says wait (or a step fails).
@@ -483,10 +531,17 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   std::vector<std::unique_ptr<InputPortBase>> inputs_;
   std::vector<std::shared_ptr<OutputPortBase>> outputs_;
   std::set<std::string> declared_outputs_;  // created by the set-up (checked)
+  // Record batches: this participant's ports that a recorder records, what they wrote since the
+  // last batch, and where batches go; the feeds a recorder reads them from.
+  std::set<std::string> recorded_ports_;
+  RecordBatchBuilder record_batch_;
+  Writer<RecordBatch> record_writer_;
+  std::map<std::string, std::unique_ptr<RecordFeed>> record_feeds_;
 
   std::function<void(const StepContext&)> outputs_fn_;
   std::function<void(const StepContext&)> update_fn_;
   std::function<void()> finish_fn_;
+  std::function<void(StepIndex)> before_done_fn_;
   std::function<std::vector<std::uint8_t>()> export_fn_;
   std::function<void(const std::vector<std::uint8_t>&)> import_fn_;
   std::uint32_t state_version_ = 0;
@@ -523,25 +578,56 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
 // ---- templates ----
 
 template <class T>
+void ParticipantRuntime::take_sample_locked(Input<T>& in, const Stamped<T>& s) {
+  if (!admits_locked(in.name_, in.source_, in.follow_role_, s.header)) return;
+  if (!stepper_->wants_step(s.header.step)) return;
+  in.samples_[s.header.step][s.header.source].add(s);
+  if (in.implies_grant_ && !s.header.shadow) stepper_->on_implied_grant(s.header.step);
+  progress_locked();
+}
+
+template <class T>
+void ParticipantRuntime::take_event_locked(EventInput<T>& in, const Stamped<T>& s) {
+  if (!admits_locked(in.name_, in.source_, in.follow_role_, s.header)) return;
+  auto& stream = in.streams_[s.header.source];
+  const auto added = stream.timeline.add(s.header.step, s.header.next_step, !s.header.promise_only);
+  if (added != protocol::EventTimeline::Added::accepted) {
+    report_event(s.header.step, "event_refused",
+                 "input '" + in.name_ + "': sample of step " + std::to_string(s.header.step) +
+                     " from '" + s.header.source +
+                     (added == protocol::EventTimeline::Added::broke_promise
+                          ? "' breaks its promise of nothing before step " +
+                                std::to_string(stream.timeline.promised())
+                          : "' promises nothing after itself"));
+    return;
+  }
+  if (!s.header.promise_only) stream.values[s.header.step] = s;
+  progress_locked();
+}
+
+template <class T>
 Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std::string& source,
                                          const std::string& source_port, bool feedthrough,
-                                         bool follow_role) {
+                                         bool follow_role, bool from_batches) {
   auto port = std::make_unique<Input<T>>();
   Input<T>* raw = port.get();
   wire_port(*raw, port_name, source, feedthrough, follow_role);
   for (const auto& n : role_.grant_implying_inputs)
     if (n == port_name) raw->implies_grant_ = true;
-  if (raw->wired_) {
-    raw->reader_ = make_reader<Stamped<T>>(
-        *transport_, topics::data(scenario_.topic_owner(source), source_port), topics::data_qos(),
-        [this, raw](const Stamped<T>& s) {
-          std::lock_guard<std::mutex> lock(mu_);
-          if (!admits_locked(raw->name_, raw->source_, raw->follow_role_, s.header)) return;
-          if (!stepper_->wants_step(s.header.step)) return;
-          raw->samples_[s.header.step][s.header.source].add(s);
-          if (raw->implies_grant_ && !s.header.shadow) stepper_->on_implied_grant(s.header.step);
-          progress_locked();
-        });
+  if (raw->wired_ && from_batches) {
+    RecordFeed& feed = record_feed(source);
+    raw->batch_reader_ = &feed.reader;
+    std::lock_guard<std::mutex> lock(mu_);
+    feed.ports[source_port] = [this, raw](const std::uint8_t* data, std::size_t size) {
+      take_sample_locked(*raw, cdr::decode<T>(data, size));
+    };
+  } else if (raw->wired_) {
+    raw->reader_ = make_reader<Stamped<T>>(*transport_,
+                                           topics::data(scenario_.topic_owner(source), source_port),
+                                           topics::data_qos(), [this, raw](const Stamped<T>& s) {
+                                             std::lock_guard<std::mutex> lock(mu_);
+                                             take_sample_locked(*raw, s);
+                                           });
   }
   inputs_.push_back(std::move(port));
   return *raw;
@@ -551,32 +637,25 @@ template <class T>
 EventInput<T>& ParticipantRuntime::make_event_input(const std::string& port_name,
                                                     const std::string& source,
                                                     const std::string& source_port,
-                                                    bool feedthrough, bool follow_role) {
+                                                    bool feedthrough, bool follow_role,
+                                                    bool from_batches) {
   auto port = std::make_unique<EventInput<T>>();
   EventInput<T>* raw = port.get();
   wire_port(*raw, port_name, source, feedthrough, follow_role);
-  if (raw->wired_) {
-    raw->reader_ = make_reader<Stamped<T>>(
-        *transport_, topics::data(scenario_.topic_owner(source), source_port), topics::data_qos(),
-        [this, raw](const Stamped<T>& s) {
-          std::lock_guard<std::mutex> lock(mu_);
-          if (!admits_locked(raw->name_, raw->source_, raw->follow_role_, s.header)) return;
-          auto& stream = raw->streams_[s.header.source];
-          const auto added =
-              stream.timeline.add(s.header.step, s.header.next_step, !s.header.promise_only);
-          if (added != protocol::EventTimeline::Added::accepted) {
-            report_event(s.header.step, "event_refused",
-                         "input '" + raw->name_ + "': sample of step " +
-                             std::to_string(s.header.step) + " from '" + s.header.source +
-                             (added == protocol::EventTimeline::Added::broke_promise
-                                  ? "' breaks its promise of nothing before step " +
-                                        std::to_string(stream.timeline.promised())
-                                  : "' promises nothing after itself"));
-            return;
-          }
-          if (!s.header.promise_only) stream.values[s.header.step] = s;
-          progress_locked();
-        });
+  if (raw->wired_ && from_batches) {
+    RecordFeed& feed = record_feed(source);
+    raw->batch_reader_ = &feed.reader;
+    std::lock_guard<std::mutex> lock(mu_);
+    feed.ports[source_port] = [this, raw](const std::uint8_t* data, std::size_t size) {
+      take_event_locked(*raw, cdr::decode<T>(data, size));
+    };
+  } else if (raw->wired_) {
+    raw->reader_ = make_reader<Stamped<T>>(*transport_,
+                                           topics::data(scenario_.topic_owner(source), source_port),
+                                           topics::data_qos(), [this, raw](const Stamped<T>& s) {
+                                             std::lock_guard<std::mutex> lock(mu_);
+                                             take_event_locked(*raw, s);
+                                           });
   }
   inputs_.push_back(std::move(port));
   return *raw;
@@ -586,20 +665,19 @@ template <class T>
 EventInput<T>& ParticipantRuntime::event_input(const std::string& name) {
   check_declared_input(name, TypeIdOf<Stamped<T>>::value);
   const PortWiring w = wiring_of(name);
-  return make_event_input<T>(name, w.source, w.port, w.feedthrough, true);
+  return make_event_input<T>(name, w.source, w.port, w.feedthrough, true, false);
 }
 
 template <class T>
 EventInput<T>& ParticipantRuntime::event_signal_input(const std::string& signal) {
   const PortWiring w = signal_wiring(signal);
-  return make_event_input<T>(signal, w.source, w.port, false, false);
+  return make_event_input<T>(signal, w.source, w.port, false, false, true);
 }
 
 template <class T>
 EventOutput<T>& ParticipantRuntime::event_output(const std::string& name) {
   check_declared_output(name, TypeIdOf<Stamped<T>>::value);
   auto out = std::make_shared<EventOutput<T>>();
-  out->port_ = name;
   attach_output<T>(*out, name);
   outputs_.push_back(out);
   return *out;
@@ -609,13 +687,13 @@ template <class T>
 Input<T>& ParticipantRuntime::input(const std::string& name) {
   check_declared_input(name, TypeIdOf<Stamped<T>>::value);
   const PortWiring w = wiring_of(name);
-  return make_input<T>(name, w.source, w.port, w.feedthrough, true);
+  return make_input<T>(name, w.source, w.port, w.feedthrough, true, false);
 }
 
 template <class T>
 Input<T>& ParticipantRuntime::signal_input(const std::string& signal) {
   const PortWiring w = signal_wiring(signal);
-  return make_input<T>(signal, w.source, w.port, false, false);
+  return make_input<T>(signal, w.source, w.port, false, false, true);
 }
 
 template <class T>
@@ -632,6 +710,8 @@ void ParticipantRuntime::attach_output(Port& out, const std::string& name) {
   out.name_ = &options_.name;  // the runtime outlives its ports
   out.active_ = stepper_->active_flag();
   out.shadow_ = stepper_->shadow_flag();
+  out.port_ = name;
+  if (recorded_ports_.count(name)) out.record_ = &record_batch_;
   out.writer_ = make_writer<Stamped<T>>(
       *transport_, topics::data(scenario_.topic_owner(options_.name), name), topics::data_qos());
 }

@@ -36,6 +36,9 @@ inline std::string data(const std::string& source, const std::string& port) {
   return "cosim/d/" + source + "/" + port;
 }
 
+// A participant's record batches (RecordBatch), for the recorder(s): "cosim/r/plant".
+inline std::string record(const std::string& participant) { return "cosim/r/" + participant; }
+
 // One partition per run: two runs on one host (or domain) never see each other's samples.
 inline std::string partition(const std::string& run_id) { return "cosim_" + run_id; }
 
@@ -72,10 +75,15 @@ inline TopicQos alive_qos(SimTimeNs lease_ns) {
 // window (at most kMaxWindow steps) a producer runs up to window + 1 steps ahead of a consumer,
 // and a reliable writer must still hold every sample a reader has not acknowledged: deep enough
 // for that many steps of kMaxSampleParts parts each (sample_header.hpp).
-inline constexpr int kMaxWindow = 8;
+inline constexpr int kMaxWindow = 32;
 inline TopicQos data_qos() {
   return {true, (kMaxWindow + 1) * static_cast<std::int32_t>(kMaxSampleParts),
           std::chrono::milliseconds{0}};
 }
+
+// Record batches are transient-local for the same reason as data. A participant sends one per
+// done interval (and one when promoted republishes a step), and the lock step keeps it within
+// a window of the recorder: a few batches in flight, far below this depth.
+inline TopicQos record_qos() { return {true, 64, std::chrono::milliseconds{0}}; }
 
 }  // namespace cosim::topics

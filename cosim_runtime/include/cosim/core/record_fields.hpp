@@ -16,9 +16,11 @@ struct RecordFields;
 #define COSIM_FIELD_NAME(f) #f,
 #define COSIM_FIELD_VALUE(f) v.f,
 #define COSIM_FIELD_FROM(f) v.f = values.at(i++);
+#define COSIM_FIELD_ONE(f) +1
 #define COSIM_RECORD_FIELDS(Type, FIELDS)                                                    \
   template <>                                                                                \
   struct RecordFields<Type> {                                                                \
+    static constexpr std::size_t count = 0 FIELDS(COSIM_FIELD_ONE);                          \
     static std::vector<std::string> names() { return {FIELDS(COSIM_FIELD_NAME)}; }           \
     static std::vector<double> values(const Type& v) { return {FIELDS(COSIM_FIELD_VALUE)}; } \
     static Type from_values(const std::vector<double>& values) {                             \
@@ -31,13 +33,14 @@ struct RecordFields;
 
 // Every type of the list (cosim/types/wire_types.hpp). For a type with a sequence (TendonPlan),
 // the fixed fields only: its currents are recorded in long form beside it (recorder_service.cpp)
-// and encoded after them (cdr_encoding.hpp).
+// and encoded after them (cosim/core/xcdr1.hpp).
 #define COSIM_RECORD_DATA_TYPE(Plain, id, idl, FIELDS, kind, shape) \
   COSIM_RECORD_FIELDS(Plain, FIELDS)
 COSIM_DATA_TYPES(COSIM_RECORD_DATA_TYPE)
 #undef COSIM_RECORD_DATA_TYPE
 
 #undef COSIM_RECORD_FIELDS
+#undef COSIM_FIELD_ONE
 #undef COSIM_FIELD_FROM
 #undef COSIM_FIELD_VALUE
 #undef COSIM_FIELD_NAME

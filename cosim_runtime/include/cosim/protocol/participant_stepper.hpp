@@ -19,6 +19,9 @@
 //   computed as a standby, it republishes that step's outputs.
 // - Dones: every step, or with a lookahead window (RunConfig::window) every window / 2 steps
 //   (done_every), at the step of its latest explicit grant, and at the last step.
+// - Recorded outputs: a participant whose outputs a recorder records sends them in one batch
+//   at each of those steps, whether or not it reports dones itself, before its done: the
+//   recorder completes a step once it has every batch up to it (RecordBatch).
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -42,6 +45,7 @@ struct StepperConfig {
   StepIndex steps = 0;
   std::int32_t window = 1;      // RunConfig::window
   bool reports_done = true;     // StepRole
+  bool records = false;         // a recorder records some of its outputs (flush_records)
   bool dynamic_roster = false;  // the scenario has standbys
   bool multi_instance = false;  // this participant's role has several instances
   bool initially_active = true;
@@ -54,6 +58,7 @@ struct StepAction {
     import_state,   // hand `blob` (hex, state_blob.hpp) to the service, before outputs(step)
     outputs,        // run outputs(step)
     update,         // run update(step), then drop the inputs through step
+    flush_records,  // send the recorded samples written so far (before the done of `step`)
     report_done,    // send done `step`
     early_outputs,  // run outputs(step) (= k + 1) right after update(k)
     stop,           // the roster swapped this instance out: stop stepping
@@ -113,6 +118,7 @@ class ParticipantStepper {
   bool outputs_done_ = false;
   bool updated_ = false;
   bool done_handled_ = false;
+  bool records_flushed_ = false;
   bool active_ = true;
   bool shadow_ = true;
   bool swapped_out_ = false;

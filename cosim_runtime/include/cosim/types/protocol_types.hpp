@@ -137,4 +137,15 @@ struct Shutdown {
   bool operator==(const Shutdown&) const = default;
 };
 
+// What a participant's recorded outputs published since its last batch (record_batch.hpp):
+// the recorder takes its samples from these instead of from the data topics, so a step costs
+// one message per recorded participant and done interval rather than one per recorded port
+// and step.
+struct RecordBatch {
+  std::string source;       // the participant that wrote the samples
+  StepIndex last_step = 0;  // the step after whose update it was sent
+  std::string entries;      // hex text: (port, XCDR1 sample) after each other
+  bool operator==(const RecordBatch&) const = default;
+};
+
 }  // namespace cosim

@@ -45,7 +45,8 @@
   X(Shutdown, shutdown)                  \
   X(SwapRequest, swap_request)           \
   X(SwapReply, swap_reply)               \
-  X(Ping, ping)
+  X(Ping, ping)                          \
+  X(RecordBatch, record_batch)
 
 // For code generated from the list: a type's kind as a value, and an entry only for periodic
 // types.

@@ -89,6 +89,7 @@ COSIM_CYC_FLAT_CONVERSION(Shutdown, COSIM_WIRE_SHUTDOWN_FIELDS)
 COSIM_CYC_FLAT_CONVERSION(SwapRequest, COSIM_WIRE_SWAP_REQUEST_FIELDS)
 COSIM_CYC_FLAT_CONVERSION(SwapReply, COSIM_WIRE_SWAP_REPLY_FIELDS)
 COSIM_CYC_FLAT_CONVERSION(Ping, COSIM_WIRE_PING_FIELDS)
+COSIM_CYC_FLAT_CONVERSION(RecordBatch, COSIM_WIRE_RECORD_BATCH_FIELDS)
 
 inline void to_wire(const Roster& in, cosim_wire_Roster& out, Scratch& scratch) {
   [[maybe_unused]] constexpr const char* kType = "Roster";
