@@ -489,7 +489,7 @@ void ParticipantRuntime::execute_locked(const protocol::StepAction& a) {
     }
     case Kind::outputs:
     case Kind::early_outputs:
-      if (outputs_fn_) outputs_fn_(context(a.step));
+      if (outputs_fn_) handler_cpu_.run([&] { outputs_fn_(context(a.step)); });
       for (const auto& out : outputs_) out->cover(a.step);
       if (a.step == config_.steps - 1)
         for (const auto& out : outputs_)
@@ -498,8 +498,12 @@ void ParticipantRuntime::execute_locked(const protocol::StepAction& a) {
                          s + " in " + std::to_string(config_.steps) + " steps");
       break;
     case Kind::update:
-      if (update_fn_) update_fn_(context(a.step));
+      if (update_fn_) handler_cpu_.run([&] { update_fn_(context(a.step)); });
       for (const auto& in : inputs_) in->drop_through(a.step);
+      if (a.step == config_.steps - 1 && handler_cpu_.on())
+        report_event(a.step, std::string(kHandlerCpuEvent),
+                     std::to_string(handler_cpu_.total_ns()) + " ns of CPU in its handlers over " +
+                         std::to_string(config_.steps) + " steps");
       break;
     case Kind::flush_records:
       flush_records_locked(a.step);

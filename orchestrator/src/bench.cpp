@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -80,6 +81,11 @@ int run_inproc_bench(const BenchRequest& rq) {
   std::printf("  %-22s %14s %14s %8s %16s\n", "scenario", "cyclone st/s", "inproc st/s", "ratio",
               "us/step saved");
   nlohmann::json report;
+  struct Floor {
+    const char* label;
+    double handlers_us, inproc_us;
+  };
+  std::vector<Floor> floors;
   for (const auto& c : cases) {
     double best[2] = {0, 0};
     const char* vendors[2] = {"cyclone", "inproc"};
@@ -96,7 +102,27 @@ int run_inproc_bench(const BenchRequest& rq) {
     report["inproc"][c.label] = {{"cyclone_steps_per_s", best[0]},
                                  {"inproc_steps_per_s", best[1]},
                                  {"ratio", best[1] / best[0]}};
+    // The floor: one more in-process run in which every participant measures the CPU of its
+    // own handlers (handler_cpu.hpp; not in the timed runs above, it costs system calls).
+    ::setenv("COSIM_MEASURE_HANDLERS", "1", 1);
+    const auto measured =
+        run_bench_case(bin, c.scenario, rq, "inproc", {},
+                       scratch / ("inproc_" + std::to_string(&c - cases) + "_handlers"), c.label);
+    ::unsetenv("COSIM_MEASURE_HANDLERS");
+    if (!measured) return 1;
+    double floor_us = 0;
+    for (const auto& p : (*measured)["participants"])
+      floor_us += p.value("handler_cpu_us_per_step", 0.0);
+    floors.push_back({c.label, floor_us, 1e6 / best[1]});
+    report["inproc"][c.label]["handlers_cpu_us_per_step"] = floor_us;
   }
+  std::printf(
+      "  the models' floor: the CPU of every participant's own outputs() and update(), "
+      "summed (target: in-process within 1.5x of it)\n");
+  std::printf("  %-22s %16s %16s %8s\n", "scenario", "handlers us/st", "inproc us/st", "ratio");
+  for (const auto& f : floors)
+    std::printf("  %-22s %16.1f %16.1f %7.2fx\n", f.label, f.handlers_us, f.inproc_us,
+                f.inproc_us / f.handlers_us);
   std::ofstream(scratch / "bench_inproc.json") << report.dump(2) << "\n";
   std::printf("figures written to %s\n", (scratch / "bench_inproc.json").c_str());
   return 0;

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "cosim/core/duration.hpp"
+#include "cosim/core/handler_cpu.hpp"
 #include "cosim/core/liveness.hpp"
 #include "cosim/core/participant_runtime.hpp"
 #include "cosim/core/recording_format.hpp"
@@ -592,6 +593,10 @@ int execute_run(const RunRequest& rq) {
           j["active_at_end"] = r.active;
           if (!r.present) j["present_at_end"] = false;  // lost, or swapped out and gone
         }
+      // $COSIM_MEASURE_HANDLERS (cosim bench --inproc): the CPU of its own step handlers.
+      for (const auto& e : coord->events())
+        if (e.name == p.name && e.kind == kHandlerCpuEvent && steps > 0)
+          j["handler_cpu_us_per_step"] = std::stod(e.detail) / 1000.0 / static_cast<double>(steps);
       manifest["participants"].push_back(j);
     }
     // Participants' events, ordered by step (arrival order differs between runs; the order
@@ -602,8 +607,9 @@ int execute_run(const RunRequest& rq) {
                        return a.step != b.step ? a.step < b.step : a.name < b.name;
                      });
     for (const auto& e : events)
-      manifest["events"].push_back(
-          {{"step", e.step}, {"kind", e.kind}, {"participant", e.name}, {"detail", e.detail}});
+      if (e.kind != kHandlerCpuEvent)  // in the participant's entry (above)
+        manifest["events"].push_back(
+            {{"step", e.step}, {"kind", e.kind}, {"participant", e.name}, {"detail", e.detail}});
     for (const auto& e : coord->run_events()) manifest["events"].push_back(e);
     for (const auto& s : coord->strays())
       manifest["events"].push_back(

@@ -224,3 +224,25 @@ TEST(InprocRun, AServiceExecutableRefusesTheInprocTransport) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("cosim run --inproc"), std::string::npos) << r.output;
 }
+
+// `cosim bench --inproc`'s floor: with $COSIM_MEASURE_HANDLERS each participant's entry in the
+// manifest says what CPU its own handlers took per step (each does some work, none takes a
+// second), the report events stay out of the events list, and the recordings do not change.
+TEST(InprocRun, MeasuredHandlersGiveEachParticipantsCpuPerStepAndTheSameBytes) {
+  const PlacedRun plain = run_scenario("handlers_plain", "cmg_initial_state", true);
+  ASSERT_EQ(plain.result.exit_code, 0) << plain.result.output;
+  const std::string dir = scratch_dir("inproc_handlers_measured");
+  const auto r = run_command("env COSIM_MEASURE_HANDLERS=1 " + bin_dir() + "/cosim run " +
+                                 scenario("cmg_initial_state") + " --inproc --quiet --out " + dir,
+                             300);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = read_manifest(dir);
+  for (const auto& p : m["participants"]) {
+    ASSERT_TRUE(p.contains("handler_cpu_us_per_step")) << p.dump();
+    EXPECT_GT(p["handler_cpu_us_per_step"].get<double>(), 0.0) << p.dump();
+    EXPECT_LT(p["handler_cpu_us_per_step"].get<double>(), 1e6) << p.dump();
+  }
+  for (const auto& e : m["events"]) EXPECT_NE(e["kind"], "handler_cpu") << e.dump();
+  EXPECT_FALSE(read_manifest(plain.dir)["participants"][0].contains("handler_cpu_us_per_step"));
+  expect_same_recordings(plain.dir, dir);
+}

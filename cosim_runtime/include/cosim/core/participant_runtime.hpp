@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "cosim/core/handler_cpu.hpp"
 #include "cosim/core/liveness.hpp"
 #include "cosim/core/protocol_topics.hpp"
 #include "cosim/core/record_batch.hpp"
@@ -542,6 +543,7 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   std::function<void(const StepContext&)> update_fn_;
   std::function<void()> finish_fn_;
   std::function<void(StepIndex)> before_done_fn_;
+  HandlerCpu handler_cpu_;  // $COSIM_MEASURE_HANDLERS: the CPU its outputs()/update() take
   std::function<std::vector<std::uint8_t>()> export_fn_;
   std::function<void(const std::vector<std::uint8_t>&)> import_fn_;
   std::uint32_t state_version_ = 0;
