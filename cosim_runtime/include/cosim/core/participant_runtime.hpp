@@ -458,6 +458,11 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
     std::map<std::string, std::function<void(const std::uint8_t*, std::size_t)>> ports;
   };
   RecordFeed& record_feed(const std::string& source);
+  // A wired input's way in: the source's record batches (from_batches) or the data topic.
+  // `take` is what one of its samples does (called under mu_).
+  template <class T, class Port, class Take>
+  void subscribe_port(Port& port, const std::string& source, const std::string& source_port,
+                      bool from_batches, Take take);
   void on_record_batch(RecordFeed& feed, const RecordBatch& b);
   // Sends the recorded samples written since the last batch (flush_records).
   void flush_records_locked(StepIndex k);
@@ -607,6 +612,27 @@ void ParticipantRuntime::take_event_locked(EventInput<T>& in, const Stamped<T>& 
   progress_locked();
 }
 
+template <class T, class Port, class Take>
+void ParticipantRuntime::subscribe_port(Port& port, const std::string& source,
+                                        const std::string& source_port, bool from_batches,
+                                        Take take) {
+  if (from_batches) {
+    RecordFeed& feed = record_feed(source);
+    port.batch_reader_ = &feed.reader;
+    std::lock_guard<std::mutex> lock(mu_);
+    feed.ports[source_port] = [take](const std::uint8_t* data, std::size_t size) {
+      take(cdr::decode<T>(data, size));
+    };
+    return;
+  }
+  port.reader_ =
+      make_reader<Stamped<T>>(*transport_, topics::data(scenario_.topic_owner(source), source_port),
+                              topics::data_qos(), [this, take](const Stamped<T>& s) {
+                                std::lock_guard<std::mutex> lock(mu_);
+                                take(s);
+                              });
+}
+
 template <class T>
 Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std::string& source,
                                          const std::string& source_port, bool feedthrough,
@@ -616,21 +642,9 @@ Input<T>& ParticipantRuntime::make_input(const std::string& port_name, const std
   wire_port(*raw, port_name, source, feedthrough, follow_role);
   for (const auto& n : role_.grant_implying_inputs)
     if (n == port_name) raw->implies_grant_ = true;
-  if (raw->wired_ && from_batches) {
-    RecordFeed& feed = record_feed(source);
-    raw->batch_reader_ = &feed.reader;
-    std::lock_guard<std::mutex> lock(mu_);
-    feed.ports[source_port] = [this, raw](const std::uint8_t* data, std::size_t size) {
-      take_sample_locked(*raw, cdr::decode<T>(data, size));
-    };
-  } else if (raw->wired_) {
-    raw->reader_ = make_reader<Stamped<T>>(*transport_,
-                                           topics::data(scenario_.topic_owner(source), source_port),
-                                           topics::data_qos(), [this, raw](const Stamped<T>& s) {
-                                             std::lock_guard<std::mutex> lock(mu_);
-                                             take_sample_locked(*raw, s);
-                                           });
-  }
+  if (raw->wired_)
+    subscribe_port<T>(*raw, source, source_port, from_batches,
+                      [this, raw](const Stamped<T>& s) { take_sample_locked(*raw, s); });
   inputs_.push_back(std::move(port));
   return *raw;
 }
@@ -644,21 +658,9 @@ EventInput<T>& ParticipantRuntime::make_event_input(const std::string& port_name
   auto port = std::make_unique<EventInput<T>>();
   EventInput<T>* raw = port.get();
   wire_port(*raw, port_name, source, feedthrough, follow_role);
-  if (raw->wired_ && from_batches) {
-    RecordFeed& feed = record_feed(source);
-    raw->batch_reader_ = &feed.reader;
-    std::lock_guard<std::mutex> lock(mu_);
-    feed.ports[source_port] = [this, raw](const std::uint8_t* data, std::size_t size) {
-      take_event_locked(*raw, cdr::decode<T>(data, size));
-    };
-  } else if (raw->wired_) {
-    raw->reader_ = make_reader<Stamped<T>>(*transport_,
-                                           topics::data(scenario_.topic_owner(source), source_port),
-                                           topics::data_qos(), [this, raw](const Stamped<T>& s) {
-                                             std::lock_guard<std::mutex> lock(mu_);
-                                             take_event_locked(*raw, s);
-                                           });
-  }
+  if (raw->wired_)
+    subscribe_port<T>(*raw, source, source_port, from_batches,
+                      [this, raw](const Stamped<T>& s) { take_event_locked(*raw, s); });
   inputs_.push_back(std::move(port));
   return *raw;
 }
