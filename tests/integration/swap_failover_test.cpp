@@ -307,6 +307,36 @@ TEST(Faults, Kill9OfThePlantAbortsNamingItKeepsEveryStepAndLeavesNoProcess) {
   EXPECT_TRUE(wait_gone(run_id, std::chrono::seconds(5)));
 }
 
+// The recorder flushes its files only before each done it reports (every 16 steps with the
+// default window of 32), and the samples reach it in record batches: killed with SIGKILL, it
+// still leaves every step that the run counted as completed on disk, in whole rows.
+TEST(Faults, Kill9OfTheRecorderLeavesEveryCompletedStepOnDisk) {
+  const std::string dir = scratch_dir("recorder_killed");
+  const pid_t pid = start_cosim(
+      {"run", scenario("cmg_initial_state"), "--out", dir, "--quiet", "--set", "duration=600s"},
+      dir + ".log");
+  const std::string run_id = wait_for_run_id(dir);
+  const int victim = kill_participant_after(dir, 1000, "recorder");
+  ASSERT_GT(victim, 0) << read_file(dir + ".log");
+  EXPECT_NE(wait_exit(pid), 0) << read_file(dir + ".log");
+  const auto m = read_manifest(dir);
+  EXPECT_EQ(m["status"], "aborted");
+  EXPECT_EQ(m["window"], 32);
+  EXPECT_NE(m["failure"].get<std::string>().find("participant 'recorder'"), std::string::npos)
+      << m["failure"];
+  const auto completed = m["steps"].get<std::size_t>();
+  EXPECT_GE(completed, 900u);
+  for (const char* f : {"plant.state.csv", "plant.saturation.csv", "sensor.measurement.csv",
+                        "sensor.draws.csv", "controller.command.csv"}) {
+    SCOPED_TRACE(f);
+    const std::string text = read_file(dir + "/" + f);
+    EXPECT_GE(rows_of(dir + "/" + f), completed + 1) << "header and every completed step";
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.back(), '\n') << "no torn row";
+  }
+  EXPECT_TRUE(wait_gone(run_id, std::chrono::seconds(5)));
+}
+
 TEST(Faults, OrchestratorKilledMakesEveryHandStartedParticipantExitWithinItsLease) {
   // Participants started by hand (no --die-with-parent): only DDS liveliness tells them.
   const std::string dir = scratch_dir("orchestrator_killed");
