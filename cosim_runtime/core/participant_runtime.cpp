@@ -463,6 +463,12 @@ bool ParticipantRuntime::all_ready(StepIndex k) const {
 void ParticipantRuntime::fail_locked(StepIndex k, const std::string& why) {
   failed_ = true;
   failure_ = why;
+  // What it wrote before the failure still reaches the recorder (the steps before it, which
+  // the recorder may complete, show what led there).
+  try {
+    flush_records_locked(k);
+  } catch (...) {
+  }
   StepDone d;
   d.step = k;
   d.name = options_.name;
