@@ -172,7 +172,8 @@ int main(int argc, char** argv) {
   add_live_run(echo, echo_cmd.target);
   echo->add_option("signal", echo_cmd.signal, "PARTICIPANT.PORT, e.g. plant.state")->required();
   echo->add_option("--count", echo_cmd.count, "stop after N samples (default: until the run ends)");
-  echo->add_option("--for", echo_cmd.duration, "stop after this long, e.g. 2s");
+  echo->add_option("--for", echo_cmd.duration,
+                   "stop this long after the signal's writer is matched, e.g. 2s");
   echo->add_flag("--no-header", echo_cmd.no_header, "rows only");
 
   cosim::SweepRequest sweep_rq;

@@ -15,6 +15,11 @@
 #include "cosim/orchestrator/live_run.hpp"
 
 namespace cosim {
+namespace {
+
+constexpr std::chrono::seconds kMatchTimeout{30};
+
+}  // namespace
 
 int run_echo_command(const EchoCommand& cmd) {
   SimTimeNs for_ns = 0;
@@ -105,10 +110,22 @@ int run_echo_command(const EchoCommand& cmd) {
   {
     std::unique_lock<std::mutex> lock(mu);
     auto done = [&] { return ended || (cmd.count >= 0 && rows >= cmd.count); };
-    if (for_ns > 0)
+    if (for_ns > 0) {
+      // `--for` counts from when the signal's writer is matched: discovering a run can take
+      // seconds on a loaded machine (a Fast DDS participant whose first announcements were
+      // missed waits for the next round), and that is no time of the signal's.
+      const auto give_up = std::chrono::steady_clock::now() + kMatchTimeout;
+      while (!done() && reader->matched_writers() < 1 && std::chrono::steady_clock::now() < give_up)
+        cv.wait_for(lock, std::chrono::milliseconds(10), done);
+      if (!done() && reader->matched_writers() < 1) {
+        std::fprintf(stderr, "error: no writer of %s in run %s within %lld s\n", cmd.signal.c_str(),
+                     live.run_id.c_str(), static_cast<long long>(kMatchTimeout.count()));
+        return 3;
+      }
       cv.wait_for(lock, std::chrono::nanoseconds(for_ns), done);
-    else
+    } else {
       cv.wait(lock, done);
+    }
   }
   reader.reset();
   std::fflush(stdout);
