@@ -571,6 +571,7 @@ int execute_run(const RunRequest& rq) {
     auto ann = coord->announcements();
     const auto children = launcher->snapshot();
     const Roster roster = coord->roster();
+    auto events = coord->events();
     manifest["participants"] = nlohmann::json::array();
     for (std::size_t i = 0; i < sc.participants.size(); ++i) {
       const auto& p = sc.participants[i];
@@ -594,14 +595,13 @@ int execute_run(const RunRequest& rq) {
           if (!r.present) j["present_at_end"] = false;  // lost, or swapped out and gone
         }
       // $COSIM_MEASURE_HANDLERS (cosim bench --inproc): the CPU of its own step handlers.
-      for (const auto& e : coord->events())
+      for (const auto& e : events)
         if (e.name == p.name && e.kind == kHandlerCpuEvent && steps > 0)
           j["handler_cpu_us_per_step"] = std::stod(e.detail) / 1000.0 / static_cast<double>(steps);
       manifest["participants"].push_back(j);
     }
     // Participants' events, ordered by step (arrival order differs between runs; the order
     // written must not).
-    auto events = coord->events();
     std::stable_sort(events.begin(), events.end(),
                      [](const ParticipantEvent& a, const ParticipantEvent& b) {
                        return a.step != b.step ? a.step < b.step : a.name < b.name;
