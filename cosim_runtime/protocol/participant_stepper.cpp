@@ -14,10 +14,21 @@ ParticipantStepper::ParticipantStepper(StepperConfig config) : config_(std::move
 }
 
 const Roster* ParticipantStepper::roster_for(StepIndex k) const {
-  auto v = step_version_.find(k);
-  if (v == step_version_.end()) return nullptr;
-  auto r = rosters_.find(v->second);
-  return r == rosters_.end() ? nullptr : &r->second;
+  // The grants that cover step k (every grant at or after it) name the newest roster version
+  // that can apply to k. Rosters take effect at their effective_step, which only grows with the
+  // version (StepCoordinator: a swap lands once every step before it is done, a failover at the
+  // first step not done by everyone), so k runs under the newest of those versions that is in
+  // effect at k. Every version down to that one must be here: one not here yet might be it.
+  auto g = step_version_.lower_bound(k);
+  if (g == step_version_.end()) return nullptr;
+  std::uint32_t newest = 0;
+  for (; g != step_version_.end(); ++g) newest = std::max(newest, g->second);
+  for (std::uint32_t v = newest; v > 0; --v) {
+    auto r = rosters_.find(v);
+    if (r == rosters_.end()) return nullptr;
+    if (r->second.effective_step <= k) return &r->second;
+  }
+  return nullptr;
 }
 
 void ParticipantStepper::update_activity(StepIndex k) {
@@ -31,14 +42,6 @@ void ParticipantStepper::update_activity(StepIndex k) {
   }
 }
 
-std::optional<StepIndex> ParticipantStepper::republish_if_promoted(StepIndex k) {
-  // Promoted at a step already computed as a standby: that step's outputs must count.
-  const bool was_active = active_;
-  update_activity(k);
-  if (active_ && !was_active) return k;
-  return std::nullopt;
-}
-
 StepperEffects ParticipantStepper::on_grant(const StepGrant& g) {
   StepperEffects fx;
   if (config_.dynamic_roster) {
@@ -46,7 +49,7 @@ StepperEffects ParticipantStepper::on_grant(const StepGrant& g) {
     if (g.roster_version > v) v = g.roster_version;
     if (!g.handover.empty() && (!started_ || g.step >= next_step_))
       pending_import_[g.step] = g.handover;
-    if (started_ && g.step < next_step_) fx.republish = republish_if_promoted(g.step);
+    fx.republish = promoted_from();
   }
   if (!started_) {
     // The first explicit grant says where this participant starts: step 0 at the start of a
@@ -63,8 +66,32 @@ StepperEffects ParticipantStepper::on_grant(const StepGrant& g) {
 StepperEffects ParticipantStepper::on_roster(const Roster& r) {
   StepperEffects fx;
   rosters_[r.version] = r;
-  if (started_ && next_step_ > 0) fx.republish = republish_if_promoted(next_step_ - 1);
+  fx.republish = promoted_from();
   return fx;
+}
+
+bool ParticipantStepper::active_in(const Roster& r) const {
+  for (const auto& e : r.entries)
+    if (e.name == config_.name) return e.active && e.present;
+  return false;
+}
+
+std::optional<StepIndex> ParticipantStepper::promoted_from() {
+  // Steps it computed as a standby (held_from_ on) that a roster now makes it active at must
+  // count: their outputs go out again, unmarked. A swap lands where nobody has computed yet
+  // (nothing to send); a failover lands at the first step not done by everyone, and inside a
+  // lookahead window a standby may have computed several steps past it. The roster and the
+  // grants naming it may come in either order: asked again after each.
+  if (!held_from_) return std::nullopt;
+  const StepIndex last = outputs_done_ ? next_step_ : next_step_ - 1;
+  for (StepIndex h = *held_from_; h <= last; ++h) {
+    const Roster* r = roster_for(h);
+    if (r && active_in(*r)) {
+      held_from_.reset();
+      return h;
+    }
+  }
+  return std::nullopt;
 }
 
 void ParticipantStepper::on_implied_grant(StepIndex k) {
@@ -78,9 +105,11 @@ bool ParticipantStepper::done_due(StepIndex k) const {
   // step (step 0, granted alone; the step a replacement redoes), and a grant is then what we
   // wait for next, so nobody waits on a done never sent. Not at the end of an implied grant (a
   // sample of step k): that is where a consumer of a feedthrough chain always is, and a done
-  // there would be a done per step. A done says every step up to its own is done. Roles with
-  // standbys keep a done per step: it carries the state a swap or a failover hands over.
-  if (config_.window <= 1 || config_.dynamic_roster) return true;
+  // there would be a done per step. A done says every step up to its own is done. With
+  // standbys too: a swap lands only after a window cut at the step before it, where everyone
+  // reports (its done carries the outgoing instance's state), and a failover hands over only a
+  // state of the step before the one it lands on (StepCoordinator::hand_over).
+  if (config_.window <= 1) return true;
   return k == explicitly_granted_ || k + 1 >= config_.steps ||
          (k + 1) % done_every(config_.window) == 0;
 }
@@ -121,9 +150,24 @@ StepAction ParticipantStepper::next(const StepInputs& inputs) {
     const bool early = !inputs.any_feedthrough() && may_publish_early && k + 1 < config_.steps;
     next_step_ = k + 1;
     outputs_done_ = updated_ = done_handled_ = records_flushed_ = false;
+    // Grants of steps long done are never looked up again (roster_for asks for the steps being
+    // computed; a window is at most topics::kMaxWindow steps).
+    if (!step_version_.empty() && step_version_.begin()->first + kKeptGrantSteps < next_step_)
+      step_version_.erase(step_version_.begin(),
+                          step_version_.lower_bound(next_step_ - kKeptGrantSteps));
     if (early) return {Kind::early_outputs, k + 1, ""};
   }
   return {};
+}
+
+void ParticipantStepper::note_computed(StepIndex k) {
+  // Output ports hold what a standby computes (OutputPortBase::republish) and drop it once
+  // the instance computes a step as the active one: a roster never reaches back past that.
+  if (!config_.dynamic_roster) return;
+  if (active_)
+    held_from_.reset();
+  else if (!held_from_)
+    held_from_ = k;
 }
 
 void ParticipantStepper::done(const StepAction& a) {
@@ -131,12 +175,14 @@ void ParticipantStepper::done(const StepAction& a) {
   switch (a.kind) {
     case Kind::outputs:
       outputs_done_ = true;
+      note_computed(a.step);
       break;
     case Kind::update:
       updated_ = true;
       break;
     case Kind::early_outputs:
       early_published_ = a.step;
+      note_computed(a.step);
       break;
     case Kind::flush_records:
       records_flushed_ = true;

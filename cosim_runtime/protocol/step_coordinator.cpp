@@ -13,6 +13,7 @@ StepCoordinator::StepCoordinator(std::vector<ExpectedParticipant> expected, Coor
   for (std::size_t i = 0; i < n; ++i) index_[expected_[i].name] = i;
   launched_pid_.assign(n, 0);
   state_.assign(n, "");
+  state_step_.assign(n, -1);
   handover_.assign(n, Handover{});
   last_done_.assign(n, -1);
   rules_.window = rules_.paced ? 1 : std::max<StepIndex>(rules_.window, 1);
@@ -181,7 +182,10 @@ bool StepCoordinator::on_done(const StepDone& d, CoordinatorActions& out) {
         d.name);
     return true;
   }
-  if (!d.state.empty()) state_[i] = d.state;
+  if (!d.state.empty() && d.step >= state_step_[i]) {
+    state_[i] = d.state;
+    state_step_[i] = d.step;
+  }
   // Participants step in order: a done of step k says every step up to k is done. Dones of
   // steps not granted yet cannot be real (ignored, like duplicates and stale ones).
   if (!driving_ || d.step <= last_done_[i] || d.step > granted_end_) return true;
@@ -220,14 +224,47 @@ void StepCoordinator::maybe_advance(CoordinatorActions& out) {
 }
 
 void StepCoordinator::slide_window(CoordinatorActions& out) {
-  const StepIndex end = window_end(current_, rules_.window, rules_.steps - 1);
+  StepIndex end = window_end(current_, rules_.window, rules_.steps - 1);
   if (end <= granted_end_) return;
-  // Swaps land on the first newly granted step (with a window of 1, every step): the roster is
-  // bumped before its grant, which then goes to everyone under the new version.
-  const std::uint32_t before = roster_.version;
-  apply_swaps(granted_end_ + 1, out);
+  // Swaps land only on the first step after a granted window, once every step before it is
+  // done: then nobody has computed past it, the outgoing instance's done of the step before
+  // carries the state to hand over, and the roster's effective steps only grow with its
+  // version (what ParticipantStepper::roster_for relies on). A window that would reach past a
+  // pending swap is cut at the step before it (participants report a done at the end of an
+  // explicit grant). With a window of 1, every step is such a boundary.
+  const StepIndex boundary = granted_end_ + 1;
+  bool due = false;
+  for (const auto& s : swaps_) {
+    if (s.at_step <= boundary)
+      due = true;
+    else if (s.at_step <= end)
+      end = s.at_step - 1;
+  }
+  if (due) {
+    if (current_ < boundary) return;  // the steps before it are not all done yet
+    const std::uint32_t before = roster_.version;
+    apply_swaps(boundary, out);
+    for (const auto& s : swaps_)
+      if (s.at_step > boundary && s.at_step <= end) end = s.at_step - 1;
+    granted_end_ = end;
+    if (roster_.version != before) {
+      // The swap's own step first: its grant carries the handover, imported before it runs.
+      grant(boundary, true, out);
+      if (end > boundary) grant(end, true, out);
+    } else {
+      grant(end, false, out);
+    }
+    return;
+  }
   granted_end_ = end;
-  grant(end, roster_.version != before, out);
+  grant(end, false, out);
+}
+
+void StepCoordinator::regrant_under_new_roster(StepIndex k, CoordinatorActions& out) {
+  // Step k again (the step to redo first), and the window's end, so that every step already
+  // granted names the new version.
+  grant(k, true, out);
+  if (granted_end_ > k) grant(granted_end_, true, out);
 }
 
 void StepCoordinator::grant_next(CoordinatorActions& out) {
@@ -358,6 +395,7 @@ std::string StepCoordinator::lost(std::size_t i, const std::string& reason, Time
   if (!e.active) {
     e.shadow = false;
     publish_roster(k, out);
+    regrant_under_new_roster(k, out);
     record({{"step", k},
             {"kind", "standby_lost"},
             {"participant", x.name},
@@ -388,7 +426,7 @@ std::string StepCoordinator::lost(std::size_t i, const std::string& reason, Time
               {"detail", who + " lost at step " + std::to_string(k) + ": " + reason + "; '" +
                              expected_[j].name + "' promoted, step " + std::to_string(k) +
                              " granted again"}});
-      grant(k, true, out);
+      regrant_under_new_roster(k, out);
       maybe_advance(out);
       return "";
     }
@@ -459,6 +497,11 @@ void StepCoordinator::on_swap_request(const SwapRequest& r, CoordinatorActions& 
   std::string why;
   if (finished_ || !failure_.empty())
     why = "the run is over";
+  else if (s.at_step < boundary && s.at_step > current_)
+    // Inside the lookahead window: participants may be computing it already.
+    why = "step " + std::to_string(s.at_step) + " is already granted (the run is at step " +
+          std::to_string(current_) + ", granted through step " + std::to_string(granted_end_) +
+          ")";
   else if (s.at_step < boundary)
     why = "step " + std::to_string(s.at_step) + " has already started (the run is at step " +
           std::to_string(current_) + ")";
@@ -530,9 +573,15 @@ std::string StepCoordinator::hand_over(std::size_t from, std::size_t to, StepInd
   roster_.entries[from].shadow = expected_[from].shadow;
   roster_.entries[to].active = true;
   roster_.entries[to].shadow = false;
-  // Only an instance of the same service can import the outgoing one's state.
+  // Only an instance of the same service can import the outgoing one's state, and only the
+  // state after step k - 1: a swap lands after every step before it is done (the outgoing
+  // instance's done of k - 1 carries it); a failover inside a lookahead window may find the
+  // lost instance's last done past k - 1, and then hands over nothing (a standby computed
+  // every step itself).
   const std::string blob =
-      expected_[from].service == expected_[to].service ? state_[from] : std::string();
+      expected_[from].service == expected_[to].service && state_step_[from] == k - 1
+          ? state_[from]
+          : std::string();
   handover_[to] = Handover{k, expected_[from].name, blob};
   publish_roster(k, out);
   return blob;

@@ -49,7 +49,7 @@ void add_run_options(CLI::App& cmd, cosim::RunRequest& rq, std::vector<std::stri
                  "STEPS granted at once (lookahead), 1 to " +
                      std::to_string(cosim::topics::kMaxWindow) +
                      ": 1 = strict lock step; default " + std::to_string(cosim::kDefaultWindow) +
-                     "; runs with standbys and paced runs always use 1. Results are the same "
+                     "; paced runs always use 1. Results are the same "
                      "bytes for every window")
       ->check(CLI::PositiveNumber);
   cmd.add_option("--pace", rq.pace,

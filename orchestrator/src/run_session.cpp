@@ -331,7 +331,7 @@ int execute_run(const RunRequest& rq) {
                  topics::kMaxWindow, rq.window);
     return kRunBadInput;
   }
-  copts.window = lookahead_window(rq.window, sc.has_standbys(), rq.pace > 0);
+  copts.window = lookahead_window(rq.window, rq.pace > 0);
   cfg.window = copts.window;
   // A given id may be a live run's (a generated one has this process's pid and 32 random bits).
   if (!rq.run_id.empty()) copts.run_id_check = kRunIdCheck;

@@ -299,5 +299,78 @@ TEST(ParticipantStepperRoster, SwappedOutItStops) {
   EXPECT_TRUE(s.swapped_out());
 }
 
+
+// ---- roles with standbys, with a lookahead window ----
+
+Roster roster_from(std::uint32_t version, StepIndex effective, bool me_active) {
+  Roster r = roster(version, me_active);
+  r.effective_step = effective;
+  return r;
+}
+
+StepperConfig windowed_standby_config(bool standby) {
+  auto c = standby_config(standby);
+  c.steps = 20;
+  c.window = 8;
+  return c;
+}
+
+TEST(ParticipantStepperRosterWindow, ARosterTakesEffectAtItsStepAndDonesComeEveryHalfWindow) {
+  ParticipantStepper s(windowed_standby_config(false));
+  Inputs in;
+  for (StepIndex k = 0; k < 20; ++k) in.have(k);
+  s.on_roster(roster(1, true));
+  s.on_grant(grant(0, 1));
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 0", "update 0", "done 0"}));
+  // A swap at step 6: the window was cut at 5; the next grants (6, then 11) name version 2,
+  // in effect from 6, which makes this instance a standby there.
+  s.on_grant(grant(5, 1));
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 1", "update 1", "outputs 2", "update 2", "outputs 3",
+                                 "update 3", "done 3", "outputs 4", "update 4", "outputs 5",
+                                 "update 5", "done 5"}));
+  s.on_grant(grant(6, 2));
+  s.on_grant(grant(11, 2));
+  EXPECT_TRUE(drain(s, in).empty()) << "version 2 is not here yet";
+  s.on_roster(roster_from(2, 6, false));
+  const auto steps = drain(s, in);
+  ASSERT_FALSE(steps.empty());
+  EXPECT_EQ(steps.front(), "outputs 6");
+  EXPECT_EQ(steps.back(), "done 11");
+  EXPECT_FALSE(*s.active_flag()) << "a standby from step 6";
+  ASSERT_NE(s.roster_for(5), nullptr);
+  EXPECT_EQ(s.roster_for(5)->version, 1u) << "steps before 6 ran under version 1";
+  EXPECT_EQ(s.roster_for(6)->version, 2u);
+}
+
+TEST(ParticipantStepperRosterWindow, PromotedBehindWhereItIsItRepublishesEveryStepFromThere) {
+  for (const bool roster_first : {true, false}) {
+    ParticipantStepper s(windowed_standby_config(true));
+    Inputs in;
+    for (StepIndex k = 0; k < 20; ++k) in.have(k);
+    s.on_roster(roster(1, false));
+    s.on_grant(grant(0, 1));
+    s.on_grant(grant(7, 1));
+    drain(s, in);
+    EXPECT_EQ(s.next_step(), 8) << "a standby computes the whole window";
+    // A failover at step 4, the first step not done by everyone: steps 4 to 7 were computed as
+    // a standby, and count now. The roster and the re-sent grant come in either order.
+    StepperEffects first, second;
+    if (roster_first) {
+      first = s.on_roster(roster_from(2, 4, true));
+      second = s.on_grant(grant(7, 2));
+    } else {
+      first = s.on_grant(grant(7, 2));
+      second = s.on_roster(roster_from(2, 4, true));
+    }
+    EXPECT_FALSE(first.republish) << "only once both are here";
+    ASSERT_TRUE(second.republish);
+    EXPECT_EQ(*second.republish, 4);
+    EXPECT_FALSE(s.on_grant(grant(4, 2)).republish) << "once";
+    s.on_grant(grant(11, 2));
+    EXPECT_EQ(drain(s, in).front(), "outputs 8");
+    EXPECT_TRUE(*s.active_flag());
+  }
+}
+
 }  // namespace
 }  // namespace cosim::protocol

@@ -230,10 +230,10 @@ TEST(StepCoordinatorSwap, AScheduledSwapLandsOnItsBoundaryWithTheStateHandedOver
   // The controller reports its state in dones only as a member of a role with standbys; here
   // it is implied, so give it the state the way a reporting instance would.
   out.clear();
-  c.on_done(done("controller", 0, "abcd"), out);
   complete_steps(c, 0, 2);
   EXPECT_EQ(c.roster().version, 1u) << "nothing changes before step 3";
   out.clear();
+  c.on_done(done("controller", 2, "abcd"), out);  // the state after step 2
   for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 2), out);
   ASSERT_EQ(out.rosters.size(), 1u);
   EXPECT_EQ(out.rosters[0].version, 2u);
@@ -329,8 +329,8 @@ TEST(StepCoordinatorFaults, FailoverPromotesTheStandbyAndGrantsTheUnfinishedStep
   StepCoordinator c(loop_with_standby("failover"), rules());
   CoordinatorActions out;
   c.start(t0, out);
-  c.on_done(done("controller", 0, "beef"), out);
   complete_steps(c, 0, 3);
+  c.on_done(done("controller", 2, "beef"), out);  // its last done, the state after step 2
   out.clear();
   c.on_done(done("plant", 3), out);
   const std::string abort = c.on_lost(2, "process exited (code 137)", t0, out);
@@ -339,8 +339,8 @@ TEST(StepCoordinatorFaults, FailoverPromotesTheStandbyAndGrantsTheUnfinishedStep
   ASSERT_EQ(out.rosters.size(), 1u);
   EXPECT_FALSE(out.rosters[0].entries[2].present);
   EXPECT_TRUE(out.rosters[0].entries[4].active);
-  // Step 3 again, to everyone present (the plant's done of step 3 is forgotten? no: kept), and
-  // the promoted standby gets the lost instance's last state.
+  // Step 3 again, to everyone present (the plant's done of step 3 is kept), and the promoted
+  // standby gets the lost instance's state after step 2.
   EXPECT_EQ(granted_to(c, out, 3),
             (std::vector<std::string>{"plant", "sensor", "recorder", "controller_b"}));
   EXPECT_EQ(grant_for(c, out, "controller_b")->handover, "beef");
@@ -661,6 +661,124 @@ TEST(StepCoordinatorWindow, APausedParticipantsReplacementRestartsAtTheStepNotDo
   ASSERT_NE(g, nullptr);
   EXPECT_EQ(g->step, 2);
   for (const auto& m : out.grants) EXPECT_EQ(m.grant.step, 2);
+}
+
+
+// ---- windows with standbys ----
+
+// The loop with a standby controller as a scenario with standbys runs it (step_roles): every
+// participant gets explicit grants, and the role's instances report their own dones.
+std::vector<ExpectedParticipant> standby_loop(const std::string& policy) {
+  auto v = loop_with_standby(policy);
+  for (auto& e : v) {
+    e.needs_grant = true;
+    if (e.role == "controller") e.reports_done = true;
+  }
+  return v;
+}
+
+// Every present reporter reports step k (the controller instances with `state`).
+void report_all(StepCoordinator& c, StepIndex k, CoordinatorActions& out,
+                const std::string& state = "00") {
+  for (std::size_t i = 0; i < c.expected().size(); ++i)
+    if (c.expected()[i].reports_done && c.present(i))
+      c.on_done(done(c.expected()[i].name, k, state), out);
+}
+
+TEST(StepCoordinatorWindowStandby, ASwapCutsTheWindowAndLandsOnceEveryStepBeforeItIsDone) {
+  auto r = rules(40);
+  r.window = 8;
+  r.swaps = {ScheduledSwapRequest{6, "controller", "controller_b", false}};
+  StepCoordinator c(standby_loop("failover"), r);
+  CoordinatorActions out;
+  c.start(t0, out);
+  out.clear();
+  report_all(c, 0, out);
+  // The window from step 1 would end at 7; the swap at 6 cuts it at 5, to everyone (every
+  // participant's grant is explicit with standbys: they report a done at its end).
+  ASSERT_FALSE(out.grants.empty());
+  for (const auto& g : out.grants) EXPECT_EQ(g.grant.step, 5);
+  EXPECT_EQ(granted_to(c, out, 5).size(), 5u);
+  out.clear();
+  report_all(c, 3, out);
+  EXPECT_EQ(c.current(), 4);
+  EXPECT_TRUE(out.grants.empty()) << "nothing past the swap before steps 4 and 5 are done";
+  EXPECT_TRUE(out.rosters.empty());
+  out.clear();
+  report_all(c, 5, out, "ab05");  // the outgoing instance's state after step 5
+  ASSERT_EQ(out.rosters.size(), 1u);
+  EXPECT_EQ(out.rosters[0].effective_step, 6);
+  EXPECT_TRUE(out.rosters[0].entries[4].active);
+  // The next window, from 6 to 11, under the new version: step 6 first, with the state after
+  // step 5 for the incoming instance, then the window's end.
+  EXPECT_EQ(granted_to(c, out, 6).size(), 5u);
+  EXPECT_EQ(granted_to(c, out, 11).size(), 5u);
+  for (const auto& m : out.grants) EXPECT_EQ(m.grant.roster_version, 2u);
+  const StepGrant* g = grant_for(c, out, "controller_b");
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->step, 6);
+  EXPECT_EQ(g->handover, "ab05");
+  EXPECT_EQ((*event_of(c, "swap"))["step"], 6);
+}
+
+TEST(StepCoordinatorWindowStandby, ARequestedSwapLandsAfterTheGrantedWindow) {
+  auto r = rules(40);
+  r.window = 8;
+  StepCoordinator c(standby_loop("failover"), r);
+  CoordinatorActions out;
+  c.start(t0, out);
+  report_all(c, 0, out);  // granted through 7
+  out.clear();
+  SwapRequest inside;
+  inside.request_id = "r1";
+  inside.role = "controller";
+  inside.to = "controller_b";
+  inside.at_step = 5;
+  c.on_swap_request(inside, out);
+  ASSERT_EQ(out.swap_replies.size(), 1u);
+  EXPECT_EQ(out.swap_replies[0].detail,
+            "step 5 is already granted (the run is at step 1, granted through step 7)");
+  out.clear();
+  SwapRequest next = inside;
+  next.request_id = "r2";
+  next.at_step = -1;  // the first step it can land on
+  c.on_swap_request(next, out);
+  EXPECT_TRUE(out.swap_replies.empty());
+  report_all(c, 3, out);
+  EXPECT_TRUE(out.grants.empty()) << "the run waits at the window's end for the swap";
+  report_all(c, 7, out);
+  ASSERT_EQ(out.swap_replies.size(), 1u);
+  EXPECT_TRUE(out.swap_replies[0].accepted);
+  EXPECT_EQ(out.swap_replies[0].step, 8);
+  EXPECT_EQ(granted_to(c, out, 15).size(), 5u);
+}
+
+TEST(StepCoordinatorWindowStandby, AFailoverGrantsTheStepNotDoneAndTheWindowEndUnderTheNewRoster) {
+  for (const bool last_done_is_the_step_before : {true, false}) {
+    auto r = rules(40);
+    r.window = 8;
+    StepCoordinator c(standby_loop("failover"), r);
+    CoordinatorActions out;
+    c.start(t0, out);
+    report_all(c, 0, out);
+    report_all(c, 3, out, "s3");  // granted through 11
+    // The controller got further than the others before it was lost, or not.
+    if (!last_done_is_the_step_before) c.on_done(done("controller", 7, "s7"), out);
+    out.clear();
+    EXPECT_EQ(c.on_lost(2, "process exited (code 137)", t0, out), "");
+    ASSERT_EQ(out.rosters.size(), 1u);
+    EXPECT_EQ(out.rosters[0].effective_step, 4) << "the first step not done by everyone";
+    EXPECT_EQ(granted_to(c, out, 4).size(), 4u);
+    EXPECT_EQ(granted_to(c, out, 11).size(), 4u) << "the window's end, under the new version";
+    for (const auto& g : out.grants) EXPECT_EQ(g.grant.roster_version, 2u);
+    // Only a state of step 3 can be handed to a standby that starts at step 4.
+    const StepGrant* g = nullptr;
+    for (const auto& m : out.grants)
+      if (c.expected()[m.to].name == "controller_b" && m.grant.step == 4) g = &m.grant;
+    ASSERT_NE(g, nullptr);
+    EXPECT_EQ(g->handover, last_done_is_the_step_before ? "s3" : "");
+    EXPECT_EQ((*event_of(c, "failover"))["step"], 4);
+  }
 }
 
 }  // namespace

@@ -234,9 +234,10 @@ class EventInput final : public InputPortBase {
 class OutputPortBase {
  public:
   virtual ~OutputPortBase() = default;
-  // Writes the last sample again, unmarked: a standby promoted at a step it had already
-  // computed (in shadow, or silently) makes that step's output count.
-  virtual void republish(StepIndex k) = 0;
+  // Writes again, unmarked, the samples of every step from `from` on that it computed as a
+  // standby (in shadow, or silently): promoted at a step it had already computed (a failover,
+  // inside a lookahead window possibly several steps back), those outputs must count.
+  virtual void republish(StepIndex from) = 0;
   // After outputs(k): an event port whose promises do not reach past k sends a promise-only
   // sample {k, k + 1}, so that its consumers can settle step k (EventPromise). Periodic ports
   // have nothing to do.
@@ -266,13 +267,23 @@ class Output final : public OutputPortBase {
                      extra[i - 1].value};
     if (*active_ || *shadow_)
       for (const auto& s : last_) write(s);
-  }
-  void republish(StepIndex k) override {
-    if (last_.empty() || last_.front().header.step != k) return;
-    for (auto& s : last_) {
-      s.header.shadow = false;
-      write(s);
+    // A standby holds what it computed, for a promotion that reaches back (republish); computed
+    // as the active instance, nothing before can be promoted any more. A standby runs at most a
+    // lookahead window past the first step not done by everyone, where a failover lands.
+    if (*active_) {
+      held_.clear();
+    } else {
+      held_[ctx.step] = last_;
+      while (held_.size() > kHeldSteps) held_.erase(held_.begin());
     }
+  }
+  void republish(StepIndex from) override {
+    for (auto it = held_.lower_bound(from); it != held_.end(); ++it)
+      for (auto& s : it->second) {
+        s.header.shadow = false;
+        write(s);
+      }
+    held_.clear();
   }
 
  private:
@@ -289,6 +300,8 @@ class Output final : public OutputPortBase {
   const bool* shadow_ = nullptr;  // a standby publishes (marked) rather than stays silent
   Writer<Stamped<T>> writer_;
   std::vector<Stamped<T>> last_;  // the parts of the last sample published
+  static constexpr std::size_t kHeldSteps = 2 * topics::kMaxWindow + 2;
+  std::map<StepIndex, std::vector<Stamped<T>>> held_;  // computed as a standby, by step
 };
 
 // An output of an event type: publish() sends a new value (in outputs(k): consumers of step k

@@ -13,12 +13,15 @@
 // - A participant without feedthrough inputs publishes its outputs of k + 1 right after
 //   update(k) (they depend only on its state), unless its role has standbys: it learns whether
 //   it is active at k + 1 only from grant k + 1.
-// - Roles with standbys (a dynamic roster): step k runs only once the roster that grant k names
-//   is here; it says whether this instance is active, a shadow, or swapped out (then it stops).
-//   A handover blob in grant k is imported before outputs(k). Promoted at a step it already
-//   computed as a standby, it republishes that step's outputs.
+// - Roles with standbys (a dynamic roster): step k runs only once the rosters that the grants
+//   covering k name are here; the newest of them in effect at k (Roster::effective_step) says
+//   whether this instance is active, a shadow, or swapped out (then it stops). A handover blob
+//   in grant k is imported before outputs(k). Promoted from a step it already computed as a
+//   standby (a failover inside a lookahead window), it republishes the outputs of every step
+//   it computed from there.
 // - Dones: every step, or with a lookahead window (RunConfig::window) every window / 2 steps
-//   (done_every), at the step of its latest explicit grant, and at the last step.
+//   (done_every), at the step of its latest explicit grant, and at the last step; with or
+//   without standbys.
 // - Recorded outputs: a participant whose outputs a recorder records sends them in one batch
 //   at each of those steps, whether or not it reports dones itself, before its done: the
 //   recorder completes a step once it has every batch up to it (RecordBatch).
@@ -71,7 +74,9 @@ struct StepAction {
 // Side effects of an event that the runtime carries out at once.
 struct StepperEffects {
   std::optional<StepIndex> drop_inputs_through;  // a late start: older samples are not needed
-  std::optional<StepIndex> republish;            // promoted at this already computed step
+  // Promoted from this step on, which it had already computed as a standby: send the outputs
+  // of every step from here that it computed, unmarked (OutputPortBase::republish).
+  std::optional<StepIndex> republish;
 };
 
 class ParticipantStepper {
@@ -104,8 +109,12 @@ class ParticipantStepper {
 
  private:
   void update_activity(StepIndex k);  // active_/shadow_/swapped_out_ for step k
-  std::optional<StepIndex> republish_if_promoted(StepIndex k);
+  bool active_in(const Roster& r) const;
+  std::optional<StepIndex> promoted_from();
+  void note_computed(StepIndex k);
   bool done_due(StepIndex k) const;
+
+  static constexpr StepIndex kKeptGrantSteps = 256;
 
   StepperConfig config_;
   bool started_ = false;
@@ -123,8 +132,12 @@ class ParticipantStepper {
   bool shadow_ = true;
   bool swapped_out_ = false;
   std::map<std::uint32_t, Roster> rosters_;
-  std::map<StepIndex, std::uint32_t> step_version_;  // grant k -> roster version
+  // grant k -> the newest roster version a grant of k named (it covers every step up to k)
+  std::map<StepIndex, std::uint32_t> step_version_;
   std::map<StepIndex, std::string> pending_import_;  // grant k -> handover blob (hex)
+  // The first of the steps computed as a standby since it last computed one as the active
+  // instance (their outputs are held, see promoted_from).
+  std::optional<StepIndex> held_from_;
 };
 
 }  // namespace cosim::protocol

@@ -8,7 +8,8 @@
 //
 // Lock step. Step k+1 is granted only when every present participant that reports dones has
 // reported step k done — or, with a window of W steps (CoordinatorRules::window), step k+W,
-// cut back to a step where participants report a done (window_end, protocol/window.hpp).
+// cut back to a step where participants report a done (window_end, protocol/window.hpp), and
+// to the step before a pending swap.
 // Grants after step 0 go only to participants whose grant is not implied (StepRole); step 0,
 // re-sends and steps whose roster changed go to everyone present.
 //
@@ -81,9 +82,11 @@ struct CoordinatorRules {
   // Lookahead: steps granted at once, from the first step not yet done by everyone. 1 is strict
   // lock step (a grant per step, after the last done of the one before). With more, grants
   // slide ahead of the dones, participants proceed on their data dependencies inside the
-  // window, and the done -> grant round trip leaves the step's critical path. Only where nothing
-  // can change inside it: runs with standbys (the roster can change at any step boundary) keep 1
-  // (run_session.cpp), and a paced run is always 1 (it releases one step at a time).
+  // window, and the done -> grant round trip leaves the step's critical path. Nothing changes
+  // inside a window: a swap cuts the window before it and lands once every step before it is
+  // done (slide_window); a failover lands at the first step not done by everyone, and
+  // consumers already past it keep what they computed. A paced run is always 1 (it releases
+  // one step at a time).
   StepIndex window = 1;
 };
 
@@ -164,6 +167,9 @@ class StepCoordinator {
   void publish_roster(StepIndex effective_step, CoordinatorActions& out);
   void maybe_advance(CoordinatorActions& out);
   void grant_next(CoordinatorActions& out);  // paced: current_ + 1, then slide_window
+  // After a loss changed the roster at step k = current_: k and the window's end granted
+  // again to everyone, under the new version.
+  void regrant_under_new_roster(StepIndex k, CoordinatorActions& out);
   // Grants up to window_end(current_) (swaps of the first newly granted step applied first).
   void slide_window(CoordinatorActions& out);
   std::string lost(std::size_t i, const std::string& reason, Time now, CoordinatorActions& out);
@@ -194,6 +200,7 @@ class StepCoordinator {
   std::vector<nlohmann::json> run_events_;
   Roster roster_;                   // current version; entries in expected_ order
   std::vector<std::string> state_;  // last state blob (hex) reported in a done, per participant
+  std::vector<StepIndex> state_step_;  // the step of that done
   std::vector<Handover> handover_;  // what the next grant to a participant hands over
   std::vector<PendingSwap> swaps_;
   std::vector<StepIndex> last_done_;  // per participant: the last step it reported done

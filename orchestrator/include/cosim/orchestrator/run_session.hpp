@@ -33,12 +33,12 @@ struct RunRequest {
 };
 
 // Steps granted at once (protocol::CoordinatorRules::window), 1..topics::kMaxWindow (the data
-// topics' depth is sized for it). `requested` 0 picks kDefaultWindow; runs with standbys and paced
-// runs always get 1 — a swap or failover may land on any step boundary, and a paced run releases
-// one step at a time.
+// topics' depth is sized for it). `requested` 0 picks kDefaultWindow; paced runs always get 1
+// (a paced run releases one step at a time). Runs with standbys have windows too: a swap cuts
+// the window before its step (StepCoordinator::slide_window).
 inline constexpr int kDefaultWindow = topics::kMaxWindow;
-inline int lookahead_window(int requested, bool has_standbys, bool paced) {
-  if (has_standbys || paced) return 1;
+inline int lookahead_window(int requested, bool paced) {
+  if (paced) return 1;
   return requested > 0 ? requested : kDefaultWindow;
 }
 
