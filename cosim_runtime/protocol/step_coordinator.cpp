@@ -500,8 +500,7 @@ void StepCoordinator::on_swap_request(const SwapRequest& r, CoordinatorActions& 
   else if (s.at_step < boundary && s.at_step > current_)
     // Inside the lookahead window: participants may be computing it already.
     why = "step " + std::to_string(s.at_step) + " is already granted (the run is at step " +
-          std::to_string(current_) + ", granted through step " + std::to_string(granted_end_) +
-          ")";
+          std::to_string(current_) + ", granted through step " + std::to_string(granted_end_) + ")";
   else if (s.at_step < boundary)
     why = "step " + std::to_string(s.at_step) + " has already started (the run is at step " +
           std::to_string(current_) + ")";

@@ -19,7 +19,8 @@ namespace {
 std::string run_with_window(const std::string& scenario_name, int window, const std::string& dds,
                             const std::vector<std::string>& extra = {}) {
   const std::string dir =
-      scratch_dir("window_" + scenario_name + "_" + dds + "_" + std::to_string(window));
+      scratch_dir("window_" + scenario_name + "_" + dds + "_" + std::to_string(window) +
+                  (extra.empty() ? "" : "_set" + std::to_string(extra.size())));
   std::vector<std::string> args = {"run",      scenario(scenario_name), "--out",  dir, "--dds", dds,
                                    "--window", std::to_string(window),  "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
@@ -64,21 +65,48 @@ TEST(LookaheadWindow, TheTendonTwoPhaseMoveIsByteIdentical) {
   expect_same_csvs(strict, run_with_window("tendon_move", 8, "mixed"));
 }
 
-TEST(LookaheadWindow, RunsWithStandbysAndPacedRunsKeepStrictLockStep) {
-  const std::string swap = scratch_dir("window_swap");
-  auto r = run_cosim({"run", scenario("cmg_swap"), "--out", swap, "--quiet", "--window", "8"});
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(read_manifest(swap)["window"], 1) << "a swap may land on any step boundary";
+TEST(LookaheadWindow, AStandbyRunSwapsOnTheSameStepForEveryWindowAndVendor) {
+  // cmg_swap: a shadowing standby, swapped in at step 200. The window is cut before the swap;
+  // every file, the per-instance command files and their shadow column included, is the same.
+  const std::string strict = run_with_window("cmg_swap", 1, "cyclone");
+  for (const char* dds : {"cyclone", "fast"})
+    for (const int w : {8, 32}) {
+      const std::string dir = run_with_window("cmg_swap", w, dds);
+      expect_same_csvs(strict, dir);
+      const auto swaps = events_of_kind(read_manifest(dir), "swap");
+      ASSERT_EQ(swaps.size(), 1u);
+      EXPECT_EQ(swaps[0]["step"], 200);
+    }
+  // Two laws, swapped at a step that is no window's end (333), and back at 700 (of 1000).
+  const std::vector<std::string> laws = {
+      "--set",
+      "controller_b.service=cmg_time_energy",
+      "--set",
+      "controller_b.k_bar=0.2",
+      "--set",
+      "duration=5s",
+      "--set",
+      "swaps=[{at_step: 333, role: controller, to: controller_b}, {at_step: 700, role: "
+      "controller, to: controller}]"};
+  expect_same_csvs(run_with_window("cmg_swap", 1, "cyclone", laws),
+                   run_with_window("cmg_swap", 32, "cyclone", laws));
+}
+
+TEST(LookaheadWindow, PacedRunsKeepStrictLockStep) {
   const std::string paced = scratch_dir("window_paced");
-  r = run_cosim({"run", scenario("cmg_step"), "--out", paced, "--quiet", "--pace", "50", "--set",
-                 "duration=0.5s"});
+  auto r = run_cosim({"run", scenario("cmg_step"), "--out", paced, "--quiet", "--pace", "50",
+                      "--set", "duration=0.5s"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_manifest(paced)["window"], 1);
-  // The default, where nothing can change inside a window:
+  // The default:
   const std::string plain = scratch_dir("window_default");
   r = run_cosim({"run", scenario("cmg_step"), "--out", plain, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_manifest(plain)["window"], 32);
+  const std::string swap = scratch_dir("window_swap");
+  r = run_cosim({"run", scenario("cmg_swap"), "--out", swap, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_manifest(swap)["window"], 32) << "standbys too";
 }
 
 TEST(LookaheadWindow, AWindowPastTheDataTopicsDepthIsRefused) {

@@ -10,7 +10,10 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "run_helpers.hpp"
 
@@ -210,6 +213,38 @@ TEST(Failover, Kill9OfTheActiveControllerAtARandomStepLeavesThePlantRecordingByt
   EXPECT_NE(fo[0]["detail"].get<std::string>().find("killed by signal 9"), std::string::npos);
   EXPECT_EQ(read_file(dir + "/plant.state.csv"), read_file(ref + "/plant.state.csv"))
       << "killed after " << kill_after << " rows, failover at step " << fo[0]["step"];
+}
+
+TEST(Failover, Kill9WithASilentStandbyInAWindowLeavesThePlantRecordingByteIdentical) {
+  // shadow: false publishes nothing while standby; inside a lookahead window of 32 it may have
+  // computed several steps past where the failover lands, and sends all of them when promoted.
+  const std::vector<std::string> sets = {"duration=20s", "controller_b.shadow=false"};
+  const std::string& ref = reference_run("cmg_failover", {"duration=20s"});
+  std::random_device rd;
+  const std::size_t kill_after = 100 + rd() % 2900;
+  const std::string dir = scratch_dir("failover_silent");
+  const pid_t pid = start_cosim({"run", scenario("cmg_failover"), "--out", dir, "--quiet", "--set",
+                                 sets[0], "--set", sets[1]},
+                                dir + ".log");
+  ASSERT_GT(kill_participant_after(dir, kill_after, "controller"), 0) << read_file(dir + ".log");
+  EXPECT_EQ(wait_exit(pid), 0) << read_file(dir + ".log");
+  const auto m = read_manifest(dir);
+  EXPECT_EQ(m["status"], "completed");
+  EXPECT_EQ(m["window"], 32);
+  const auto fo = events_of_kind(m, "failover");
+  ASSERT_EQ(fo.size(), 1u) << m["events"].dump(1);
+  EXPECT_EQ(read_file(dir + "/plant.state.csv"), read_file(ref + "/plant.state.csv"))
+      << "killed after " << kill_after << " rows, failover at step " << fo[0]["step"];
+  // The promoted instance's file: the steps it was active at, unmarked, without a gap.
+  const std::string b = read_file(dir + "/controller_b.command.csv");
+  std::vector<long> rows;  // the step column of every row
+  std::istringstream lines(b);
+  std::string line;
+  std::getline(lines, line);  // the header
+  while (std::getline(lines, line)) rows.push_back(std::stol(line.substr(0, line.find(','))));
+  ASSERT_FALSE(rows.empty()) << b;
+  EXPECT_EQ(rows.back(), 3999) << "to the last step";
+  for (std::size_t i = 1; i < rows.size(); ++i) ASSERT_EQ(rows[i], rows[i - 1] + 1) << b;
 }
 
 TEST(Failover, AStalledControllerMissesTheStepDeadlineAndTheStandbyTakesOver) {

@@ -299,7 +299,6 @@ TEST(ParticipantStepperRoster, SwappedOutItStops) {
   EXPECT_TRUE(s.swapped_out());
 }
 
-
 // ---- roles with standbys, with a lookahead window ----
 
 Roster roster_from(std::uint32_t version, StepIndex effective, bool me_active) {
@@ -325,9 +324,9 @@ TEST(ParticipantStepperRosterWindow, ARosterTakesEffectAtItsStepAndDonesComeEver
   // A swap at step 6: the window was cut at 5; the next grants (6, then 11) name version 2,
   // in effect from 6, which makes this instance a standby there.
   s.on_grant(grant(5, 1));
-  EXPECT_EQ(drain(s, in), (Steps{"outputs 1", "update 1", "outputs 2", "update 2", "outputs 3",
-                                 "update 3", "done 3", "outputs 4", "update 4", "outputs 5",
-                                 "update 5", "done 5"}));
+  EXPECT_EQ(drain(s, in),
+            (Steps{"outputs 1", "update 1", "outputs 2", "update 2", "outputs 3", "update 3",
+                   "done 3", "outputs 4", "update 4", "outputs 5", "update 5", "done 5"}));
   s.on_grant(grant(6, 2));
   s.on_grant(grant(11, 2));
   EXPECT_TRUE(drain(s, in).empty()) << "version 2 is not here yet";

@@ -663,7 +663,6 @@ TEST(StepCoordinatorWindow, APausedParticipantsReplacementRestartsAtTheStepNotDo
   for (const auto& m : out.grants) EXPECT_EQ(m.grant.step, 2);
 }
 
-
 // ---- windows with standbys ----
 
 // The loop with a standby controller as a scenario with standbys runs it (step_roles): every

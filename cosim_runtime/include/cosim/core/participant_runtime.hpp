@@ -321,9 +321,17 @@ class EventOutput final : public OutputPortBase {
   }
   StepIndex promised() const { return promise_.promised(); }
   // A standby's samples are already on the wire when it shadows (consumers keep every
-  // instance's stream, EventInput); a silent one tells its promise at its first active step
-  // (cover).
-  void republish(StepIndex) override {}
+  // instance's stream, EventInput). A silent one holds what it would have sent, and sends it
+  // from the step it is promoted at (a failover inside a lookahead window may land several
+  // steps back); with nothing held, it tells its promise at its first active step (cover).
+  void republish(StepIndex from) override {
+    for (auto it = held_.lower_bound(from); it != held_.end(); ++it)
+      for (const auto& s : it->second) {
+        write(s);
+        told_ = true;
+      }
+    held_.clear();
+  }
   void cover(StepIndex k) override {
     if (!told_ && *active_) {
       // Promoted from a silent standby: its consumers have heard nothing from it. What it holds
@@ -348,6 +356,13 @@ class EventOutput final : public OutputPortBase {
     Stamped<T> s{SampleHeader{step, *name_, !*active_, 0, 0, 1, next_step, promise_only}, value};
     const bool written = *active_ || *shadow_;
     if (written) write(s);  // throws WireBoundError: nothing promised
+    if (*active_ || written) {
+      held_.clear();
+    } else {
+      s.header.shadow = false;  // as it would go out once promoted
+      held_[step].push_back(s);
+      while (held_.size() > kHeldSteps) held_.erase(held_.begin());
+    }
     promise_.sent(step, next_step);
     told_ = written;  // a written sample carries the promise as it now stands
     ++(promise_only ? promises_ : values_);
@@ -366,6 +381,8 @@ class EventOutput final : public OutputPortBase {
   const bool* shadow_ = nullptr;
   Writer<Stamped<T>> writer_;
   protocol::EventPromise promise_;
+  static constexpr std::size_t kHeldSteps = 2 * topics::kMaxWindow + 2;
+  std::map<StepIndex, std::vector<Stamped<T>>> held_;  // a silent standby's, by step
 };
 
 struct ParticipantOptions {

@@ -198,10 +198,10 @@ class StepCoordinator {
   std::vector<std::string> strays_;
   std::map<std::string, bool> answered_;  // "name pid host" -> admitted
   std::vector<nlohmann::json> run_events_;
-  Roster roster_;                   // current version; entries in expected_ order
-  std::vector<std::string> state_;  // last state blob (hex) reported in a done, per participant
+  Roster roster_;                      // current version; entries in expected_ order
+  std::vector<std::string> state_;     // last state blob (hex) reported in a done, per participant
   std::vector<StepIndex> state_step_;  // the step of that done
-  std::vector<Handover> handover_;  // what the next grant to a participant hands over
+  std::vector<Handover> handover_;     // what the next grant to a participant hands over
   std::vector<PendingSwap> swaps_;
   std::vector<StepIndex> last_done_;  // per participant: the last step it reported done
   bool driving_ = false;
