@@ -265,14 +265,19 @@ class Output final : public OutputPortBase {
       last_[i] =
           Stamped<T>{SampleHeader{ctx.step, *name_, !*active_, extra[i - 1].offset_ns, i, parts},
                      extra[i - 1].value};
-    if (*active_ || *shadow_)
-      for (const auto& s : last_) write(s);
     // A standby holds what it computed, for a promotion that reaches back (republish); computed
     // as the active instance, nothing before can be promoted any more. A standby runs at most a
-    // lookahead window past the first step not done by everyone, where a failover lands.
+    // lookahead window past the first step not done by everyone, where a failover lands. Its
+    // shadow samples go only to the recorder, in its record batch: consumers take the active
+    // instance's samples (the roster of the step), and a promoted standby sends what they need
+    // from then on, so on the data topic a shadow sample would only cost its consumers a
+    // delivery per step.
     if (*active_) {
+      for (const auto& s : last_) write(s);
       held_.clear();
     } else {
+      if (*shadow_ && record_)
+        for (const auto& s : last_) record_->add(port_, s);
       held_[ctx.step] = last_;
       while (held_.size() > kHeldSteps) held_.erase(held_.begin());
     }
