@@ -19,16 +19,24 @@ const Roster* ParticipantStepper::roster_for(StepIndex k) const {
   // version (StepCoordinator: a swap lands once every step before it is done, a failover at the
   // first step not done by everyone), so k runs under the newest of those versions that is in
   // effect at k. Every version down to that one must be here: one not here yet might be it.
+  // Asked for the same step by every input, many times a step: the last answer is kept until
+  // a grant or a roster arrives.
+  if (k == cached_step_) return cached_roster_;
+  const Roster* found = nullptr;
   auto g = step_version_.lower_bound(k);
-  if (g == step_version_.end()) return nullptr;
   std::uint32_t newest = 0;
   for (; g != step_version_.end(); ++g) newest = std::max(newest, g->second);
   for (std::uint32_t v = newest; v > 0; --v) {
     auto r = rosters_.find(v);
-    if (r == rosters_.end()) return nullptr;
-    if (r->second.effective_step <= k) return &r->second;
+    if (r == rosters_.end()) break;
+    if (r->second.effective_step <= k) {
+      found = &r->second;
+      break;
+    }
   }
-  return nullptr;
+  cached_step_ = k;
+  cached_roster_ = found;
+  return found;
 }
 
 void ParticipantStepper::update_activity(StepIndex k) {
@@ -44,6 +52,7 @@ void ParticipantStepper::update_activity(StepIndex k) {
 
 StepperEffects ParticipantStepper::on_grant(const StepGrant& g) {
   StepperEffects fx;
+  cached_step_ = -1;
   if (config_.dynamic_roster) {
     auto& v = step_version_[g.step];
     if (g.roster_version > v) v = g.roster_version;
@@ -65,6 +74,7 @@ StepperEffects ParticipantStepper::on_grant(const StepGrant& g) {
 
 StepperEffects ParticipantStepper::on_roster(const Roster& r) {
   StepperEffects fx;
+  cached_step_ = -1;
   rosters_[r.version] = r;
   fx.republish = promoted_from();
   return fx;
@@ -84,7 +94,10 @@ std::optional<StepIndex> ParticipantStepper::promoted_from() {
   // grants naming it may come in either order: asked again after each.
   if (!held_from_) return std::nullopt;
   const StepIndex last = outputs_done_ ? next_step_ : next_step_ - 1;
-  for (StepIndex h = *held_from_; h <= last; ++h) {
+  // A standby is at most a window past the first step not done by everyone, where a failover
+  // lands (and output ports hold no more than that): older steps cannot be promoted.
+  const StepIndex first = std::max(*held_from_, next_step_ - 2 * kMaxPromotionReach);
+  for (StepIndex h = first; h <= last; ++h) {
     const Roster* r = roster_for(h);
     if (r && active_in(*r)) {
       held_from_.reset();
@@ -152,9 +165,11 @@ StepAction ParticipantStepper::next(const StepInputs& inputs) {
     outputs_done_ = updated_ = done_handled_ = records_flushed_ = false;
     // Grants of steps long done are never looked up again (roster_for asks for the steps being
     // computed; a window is at most topics::kMaxWindow steps).
-    if (!step_version_.empty() && step_version_.begin()->first + kKeptGrantSteps < next_step_)
+    if (!step_version_.empty() && step_version_.begin()->first + kKeptGrantSteps < next_step_) {
       step_version_.erase(step_version_.begin(),
                           step_version_.lower_bound(next_step_ - kKeptGrantSteps));
+      cached_step_ = -1;
+    }
     if (early) return {Kind::early_outputs, k + 1, ""};
   }
   return {};

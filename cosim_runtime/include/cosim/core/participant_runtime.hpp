@@ -64,6 +64,9 @@ enum ExitCode : int {
 
 class ParticipantRuntime;
 
+static_assert(protocol::ParticipantStepper::kMaxPromotionReach == topics::kMaxWindow + 1,
+              "a standby's promotion reaches back a window and a step");
+
 // Which instance's samples an input takes at step k. Without standbys that is always the wired
 // participant; with them, the roster of step k says (see ParticipantRuntime::source_for).
 class SourceResolver {

@@ -81,6 +81,10 @@ struct StepperEffects {
 
 class ParticipantStepper {
  public:
+  // How far back from where it is a standby can be promoted: a window (at most
+  // topics::kMaxWindow steps, checked in participant_runtime.hpp) and one step.
+  static constexpr StepIndex kMaxPromotionReach = 33;
+
   explicit ParticipantStepper(StepperConfig config);
 
   StepperEffects on_grant(const StepGrant& g);
@@ -138,6 +142,8 @@ class ParticipantStepper {
   // The first of the steps computed as a standby since it last computed one as the active
   // instance (their outputs are held, see promoted_from).
   std::optional<StepIndex> held_from_;
+  mutable StepIndex cached_step_ = -1;  // roster_for's last question and answer
+  mutable const Roster* cached_roster_ = nullptr;
 };
 
 }  // namespace cosim::protocol
