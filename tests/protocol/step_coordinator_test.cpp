@@ -103,6 +103,17 @@ const nlohmann::json* event_of(const StepCoordinator& c, const std::string& kind
   return nullptr;
 }
 
+// A request to make controller_b the active controller at `at_step` (-1: the first step it can
+// land on).
+SwapRequest swap_to_b(const std::string& id, StepIndex at_step) {
+  SwapRequest r;
+  r.request_id = id;
+  r.role = "controller";
+  r.to = "controller_b";
+  r.at_step = at_step;
+  return r;
+}
+
 // Drives steps [from, to) to completion: every reporter reports, in order.
 void complete_steps(StepCoordinator& c, StepIndex from, StepIndex to) {
   for (StepIndex k = from; k < to; ++k) {
@@ -311,12 +322,7 @@ TEST(StepCoordinatorSwap, APendingRequestIsRefusedWhenTheRunEndsFirst) {
   StepCoordinator c(loop_with_standby("abort"), rules(10));
   CoordinatorActions out;
   c.start(t0, out);
-  SwapRequest r;
-  r.request_id = "late";
-  r.role = "controller";
-  r.to = "controller_b";
-  r.at_step = 8;
-  c.on_swap_request(r, out);
+  c.on_swap_request(swap_to_b("late", 8), out);
   c.fail("interrupted");
   out.clear();
   c.end(out);
@@ -728,20 +734,12 @@ TEST(StepCoordinatorWindowStandby, ARequestedSwapLandsAfterTheGrantedWindow) {
   c.start(t0, out);
   report_all(c, 0, out);  // granted through 7
   out.clear();
-  SwapRequest inside;
-  inside.request_id = "r1";
-  inside.role = "controller";
-  inside.to = "controller_b";
-  inside.at_step = 5;
-  c.on_swap_request(inside, out);
+  c.on_swap_request(swap_to_b("r1", 5), out);
   ASSERT_EQ(out.swap_replies.size(), 1u);
   EXPECT_EQ(out.swap_replies[0].detail,
             "step 5 is already granted (the run is at step 1, granted through step 7)");
   out.clear();
-  SwapRequest next = inside;
-  next.request_id = "r2";
-  next.at_step = -1;  // the first step it can land on
-  c.on_swap_request(next, out);
+  c.on_swap_request(swap_to_b("r2", -1), out);
   EXPECT_TRUE(out.swap_replies.empty());
   report_all(c, 3, out);
   EXPECT_TRUE(out.grants.empty()) << "the run waits at the window's end for the swap";
