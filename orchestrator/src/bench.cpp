@@ -169,8 +169,11 @@ int run_bench(const BenchRequest& rq) {
                          {"round_trips_per_step", us / rtt[v]}};
   }
   // (c) The cost of a standby (shadow on and off) and of swaps, against the loop without a
-  // standby, all on cyclone and measured here in the same bench.
-  std::printf("(c) standby and swap cost (cyclone), against (b)'s loop without a standby\n");
+  // standby, all on cyclone: the loop and the three variants alternated three times, best of
+  // each kept (a ratio of two single runs moved by 0.1 from one bench to the next here).
+  std::printf(
+      "(c) standby and swap cost (cyclone), best of 3 alternated with the loop without a "
+      "standby\n");
   const std::string standby =
       "participants.controller_b={service: cmg_time_optimal, role: controller, standby: true, "
       "shadow: SHADOW, inputs: {measurement: sensor.measurement}}";
@@ -190,26 +193,35 @@ int run_bench(const BenchRequest& rq) {
     std::vector<std::string> sets;
   };
   const std::vector<Variant> variants = {
+      {"no standby", {}},
       {"standby, shadow on", {with_shadow("true")}},
       {"standby, shadow off", {with_shadow("false")}},
       {"shadow on + swaps", {with_shadow("true"), swaps}},
   };
-  const double base = report["loop"]["cyclone"]["steps_per_s"].get<double>();
-  std::printf("  %-22s %12s %10s %14s\n", "variant", "steps/s", "vs (b)", "us/step added");
-  for (const auto& var : variants) {
-    const fs::path dir = scratch / (std::string("standby_") + std::to_string(&var - &variants[0]));
-    const auto run = run_bench_case(bin, scenario, rq, "cyclone", var.sets, dir, var.label);
-    if (!run) return 1;
-    const auto& m = *run;
-    const double sps = m["steps_per_s"].get<double>();
-    int swaps_done = 0;
-    for (const auto& e : m["events"])
-      if (e["kind"] == "swap") ++swaps_done;
-    std::printf(
-        "  %-22s %12.0f %9.2fx %14.1f%s\n", var.label, sps, sps / base, 1e6 / sps - 1e6 / base,
-        swaps_done ? ("  (" + std::to_string(swaps_done) + " swaps, 0 steps lost)").c_str() : "");
-    report["standby"][var.label] = {
-        {"steps_per_s", sps}, {"ratio_to_loop", sps / base}, {"swaps", swaps_done}};
+  std::vector<double> best_sps(variants.size(), 0.0);
+  std::vector<int> swaps_done(variants.size(), 0);
+  for (int round = 0; round < 3; ++round)
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      const fs::path dir = scratch / ("standby_" + std::to_string(i) + "_" + std::to_string(round));
+      const auto run =
+          run_bench_case(bin, scenario, rq, "cyclone", variants[i].sets, dir, variants[i].label);
+      if (!run) return 1;
+      best_sps[i] = std::max(best_sps[i], (*run)["steps_per_s"].get<double>());
+      swaps_done[i] = 0;
+      for (const auto& e : (*run)["events"])
+        if (e["kind"] == "swap") ++swaps_done[i];
+    }
+  const double base = best_sps[0];
+  std::printf("  %-22s %12s %10s %14s\n", "variant", "steps/s", "vs none", "us/step added");
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const double sps = best_sps[i];
+    std::printf("  %-22s %12.0f %9.2fx %14.1f%s\n", variants[i].label, sps, sps / base,
+                1e6 / sps - 1e6 / base,
+                swaps_done[i]
+                    ? ("  (" + std::to_string(swaps_done[i]) + " swaps, 0 steps lost)").c_str()
+                    : "");
+    report["standby"][variants[i].label] = {
+        {"steps_per_s", sps}, {"ratio_to_no_standby", sps / base}, {"swaps", swaps_done[i]}};
   }
   // (d) The cost of the impairments of a channel: the loop's sensor as a plain delay line of two
   // steps, against the same sensor with every impairment on (jitter, Gilbert-Elliott loss,
