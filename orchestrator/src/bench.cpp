@@ -293,9 +293,12 @@ int run_bench(const BenchRequest& rq) {
   }
   // (f) Scaling: N plant/sensor/controller triples and a recorder in one run (cyclone, default
   // window); the cost per step per participant should stay flat (linear growth in N).
-  std::printf("(f) scaling (cyclone): N CMG plant/sensor/controller triples + a recorder\n");
-  std::printf("  %-8s %13s %10s %12s %20s\n", "triples", "participants", "us/step", "steps/s",
-              "us/step/participant");
+  // The same runs in-process: the protocol's own growth, without one process per participant.
+  std::printf(
+      "(f) scaling (cyclone): N CMG plant/sensor/controller triples + a recorder; and the same "
+      "in-process\n");
+  std::printf("  %-8s %13s %10s %12s %20s %20s\n", "triples", "participants", "us/step", "steps/s",
+              "us/step/participant", "inproc us/st/part");
   for (const int n : {1, 2, 4, 8}) {
     const fs::path file = scratch / ("triples_" + std::to_string(n) + ".yaml");
     {
@@ -317,14 +320,20 @@ int run_bench(const BenchRequest& rq) {
     const auto run = run_bench_case(bin, file.string(), small, "cyclone", {},
                                     scratch / ("triples_" + std::to_string(n)), "triples", {});
     if (!run) return 1;
+    const auto inproc =
+        run_bench_case(bin, file.string(), small, "inproc", {},
+                       scratch / ("triples_" + std::to_string(n) + "_inproc"), "triples", {});
+    if (!inproc) return 1;
     const double sps = (*run)["steps_per_s"].get<double>();
+    const double inproc_sps = (*inproc)["steps_per_s"].get<double>();
     const int participants = 3 * n + 1;
-    std::printf("  %-8d %13d %10.1f %12.0f %20.1f\n", n, participants, 1e6 / sps, sps,
-                1e6 / sps / participants);
+    std::printf("  %-8d %13d %10.1f %12.0f %20.1f %20.1f\n", n, participants, 1e6 / sps, sps,
+                1e6 / sps / participants, 1e6 / inproc_sps / participants);
     report["scaling"][std::to_string(n)] = {
         {"participants", participants},
         {"steps_per_s", sps},
-        {"us_per_step_per_participant", 1e6 / sps / participants}};
+        {"us_per_step_per_participant", 1e6 / sps / participants},
+        {"inproc_us_per_step_per_participant", 1e6 / inproc_sps / participants}};
   }
   std::ofstream(scratch / "bench.json") << report.dump(2) << "\n";
   std::printf("figures written to %s\n", (scratch / "bench.json").c_str());

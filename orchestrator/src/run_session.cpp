@@ -439,7 +439,13 @@ int execute_run(const RunRequest& rq) {
     }
   } else if (rq.launch) {
     const std::string bin = executable_dir();
-    for (std::size_t i = 0; i < sc.participants.size(); ++i) {
+    // Standbys start once the other participants we launch have announced themselves, so
+    // that they take the higher DDS participant indices, hence ports. Cyclone sends a sample
+    // to its readers in the order of their ports: the active controller then gets the
+    // sensor's measurement before its standby does, not after (measured: 12% of a step's
+    // time, in about half the runs, when the standby's came first).
+    std::vector<std::string> launched_first;
+    const auto launch = [&](std::size_t i) -> bool {
       const auto& p = sc.participants[i];
       const ParticipantCommand command = participant_command(p, sc, bin);
       std::vector<std::string> prefix;
@@ -454,7 +460,7 @@ int execute_run(const RunRequest& rq) {
                       command.shell_line().c_str(), p.name.c_str(), cfg.run_id.c_str(),
                       vendors[i].c_str(), rq.domain, security_flag.c_str());
           std::fflush(stdout);
-          continue;
+          return true;
         }
         prefix = *how;
       }
@@ -472,11 +478,20 @@ int execute_run(const RunRequest& rq) {
           coord->set_launched(p.name, c.pid);
         else
           coord->set_remote(p.name);
+        if (!p.standby) launched_first.push_back(p.name);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
-        return kRunAborted;
+        return false;
       }
-    }
+      return true;
+    };
+    for (std::size_t i = 0; i < sc.participants.size(); ++i)
+      if (!sc.participants[i].standby && !launch(i)) return kRunAborted;
+    // Not for long: one that fails at start is reported by the launcher, and readiness is
+    // waited for below in any case.
+    if (sc.has_standbys()) coord->wait_announced(launched_first, std::chrono::seconds(3));
+    for (std::size_t i = 0; i < sc.participants.size(); ++i)
+      if (sc.participants[i].standby && !launch(i)) return kRunAborted;
     // The launched participants' pids, for `cosim kill RUN --participant NAME` (which checks
     // the process's command line for the run id before it signals it).
     live["participants"] = nlohmann::json::array();

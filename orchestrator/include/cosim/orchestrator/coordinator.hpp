@@ -82,6 +82,10 @@ class Coordinator {
   std::optional<std::string> wait_ready(std::chrono::milliseconds timeout,
                                         const std::function<std::string()>& abort_check);
 
+  // Waits until every participant in `names` has announced itself (whatever its state), at
+  // most `timeout`; returns whether all did.
+  bool wait_announced(const std::vector<std::string>& names, std::chrono::milliseconds timeout);
+
   DriveOutcome drive(const std::function<void(const DriveProgress&)>& on_progress,
                      const std::function<std::string()>& abort_check);
 
