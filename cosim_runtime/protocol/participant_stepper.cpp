@@ -41,13 +41,11 @@ const Roster* ParticipantStepper::roster_for(StepIndex k) const {
 
 void ParticipantStepper::update_activity(StepIndex k) {
   const Roster* r = roster_for(k);
-  if (!r) return;
-  for (const auto& e : r->entries) {
-    if (e.name != config_.name) continue;
-    active_ = e.active;
-    shadow_ = e.shadow;
-    swapped_out_ = !e.present;
-  }
+  const RosterEntry* e = r ? own_entry(*r) : nullptr;
+  if (!e) return;
+  active_ = e->active;
+  shadow_ = e->shadow;
+  swapped_out_ = !e->present;
 }
 
 StepperEffects ParticipantStepper::on_grant(const StepGrant& g) {
@@ -80,10 +78,10 @@ StepperEffects ParticipantStepper::on_roster(const Roster& r) {
   return fx;
 }
 
-bool ParticipantStepper::active_in(const Roster& r) const {
+const RosterEntry* ParticipantStepper::own_entry(const Roster& r) const {
   for (const auto& e : r.entries)
-    if (e.name == config_.name) return e.active && e.present;
-  return false;
+    if (e.name == config_.name) return &e;
+  return nullptr;
 }
 
 std::optional<StepIndex> ParticipantStepper::promoted_from() {
@@ -99,7 +97,8 @@ std::optional<StepIndex> ParticipantStepper::promoted_from() {
   const StepIndex first = std::max(*held_from_, next_step_ - 2 * kMaxPromotionReach);
   for (StepIndex h = first; h <= last; ++h) {
     const Roster* r = roster_for(h);
-    if (r && active_in(*r)) {
+    const RosterEntry* e = r ? own_entry(*r) : nullptr;
+    if (e && e->active && e->present) {
       held_from_.reset();
       return h;
     }

@@ -233,31 +233,19 @@ void StepCoordinator::slide_window(CoordinatorActions& out) {
   // pending swap is cut at the step before it (participants report a done at the end of an
   // explicit grant). With a window of 1, every step is such a boundary.
   const StepIndex boundary = granted_end_ + 1;
-  bool due = false;
-  for (const auto& s : swaps_) {
-    if (s.at_step <= boundary)
-      due = true;
-    else if (s.at_step <= end)
-      end = s.at_step - 1;
-  }
-  if (due) {
-    if (current_ < boundary) return;  // the steps before it are not all done yet
-    const std::uint32_t before = roster_.version;
-    apply_swaps(boundary, out);
-    for (const auto& s : swaps_)
-      if (s.at_step > boundary && s.at_step <= end) end = s.at_step - 1;
-    granted_end_ = end;
-    if (roster_.version != before) {
-      // The swap's own step first: its grant carries the handover, imported before it runs.
-      grant(boundary, true, out);
-      if (end > boundary) grant(end, true, out);
-    } else {
-      grant(end, false, out);
-    }
-    return;
-  }
+  const bool due = std::any_of(swaps_.begin(), swaps_.end(),
+                               [&](const PendingSwap& s) { return s.at_step <= boundary; });
+  if (due && current_ < boundary) return;  // the steps before it are not all done yet
+  const std::uint32_t before = roster_.version;
+  if (due) apply_swaps(boundary, out);
+  for (const auto& s : swaps_)  // every one left lands after the boundary
+    if (s.at_step <= end) end = s.at_step - 1;
   granted_end_ = end;
-  grant(end, false, out);
+  const bool changed = roster_.version != before;
+  // The swap's own step first, to everyone: its grant carries the handover, imported before
+  // the step runs; then the window's end.
+  if (changed) grant(boundary, true, out);
+  if (!changed || end > boundary) grant(end, changed, out);
 }
 
 void StepCoordinator::regrant_under_new_roster(StepIndex k, CoordinatorActions& out) {

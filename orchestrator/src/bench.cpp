@@ -56,6 +56,36 @@ std::optional<nlohmann::json> run_pingpong(const std::string& bin, const char* p
   }
 }
 
+namespace {
+
+struct Variant {
+  const char* label;
+  std::vector<std::string> sets;
+};
+
+// Every variant of `scenario` on Cyclone, the variants alternated `rounds` times, the fastest
+// run of each kept (the machine is noisy, and the fastest run is the one least disturbed):
+// their manifests, in the variants' order, or nullopt when a run failed.
+std::optional<std::vector<nlohmann::json>> fastest_of_alternated(
+    const std::string& bin, const std::string& scenario, const BenchRequest& rq,
+    const std::vector<Variant>& variants, const fs::path& scratch, const std::string& prefix,
+    int rounds = 3) {
+  std::vector<nlohmann::json> fastest(variants.size());
+  for (int round = 0; round < rounds; ++round)
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      const fs::path dir = scratch / (prefix + std::to_string(i) + "_" + std::to_string(round));
+      auto run =
+          run_bench_case(bin, scenario, rq, "cyclone", variants[i].sets, dir, variants[i].label);
+      if (!run) return std::nullopt;
+      if (fastest[i].is_null() ||
+          (*run)["steps_per_s"].get<double>() > fastest[i]["steps_per_s"].get<double>())
+        fastest[i] = std::move(*run);
+    }
+  return fastest;
+}
+
+}  // namespace
+
 int run_inproc_bench(const BenchRequest& rq) {
   const std::string bin = executable_dir();
   const fs::path scenarios = fs::path(bin) / ".." / "deploy" / "scenarios";
@@ -188,40 +218,28 @@ int run_bench(const BenchRequest& rq) {
     swaps += std::string(i > 1 ? ", " : "") + "{at_step: " + std::to_string(i * 250) +
              ", role: controller, to: " + (i % 2 ? "controller_b" : "controller") + "}";
   swaps += "]";
-  struct Variant {
-    const char* label;
-    std::vector<std::string> sets;
-  };
   const std::vector<Variant> variants = {
       {"no standby", {}},
       {"standby, shadow on", {with_shadow("true")}},
       {"standby, shadow off", {with_shadow("false")}},
       {"shadow on + swaps", {with_shadow("true"), swaps}},
   };
-  std::vector<double> best_sps(variants.size(), 0.0);
-  std::vector<int> swaps_done(variants.size(), 0);
-  for (int round = 0; round < 3; ++round)
-    for (std::size_t i = 0; i < variants.size(); ++i) {
-      const fs::path dir = scratch / ("standby_" + std::to_string(i) + "_" + std::to_string(round));
-      const auto run =
-          run_bench_case(bin, scenario, rq, "cyclone", variants[i].sets, dir, variants[i].label);
-      if (!run) return 1;
-      best_sps[i] = std::max(best_sps[i], (*run)["steps_per_s"].get<double>());
-      swaps_done[i] = 0;
-      for (const auto& e : (*run)["events"])
-        if (e["kind"] == "swap") ++swaps_done[i];
-    }
-  const double base = best_sps[0];
+  const auto standby_runs = fastest_of_alternated(bin, scenario, rq, variants, scratch, "standby_");
+  if (!standby_runs) return 1;
+  const double base = (*standby_runs)[0]["steps_per_s"].get<double>();
   std::printf("  %-22s %12s %10s %14s\n", "variant", "steps/s", "vs none", "us/step added");
   for (std::size_t i = 0; i < variants.size(); ++i) {
-    const double sps = best_sps[i];
-    std::printf("  %-22s %12.0f %9.2fx %14.1f%s\n", variants[i].label, sps, sps / base,
-                1e6 / sps - 1e6 / base,
-                swaps_done[i]
-                    ? ("  (" + std::to_string(swaps_done[i]) + " swaps, 0 steps lost)").c_str()
-                    : "");
+    const auto& m = (*standby_runs)[i];
+    const double sps = m["steps_per_s"].get<double>();
+    int swaps_done = 0;
+    for (const auto& e : m["events"])
+      if (e["kind"] == "swap") ++swaps_done;
+    std::printf(
+        "  %-22s %12.0f %9.2fx %14.1f%s\n", variants[i].label, sps, sps / base,
+        1e6 / sps - 1e6 / base,
+        swaps_done ? ("  (" + std::to_string(swaps_done) + " swaps, 0 steps lost)").c_str() : "");
     report["standby"][variants[i].label] = {
-        {"steps_per_s", sps}, {"ratio_to_no_standby", sps / base}, {"swaps", swaps_done[i]}};
+        {"steps_per_s", sps}, {"ratio_to_no_standby", sps / base}, {"swaps", swaps_done}};
   }
   // (d) The cost of the impairments of a channel: the loop's sensor as a plain delay line of two
   // steps, against the same sensor with every impairment on (jitter, Gilbert-Elliott loss,
@@ -246,15 +264,11 @@ int run_bench(const BenchRequest& rq) {
   const std::vector<Variant> channel_variants = {{"plain delay line", {"sensor.delay_steps=2"}},
                                                  {"every impairment", whole},
                                                  {"... + fractional delay", fractional}};
-  std::vector<double> best(channel_variants.size(), 0.0);
-  for (int round = 0; round < 3; ++round)
-    for (std::size_t i = 0; i < channel_variants.size(); ++i) {
-      const fs::path dir = scratch / ("channel_" + std::to_string(i) + "_" + std::to_string(round));
-      const auto run = run_bench_case(bin, scenario, rq, "cyclone", channel_variants[i].sets, dir,
-                                      channel_variants[i].label);
-      if (!run) return 1;
-      best[i] = std::max(best[i], (*run)["steps_per_s"].get<double>());
-    }
+  const auto channel_runs =
+      fastest_of_alternated(bin, scenario, rq, channel_variants, scratch, "channel_");
+  if (!channel_runs) return 1;
+  std::vector<double> best;
+  for (const auto& m : *channel_runs) best.push_back(m["steps_per_s"].get<double>());
   std::printf("  %-22s %12s %10s %14s\n", "variant", "steps/s", "vs plain", "us/step added");
   for (std::size_t i = 0; i < channel_variants.size(); ++i) {
     std::printf("  %-22s %12.0f %9.2fx %14.1f\n", channel_variants[i].label, best[i],

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "cosim/core/handler_cpu.hpp"
+#include "cosim/core/held_samples.hpp"
 #include "cosim/core/liveness.hpp"
 #include "cosim/core/protocol_topics.hpp"
 #include "cosim/core/record_batch.hpp"
@@ -281,17 +282,11 @@ class Output final : public OutputPortBase {
     } else {
       if (*shadow_ && record_)
         for (const auto& s : last_) record_->add(port_, s);
-      held_[ctx.step] = last_;
-      while (held_.size() > kHeldSteps) held_.erase(held_.begin());
+      held_.hold(ctx.step, last_);
     }
   }
   void republish(StepIndex from) override {
-    for (auto it = held_.lower_bound(from); it != held_.end(); ++it)
-      for (auto& s : it->second) {
-        s.header.shadow = false;
-        write(s);
-      }
-    held_.clear();
+    held_.send_from(from, [this](const Stamped<T>& s) { write(s); });
   }
 
  private:
@@ -305,11 +300,10 @@ class Output final : public OutputPortBase {
   RecordBatchBuilder* record_ = nullptr;
   const std::string* name_ = nullptr;
   const bool* active_ = nullptr;  // this instance is its role's active one at this step
-  const bool* shadow_ = nullptr;  // a standby publishes (marked) rather than stays silent
+  const bool* shadow_ = nullptr;  // a standby sends its samples (marked) to the recorder
   Writer<Stamped<T>> writer_;
   std::vector<Stamped<T>> last_;  // the parts of the last sample published
-  static constexpr std::size_t kHeldSteps = 2 * topics::kMaxWindow + 2;
-  std::map<StepIndex, std::vector<Stamped<T>>> held_;  // computed as a standby, by step
+  HeldSamples<T> held_;           // computed as a standby
 };
 
 // An output of an event type: publish() sends a new value (in outputs(k): consumers of step k
@@ -333,12 +327,10 @@ class EventOutput final : public OutputPortBase {
   // from the step it is promoted at (a failover inside a lookahead window may land several
   // steps back); with nothing held, it tells its promise at its first active step (cover).
   void republish(StepIndex from) override {
-    for (auto it = held_.lower_bound(from); it != held_.end(); ++it)
-      for (const auto& s : it->second) {
-        write(s);
-        told_ = true;
-      }
-    held_.clear();
+    held_.send_from(from, [this](const Stamped<T>& s) {
+      write(s);
+      told_ = true;
+    });
   }
   void cover(StepIndex k) override {
     if (!told_ && *active_) {
@@ -364,13 +356,10 @@ class EventOutput final : public OutputPortBase {
     Stamped<T> s{SampleHeader{step, *name_, !*active_, 0, 0, 1, next_step, promise_only}, value};
     const bool written = *active_ || *shadow_;
     if (written) write(s);  // throws WireBoundError: nothing promised
-    if (*active_ || written) {
+    if (written)
       held_.clear();
-    } else {
-      s.header.shadow = false;  // as it would go out once promoted
-      held_[step].push_back(s);
-      while (held_.size() > kHeldSteps) held_.erase(held_.begin());
-    }
+    else
+      held_.add(step, s);
     promise_.sent(step, next_step);
     told_ = written;  // a written sample carries the promise as it now stands
     ++(promise_only ? promises_ : values_);
@@ -389,8 +378,7 @@ class EventOutput final : public OutputPortBase {
   const bool* shadow_ = nullptr;
   Writer<Stamped<T>> writer_;
   protocol::EventPromise promise_;
-  static constexpr std::size_t kHeldSteps = 2 * topics::kMaxWindow + 2;
-  std::map<StepIndex, std::vector<Stamped<T>>> held_;  // a silent standby's, by step
+  HeldSamples<T> held_;  // a silent standby's
 };
 
 struct ParticipantOptions {

@@ -112,8 +112,8 @@ class ParticipantStepper {
   const Roster* roster_for(StepIndex k) const;
 
  private:
-  void update_activity(StepIndex k);  // active_/shadow_/swapped_out_ for step k
-  bool active_in(const Roster& r) const;
+  void update_activity(StepIndex k);                    // active_/shadow_/swapped_out_ for step k
+  const RosterEntry* own_entry(const Roster& r) const;  // this instance's, or nullptr
   std::optional<StepIndex> promoted_from();
   void note_computed(StepIndex k);
   bool done_due(StepIndex k) const;
