@@ -10,6 +10,7 @@ add_library(cosim_transport
   src/fastdds/fastdds_participant.cpp
   src/fastdds/fastdds_qos.cpp
   src/fastdds/fastdds_transport.cpp
+  src/fastdds/thread_id_cache.cpp
   src/cyclone/cyclone_domain.cpp
   src/cyclone/cyclone_participant.cpp
   src/cyclone/cyclone_qos.cpp
@@ -21,7 +22,7 @@ add_library(cosim_transport
 target_include_directories(cosim_transport PRIVATE src)
 target_link_libraries(cosim_transport
   PUBLIC cosim_types
-  PRIVATE cosim_idl_fastdds cosim_idl_cyclone cosim_warnings)
+  PRIVATE cosim_idl_fastdds cosim_idl_cyclone cosim_warnings ${CMAKE_DL_LIBS})
 
 # The backends' internal headers (wire conversions), for the transport's own unit tests only.
 add_library(cosim_transport_internal INTERFACE)

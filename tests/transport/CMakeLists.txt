@@ -20,3 +20,7 @@ cosim_add_test(NAME transport_inproc_test LABEL unit
 cosim_add_test(NAME transport_inproc_delivery_test LABEL unit
   SOURCES inproc_delivery_test.cpp
   LIBS cosim_transport_internal Threads::Threads)
+
+cosim_add_test(NAME transport_thread_id_cache_test LABEL unit
+  SOURCES thread_id_cache_test.cpp
+  LIBS cosim_transport_internal Threads::Threads)

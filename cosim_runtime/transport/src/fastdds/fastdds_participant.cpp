@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "config_path.hpp"
+#include "fastdds/thread_id_cache.hpp"
 
 namespace cosim::detail {
 
@@ -71,6 +72,7 @@ void add_security(const SecurityFiles& f, dds::DomainParticipantQos& qos) {
 }  // namespace
 
 FastDdsParticipant::FastDdsParticipant(const TransportOptions& options) {
+  cached_thread_id();  // links the thread id cache into every program that runs Fast DDS
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = participant_qos(options);
   add_security(options.security, qos);

@@ -47,6 +47,15 @@ void apply(const TopicQos& in, dds::DataWriterQos& out) {
   // Repairs (e.g. of the first samples after matching) wait for a heartbeat: Fast DDS's default
   // period is 3 s, Cyclone's 100 ms. Use Cyclone's.
   out.reliable_writer_qos().times.heartbeatPeriod = to_duration(std::chrono::milliseconds(100));
+  // After each sample sent to a reader, Fast DDS starts that reader's NACK suppression timer;
+  // with its default of 0 the timer fires at once, so every write woke the event thread, which
+  // then took the writer's mutex while the writing thread still held it (`perf` of the loop:
+  // a cond_signal and a contended lock per sample, 14 futex calls per step). A timer that is
+  // running is not restarted, so 5 ms wakes it at most once per 5 ms and reader. What it
+  // changes: a NACK of a sample younger than 5 ms is ignored, and the repair comes with the
+  // next heartbeat (100 ms, above) instead. The loop: 7,800 -> 12,000 steps/s.
+  out.reliable_writer_qos().times.nackSupressionDuration =
+      to_duration(std::chrono::milliseconds(5));
   out.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
 }
 
