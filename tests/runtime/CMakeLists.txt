@@ -1,7 +1,7 @@
 cosim_add_test(NAME runtime_unit_test LABEL unit
   SOURCES duration_test.cpp scenario_test.cpp step_graph_test.cpp csv_signal_file_test.cpp
     roster_scenario_test.cpp channel_settings_test.cpp service_file_test.cpp
-    python_service_spec_test.cpp record_batch_test.cpp
+    python_service_spec_test.cpp record_batch_test.cpp hex_text_test.cpp
   LIBS cosim_core)
 cosim_add_test(NAME scenario_input_unit_test LABEL unit
   SOURCES scenario_input_test.cpp step_graph_scale_test.cpp
