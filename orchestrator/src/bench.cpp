@@ -308,11 +308,14 @@ int run_bench(const BenchRequest& rq) {
   // (f) Scaling: N plant/sensor/controller triples and a recorder in one run (cyclone, default
   // window); the cost per step per participant should stay flat (linear growth in N).
   // The same runs in-process: the protocol's own growth, without one process per participant.
+  // The cost of a step is the marginal one, (wall of 2S steps - wall of S steps) / S: with 25
+  // processes, discovery goes on for about a second after every participant is ready, and runs
+  // of a few thousand steps would count it as stepping.
   std::printf(
       "(f) scaling (cyclone): N CMG plant/sensor/controller triples + a recorder; and the same "
-      "in-process\n");
-  std::printf("  %-8s %13s %10s %12s %20s %20s\n", "triples", "participants", "us/step", "steps/s",
-              "us/step/participant", "inproc us/st/part");
+      "in-process; us/step = (wall of 2S steps - wall of S steps) / S\n");
+  std::printf("  %-8s %13s %7s %10s %12s %20s %20s\n", "triples", "participants", "S", "us/step",
+              "steps/s", "us/step/participant", "inproc us/st/part");
   for (const int n : {1, 2, 4, 8}) {
     const fs::path file = scratch / ("triples_" + std::to_string(n) + ".yaml");
     {
@@ -329,25 +332,34 @@ int run_bench(const BenchRequest& rq) {
       y << "  recorder: {service: recorder}\n";
     }
     // Fewer steps for the bigger runs: the figure is a rate.
-    BenchRequest small = rq;
-    small.steps = std::max(500, rq.steps / n);
-    const auto run = run_bench_case(bin, file.string(), small, "cyclone", {},
-                                    scratch / ("triples_" + std::to_string(n)), "triples", {});
-    if (!run) return 1;
-    const auto inproc =
-        run_bench_case(bin, file.string(), small, "inproc", {},
-                       scratch / ("triples_" + std::to_string(n) + "_inproc"), "triples", {});
+    BenchRequest shorter = rq;
+    shorter.steps = std::max(1000, rq.steps / n);
+    BenchRequest longer = shorter;
+    longer.steps = 2 * shorter.steps;
+    // Seconds per step between the two runs' lengths, for one placement.
+    auto marginal_s = [&](const char* placement) -> std::optional<double> {
+      const std::string name = "triples_" + std::to_string(n) + "_" + placement;
+      const auto a = run_bench_case(bin, file.string(), shorter, placement, {},
+                                    scratch / (name + "_s"), "triples", {});
+      if (!a) return std::nullopt;
+      const auto b = run_bench_case(bin, file.string(), longer, placement, {},
+                                    scratch / (name + "_2s"), "triples", {});
+      if (!b) return std::nullopt;
+      return ((*b)["wall_s"].get<double>() - (*a)["wall_s"].get<double>()) / shorter.steps;
+    };
+    const auto dds = marginal_s("cyclone");
+    if (!dds) return 1;
+    const auto inproc = marginal_s("inproc");
     if (!inproc) return 1;
-    const double sps = (*run)["steps_per_s"].get<double>();
-    const double inproc_sps = (*inproc)["steps_per_s"].get<double>();
     const int participants = 3 * n + 1;
-    std::printf("  %-8d %13d %10.1f %12.0f %20.1f %20.1f\n", n, participants, 1e6 / sps, sps,
-                1e6 / sps / participants, 1e6 / inproc_sps / participants);
+    std::printf("  %-8d %13d %7d %10.1f %12.0f %20.1f %20.1f\n", n, participants, shorter.steps,
+                1e6 * *dds, 1.0 / *dds, 1e6 * *dds / participants, 1e6 * *inproc / participants);
     report["scaling"][std::to_string(n)] = {
         {"participants", participants},
-        {"steps_per_s", sps},
-        {"us_per_step_per_participant", 1e6 / sps / participants},
-        {"inproc_us_per_step_per_participant", 1e6 / inproc_sps / participants}};
+        {"steps", shorter.steps},
+        {"steps_per_s", 1.0 / *dds},
+        {"us_per_step_per_participant", 1e6 * *dds / participants},
+        {"inproc_us_per_step_per_participant", 1e6 * *inproc / participants}};
   }
   std::ofstream(scratch / "bench.json") << report.dump(2) << "\n";
   std::printf("figures written to %s\n", (scratch / "bench.json").c_str());
