@@ -54,6 +54,9 @@ void apply(const TopicQos& in, dds::DataWriterQos& out) {
   // running is not restarted, so 5 ms wakes it at most once per 5 ms and reader. What it
   // changes: a NACK of a sample younger than 5 ms is ignored, and the repair comes with the
   // next heartbeat (100 ms, above) instead. The loop: 7,800 -> 12,000 steps/s.
+  // cmg_initial_state (recording on) per duration: 0: 7,300; 0.2 ms: 8,300; 1 ms: 8,500;
+  // 5 ms: 9,700; 20 ms: 10,000 steps/s. 5 ms keeps the chance that a repair waits for one more
+  // heartbeat at 5 %.
   out.reliable_writer_qos().times.nackSupressionDuration =
       to_duration(std::chrono::milliseconds(5));
   out.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
