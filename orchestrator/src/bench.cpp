@@ -108,9 +108,16 @@ int run_inproc_bench(const BenchRequest& rq) {
       "cosim bench --inproc: %d lock-step steps per run, best of 3, cyclone processes "
       "against in-process threads\n",
       rq.steps);
-  std::printf("  %-22s %14s %14s %8s %16s\n", "scenario", "cyclone st/s", "inproc st/s", "ratio",
-              "us/step saved");
+  // The DDS round trip of the same hour, the unit the step rates of `cosim bench` are read in.
+  const auto ping = run_pingpong(bin, "cyclone", "cyclone", rq.pings, 64, "cyclone");
+  if (!ping) return 1;
+  const double rtt = (*ping)["rtt_us_median"].get<double>();
+  std::printf("  cyclone round trip between two processes (%d pings of 64 bytes): median %.1f us\n",
+              rq.pings, rtt);
+  std::printf("  %-22s %14s %14s %8s %16s %16s\n", "scenario", "cyclone st/s", "inproc st/s",
+              "ratio", "us/step saved", "in round trips");
   nlohmann::json report;
+  report["pingpong"]["cyclone"] = *ping;
   struct Floor {
     const char* label;
     double handlers_us, inproc_us;
@@ -127,8 +134,9 @@ int run_inproc_bench(const BenchRequest& rq) {
         if (!run) return 1;
         best[v] = std::max(best[v], (*run)["steps_per_s"].get<double>());
       }
-    std::printf("  %-22s %14.0f %14.0f %7.2fx %16.1f\n", c.label, best[0], best[1],
-                best[1] / best[0], 1e6 / best[0] - 1e6 / best[1]);
+    std::printf("  %-22s %14.0f %14.0f %7.2fx %16.1f %16.2f\n", c.label, best[0], best[1],
+                best[1] / best[0], 1e6 / best[0] - 1e6 / best[1],
+                (1e6 / best[0] - 1e6 / best[1]) / rtt);
     report["inproc"][c.label] = {{"cyclone_steps_per_s", best[0]},
                                  {"inproc_steps_per_s", best[1]},
                                  {"ratio", best[1] / best[0]}};
@@ -227,7 +235,8 @@ int run_bench(const BenchRequest& rq) {
   const auto standby_runs = fastest_of_alternated(bin, scenario, rq, variants, scratch, "standby_");
   if (!standby_runs) return 1;
   const double base = (*standby_runs)[0]["steps_per_s"].get<double>();
-  std::printf("  %-22s %12s %10s %14s\n", "variant", "steps/s", "vs none", "us/step added");
+  std::printf("  %-22s %12s %10s %14s %18s\n", "variant", "steps/s", "vs none", "us/step added",
+              "step / round trip");
   for (std::size_t i = 0; i < variants.size(); ++i) {
     const auto& m = (*standby_runs)[i];
     const double sps = m["steps_per_s"].get<double>();
@@ -235,8 +244,8 @@ int run_bench(const BenchRequest& rq) {
     for (const auto& e : m["events"])
       if (e["kind"] == "swap") ++swaps_done;
     std::printf(
-        "  %-22s %12.0f %9.2fx %14.1f%s\n", variants[i].label, sps, sps / base,
-        1e6 / sps - 1e6 / base,
+        "  %-22s %12.0f %9.2fx %14.1f %18.2f%s\n", variants[i].label, sps, sps / base,
+        1e6 / sps - 1e6 / base, 1e6 / sps / rtt["cyclone"],
         swaps_done ? ("  (" + std::to_string(swaps_done) + " swaps, 0 steps lost)").c_str() : "");
     report["standby"][variants[i].label] = {
         {"steps_per_s", sps}, {"ratio_to_no_standby", sps / base}, {"swaps", swaps_done}};
@@ -314,8 +323,9 @@ int run_bench(const BenchRequest& rq) {
   std::printf(
       "(f) scaling (cyclone): N CMG plant/sensor/controller triples + a recorder; and the same "
       "in-process; us/step = (wall of 2S steps - wall of S steps) / S\n");
-  std::printf("  %-8s %13s %7s %10s %12s %20s %20s\n", "triples", "participants", "S", "us/step",
-              "steps/s", "us/step/participant", "inproc us/st/part");
+  std::printf("  %-8s %13s %7s %10s %12s %18s %20s %20s\n", "triples", "participants", "S",
+              "us/step", "steps/s", "step / round trip", "us/step/participant",
+              "inproc us/st/part");
   for (const int n : {1, 2, 4, 8}) {
     const fs::path file = scratch / ("triples_" + std::to_string(n) + ".yaml");
     {
@@ -352,8 +362,9 @@ int run_bench(const BenchRequest& rq) {
     const auto inproc = marginal_s("inproc");
     if (!inproc) return 1;
     const int participants = 3 * n + 1;
-    std::printf("  %-8d %13d %7d %10.1f %12.0f %20.1f %20.1f\n", n, participants, shorter.steps,
-                1e6 * *dds, 1.0 / *dds, 1e6 * *dds / participants, 1e6 * *inproc / participants);
+    std::printf("  %-8d %13d %7d %10.1f %12.0f %18.2f %20.1f %20.1f\n", n, participants,
+                shorter.steps, 1e6 * *dds, 1.0 / *dds, 1e6 * *dds / rtt["cyclone"],
+                1e6 * *dds / participants, 1e6 * *inproc / participants);
     report["scaling"][std::to_string(n)] = {
         {"participants", participants},
         {"steps", shorter.steps},
