@@ -355,7 +355,11 @@ int run_bench(const BenchRequest& rq) {
       const auto b = run_bench_case(bin, file.string(), longer, placement, {},
                                     scratch / (name + "_2s"), "triples", {});
       if (!b) return std::nullopt;
-      return ((*b)["wall_s"].get<double>() - (*a)["wall_s"].get<double>()) / shorter.steps;
+      const double wall_a = (*a)["wall_s"].get<double>(), wall_b = (*b)["wall_s"].get<double>();
+      // A noisy pair of short runs can come out the wrong way round: then the longer run's
+      // own rate, start included.
+      if (wall_b <= wall_a) return wall_b / longer.steps;
+      return (wall_b - wall_a) / shorter.steps;
     };
     const auto dds = marginal_s("cyclone");
     if (!dds) return 1;
