@@ -61,11 +61,12 @@ namespace {
 struct Variant {
   const char* label;
   std::vector<std::string> sets;
+  const char* placement = "cyclone";  // a vendor, or "inproc"
 };
 
-// Every variant of `scenario` on Cyclone, the variants alternated `rounds` times, the fastest
-// run of each kept (the machine is noisy, and the fastest run is the one least disturbed):
-// their manifests, in the variants' order, or nullopt when a run failed.
+// Every variant of `scenario`, the variants alternated `rounds` times, the fastest run of each
+// kept (the machine is noisy, and the fastest run is the one least disturbed): their
+// manifests, in the variants' order, or nullopt when a run failed.
 std::optional<std::vector<nlohmann::json>> fastest_of_alternated(
     const std::string& bin, const std::string& scenario, const BenchRequest& rq,
     const std::vector<Variant>& variants, const fs::path& scratch, const std::string& prefix,
@@ -74,8 +75,8 @@ std::optional<std::vector<nlohmann::json>> fastest_of_alternated(
   for (int round = 0; round < rounds; ++round)
     for (std::size_t i = 0; i < variants.size(); ++i) {
       const fs::path dir = scratch / (prefix + std::to_string(i) + "_" + std::to_string(round));
-      auto run =
-          run_bench_case(bin, scenario, rq, "cyclone", variants[i].sets, dir, variants[i].label);
+      auto run = run_bench_case(bin, scenario, rq, variants[i].placement, variants[i].sets, dir,
+                                variants[i].label);
       if (!run) return std::nullopt;
       if (fastest[i].is_null() ||
           (*run)["steps_per_s"].get<double>() > fastest[i]["steps_per_s"].get<double>())
@@ -124,16 +125,12 @@ int run_inproc_bench(const BenchRequest& rq) {
   };
   std::vector<Floor> floors;
   for (const auto& c : cases) {
-    double best[2] = {0, 0};
-    const char* vendors[2] = {"cyclone", "inproc"};
-    for (int round = 0; round < 3; ++round)
-      for (int v = 0; v < 2; ++v) {
-        const fs::path dir = scratch / ("inproc_" + std::to_string(&c - cases) + "_" + vendors[v] +
-                                        "_" + std::to_string(round));
-        const auto run = run_bench_case(bin, c.scenario, rq, vendors[v], {}, dir, c.label);
-        if (!run) return 1;
-        best[v] = std::max(best[v], (*run)["steps_per_s"].get<double>());
-      }
+    const std::vector<Variant> placements = {{c.label, {}, "cyclone"}, {c.label, {}, "inproc"}};
+    const auto runs = fastest_of_alternated(bin, c.scenario, rq, placements, scratch,
+                                            "inproc_" + std::to_string(&c - cases) + "_");
+    if (!runs) return 1;
+    const double best[2] = {(*runs)[0]["steps_per_s"].get<double>(),
+                            (*runs)[1]["steps_per_s"].get<double>()};
     std::printf("  %-22s %14.0f %14.0f %7.2fx %16.1f %16.2f\n", c.label, best[0], best[1],
                 best[1] / best[0], 1e6 / best[0] - 1e6 / best[1],
                 (1e6 / best[0] - 1e6 / best[1]) / rtt);

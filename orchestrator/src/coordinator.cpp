@@ -312,17 +312,14 @@ std::optional<std::string> Coordinator::wait_ready(
 
 bool Coordinator::wait_announced(const std::vector<std::string>& names,
                                  std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::unique_lock<std::mutex> lock(mu_);
-  while (true) {
-    const bool all = std::all_of(names.begin(), names.end(), [&](const std::string& n) {
+  // on_announcement wakes cv_.
+  return cv_.wait_for(lock, timeout, [&] {
+    return std::all_of(names.begin(), names.end(), [&](const std::string& n) {
       const auto i = core_.index_of(n);
       return i && core_.announcement_of(*i) != nullptr;
     });
-    if (all) return true;
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    cv_.wait_for(lock, std::chrono::milliseconds(10));
-  }
+  });
 }
 
 nlohmann::json Coordinator::pace_report() const {
