@@ -33,3 +33,8 @@ target_link_libraries(cosim_transport_internal INTERFACE cosim_transport cosim_i
 add_executable(cosim_pingpong tools/cosim_pingpong.cpp)
 target_link_libraries(cosim_pingpong PRIVATE cosim_transport CLI11::CLI11 nlohmann_json::nlohmann_json
                       Threads::Threads cosim_warnings)
+
+# The floor under a chain of one-way hops: a ring of processes over raw loopback UDP, no DDS.
+add_executable(cosim_udp_ring tools/cosim_udp_ring.cpp)
+target_link_libraries(cosim_udp_ring PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json
+                      cosim_warnings)

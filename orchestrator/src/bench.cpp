@@ -56,6 +56,18 @@ std::optional<nlohmann::json> run_pingpong(const std::string& bin, const char* p
   }
 }
 
+std::optional<nlohmann::json> run_udp_ring(const std::string& bin, int hops, int rounds) {
+  const ShellResult r = run_shell(bin + "/cosim_udp_ring --hops " + std::to_string(hops) +
+                                      " --rounds " + std::to_string(rounds),
+                                  false);
+  try {
+    return nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  } catch (const std::exception&) {
+    std::printf("  udp ring of %d FAILED (exit %d): %s\n", hops, r.exit_code, r.output.c_str());
+    return std::nullopt;
+  }
+}
+
 namespace {
 
 struct Variant {
@@ -187,6 +199,19 @@ int run_bench(const BenchRequest& rq) {
                 (*j)["rtt_us_mean"].get<double>(), (*j)["rtt_us_p99"].get<double>());
     report["pingpong"][p.label] = *j;
   }
+  // The kernel's share, with no DDS: a raw UDP round trip, and a ring of 3 processes, the
+  // transport floor under the plant -> sensor -> controller chain of (b) and (e).
+  std::map<int, double> ring;
+  for (const int hops : {2, 3}) {
+    const auto j = run_udp_ring(bin, hops, rq.pings);
+    if (!j) return 1;
+    ring[hops] = (*j)["rtt_us_median"].get<double>();
+    std::printf("  %-8s %-25s median %7.1f us  mean %7.1f us  p99 %7.1f us\n",
+                hops == 2 ? "udp" : "udp ring",
+                hops == 2 ? "2 processes, no DDS" : "3 processes, no DDS", ring[hops],
+                (*j)["rtt_us_mean"].get<double>(), (*j)["rtt_us_p99"].get<double>());
+    report["udp_ring"][std::to_string(hops)] = *j;
+  }
   std::printf("(b) lock-step loop: orchestrator + plant + sensor + controller, recording off\n");
   std::printf("  %-8s %10s %12s %14s %18s\n", "vendor", "us/step", "steps/s", "round trip us",
               "step / round trip");
@@ -310,6 +335,20 @@ int run_bench(const BenchRequest& rq) {
           {"us_per_step", 1e6 / sps},
           {"round_trips_per_step", 1e6 / sps / rtt[v]}};
     }
+  }
+  {
+    // What a step of the chain cannot go below here, whatever runs it: three one-way hops (the
+    // 3-process ring of (a)). The rest of the target's period is all there is for the models,
+    // DDS and the runtime.
+    const double period = 1e6 / target.at("cyclone");
+    std::printf(
+        "  floor: the chain plant -> sensor -> controller is 3 one-way hops a step; the ring of 3 "
+        "processes of (a) takes %.1f us (no DDS, no computation: at most %.0f steps/s), which "
+        "leaves %.1f us of cyclone's %.1f us target period for the models, DDS and the runtime\n",
+        ring[3], 1e6 / ring[3], period - ring[3], period);
+    report["initial_state"]["floor"] = {{"udp_ring_3_us", ring[3]},
+                                        {"max_steps_per_s", 1e6 / ring[3]},
+                                        {"left_of_cyclone_target_us", period - ring[3]}};
   }
   // (f) Scaling: N plant/sensor/controller triples and a recorder in one run (cyclone, default
   // window); the cost per step per participant should stay flat (linear growth in N).

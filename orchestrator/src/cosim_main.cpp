@@ -52,6 +52,11 @@ void add_run_options(CLI::App& cmd, cosim::RunRequest& rq, std::vector<std::stri
                      "; paced runs always use 1. Results are the same "
                      "bytes for every window")
       ->check(CLI::PositiveNumber);
+  cmd.add_option("--sched", rq.sched,
+                 "POLICY of the participant processes: batch (Linux SCHED_BATCH: no wake-up "
+                 "preemption, 3-5 % faster here) | normal | auto = batch unless --pace")
+      ->check(CLI::IsMember({"auto", "batch", "normal"}))
+      ->capture_default_str();
   cmd.add_option("--pace", rq.pace,
                  "REALTIME_FACTOR: release step k no earlier than k*step/FACTOR of wall-clock "
                  "time (1 = real time); late steps are counted in the manifest")

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -98,6 +99,10 @@ const ChildProcess& ProcessLauncher::start(const std::string& name, const std::s
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(127);
     setpgid(0, 0);
+    if (batch_) {
+      const sched_param normal{0};
+      sched_setscheduler(0, SCHED_BATCH, &normal);  // a plain system call: safe after fork
+    }
     dup2(out[1], STDOUT_FILENO);  // dup2 clears O_CLOEXEC on the copies
     dup2(out[1], STDERR_FILENO);
     signal(SIGINT, SIG_IGN);  // Ctrl-C goes to the orchestrator, which ends the run in order

@@ -92,17 +92,29 @@ TEST(LookaheadWindow, AStandbyRunSwapsOnTheSameStepForEveryWindowAndVendor) {
                    run_with_window("cmg_swap", 32, "cyclone", laws));
 }
 
+TEST(LookaheadWindow, TheSchedulingPolicyDoesNotChangeTheBytes) {
+  // Unpaced runs start their participants under SCHED_BATCH; the same run under the normal
+  // policy, and in strict lock step, gives the same recording.
+  const std::string batch = run_with_window("cmg_step", 32, "cyclone");
+  EXPECT_EQ(read_manifest(batch)["scheduling"], "batch");
+  const std::string normal = run_with_window("cmg_step", 1, "fast", {"--sched", "normal"});
+  EXPECT_EQ(read_manifest(normal)["scheduling"], "normal");
+  expect_same_csvs(batch, normal);
+}
+
 TEST(LookaheadWindow, PacedRunsKeepStrictLockStep) {
   const std::string paced = scratch_dir("window_paced");
   auto r = run_cosim({"run", scenario("cmg_step"), "--out", paced, "--quiet", "--pace", "50",
                       "--set", "duration=0.5s"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_manifest(paced)["window"], 1);
+  EXPECT_EQ(read_manifest(paced)["scheduling"], "normal") << "a paced run's wake-ups are deadlines";
   // The default:
   const std::string plain = scratch_dir("window_default");
   r = run_cosim({"run", scenario("cmg_step"), "--out", plain, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_manifest(plain)["window"], 32);
+  EXPECT_EQ(read_manifest(plain)["scheduling"], "batch");
   const std::string swap = scratch_dir("window_swap");
   r = run_cosim({"run", scenario("cmg_swap"), "--out", swap, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -11,7 +11,7 @@ cosim_add_test(NAME transport_interop_test LABEL integration
 cosim_add_test(NAME transport_pingpong_test LABEL integration
   SOURCES pingpong_test.cpp
   LIBS nlohmann_json::nlohmann_json)
-add_dependencies(transport_pingpong_test cosim_pingpong)
+add_dependencies(transport_pingpong_test cosim_pingpong cosim_udp_ring)
 
 cosim_add_test(NAME transport_inproc_test LABEL unit
   SOURCES inproc_transport_test.cpp

@@ -1,4 +1,5 @@
-// cosim_pingpong end to end (two processes): the JSON it prints is complete and plausible.
+// cosim_pingpong end to end (two processes) and cosim_udp_ring (three): the JSON they print is
+// complete and plausible.
 // Wall-clock figures are never asserted, only that they are positive.
 #include <gtest/gtest.h>
 
@@ -71,6 +72,32 @@ TEST(TransportPingPongSize, RefusesASizeBelowTheFixedFields) {
   while (std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
   EXPECT_NE(pclose(pipe), 0);
   EXPECT_NE(out.find("--size"), std::string::npos) << out;
+}
+
+// cosim_udp_ring (the floor `cosim bench` sets under a chain of hops): every round comes back
+// around a ring of 3 processes, and the summary's order statistics are in order.
+TEST(UdpRing, TimesEveryRoundAroundThreeProcesses) {
+  const std::string out = run(bin_dir() + "/cosim_udp_ring --hops 3 --rounds 300 --warmup 10");
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("hops"), 3);
+  EXPECT_EQ(j.at("count"), 300);
+  EXPECT_EQ(j.at("size_bytes"), 64);
+  const double min = j.at("rtt_us_min"), median = j.at("rtt_us_median");
+  const double p99 = j.at("rtt_us_p99"), max = j.at("rtt_us_max");
+  EXPECT_GT(min, 0.0);
+  EXPECT_LE(min, median);
+  EXPECT_LE(median, p99);
+  EXPECT_LE(p99, max);
+}
+
+TEST(UdpRing, RefusesARingOfOneProcess) {
+  FILE* pipe = popen((bin_dir() + "/cosim_udp_ring --hops 1 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
+  EXPECT_NE(pclose(pipe), 0);
+  EXPECT_NE(out.find("--hops"), std::string::npos) << out;
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, TransportPingPong,

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "cosim/transport/transport.hpp"
+#include "round_trip_summary.hpp"
 
 extern char** environ;
 
@@ -208,23 +209,6 @@ class Pinger {
   int mismatched_ = 0;  // echoes whose size differs from what was sent
 };
 
-nlohmann::json summary(std::vector<double> rtt) {
-  std::sort(rtt.begin(), rtt.end());
-  const auto at = [&](double q) {
-    const auto i = static_cast<std::size_t>(q * static_cast<double>(rtt.size() - 1) + 0.5);
-    return rtt[std::min(i, rtt.size() - 1)];
-  };
-  nlohmann::json j;
-  j["count"] = rtt.size();
-  j["rtt_us_median"] = at(0.5);
-  j["rtt_us_mean"] = std::accumulate(rtt.begin(), rtt.end(), 0.0) / static_cast<double>(rtt.size());
-  j["rtt_us_p99"] = at(0.99);
-  j["rtt_us_min"] = rtt.front();
-  j["rtt_us_p90"] = at(0.90);
-  j["rtt_us_max"] = rtt.back();
-  return j;
-}
-
 std::string random_partition() {
   std::random_device rd;
   return "pingpong-" + std::to_string(getpid()) + "-" + std::to_string(rd());
@@ -262,7 +246,7 @@ int run_ping(cosim::Vendor ping_vendor, cosim::Vendor echo_vendor, int count, in
       for (double r : rtt) out << r / 2.0 << "\n";
       if (!out) throw std::runtime_error("cannot write " + samples);
     }
-    nlohmann::json j = summary(std::move(rtt));
+    nlohmann::json j = cosim::tools::round_trip_summary(std::move(rtt));
     j["ping_vendor"] = cosim::to_string(ping_vendor);
     j["echo_vendor"] = cosim::to_string(echo_vendor);
     j["size_bytes"] = size;

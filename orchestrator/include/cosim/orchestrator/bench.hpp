@@ -59,6 +59,10 @@ std::optional<nlohmann::json> run_pingpong(const std::string& bin, const char* p
                                            const char* echo, int count, int size,
                                            const char* label);
 
+// cosim_udp_ring: `rounds` trips of a datagram around a ring of `hops` processes over loopback
+// UDP (no DDS): its JSON result, or nothing (the failure printed).
+std::optional<nlohmann::json> run_udp_ring(const std::string& bin, int hops, int rounds);
+
 // Issue 18's event ports (event_port_bench.cpp): (a) one way across DDS for a sample of the
 // largest TendonPlan and of the Figure 4-1 plan, per vendor pair; (b) the cost per step of the
 // tendon move with the planner as its own process, its plan port idle after step 0, against

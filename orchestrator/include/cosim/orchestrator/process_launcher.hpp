@@ -46,6 +46,10 @@ class ProcessLauncher final : public ParticipantLauncher {
   // SIGKILL to a child that is no longer part of the run (fencing a stalled participant the
   // orchestrator declared lost, so it cannot wake up and publish later).
   void kill_child(const std::string& name) override;
+  // Children started after this run under SCHED_BATCH (no wake-up preemption): a participant
+  // that wakes another by its sample then runs on to its own wait instead of being preempted
+  // half-way, one context switch less per hop (docs/performance.md: +3-5 % on every vendor).
+  void use_batch_scheduling() { batch_ = true; }
   const std::vector<ChildProcess>& children() const { return children_; }
   std::vector<ChildProcess> snapshot() const override { return children_; }
   std::string what_it_is() const override { return "its process"; }
@@ -66,6 +70,7 @@ class ProcessLauncher final : public ParticipantLauncher {
   void stop_pump();
 
   std::vector<ChildProcess> children_;
+  bool batch_ = false;
   mutable std::mutex mu_;
   std::condition_variable log_closed_;
   std::vector<LogStream> logs_;

@@ -30,7 +30,17 @@ struct RunRequest {
   // --security DIR: DDS-Security with the identities of `cosim pki init DIR` (overrides the
   // scenario's `security: {dir}`).
   std::string security_dir;
+  // --sched: how launched participants are scheduled. auto = batch for unpaced runs (a
+  // throughput job: no wake-up preemption, docs/performance.md), normal for paced ones (their
+  // wake-ups are deadlines); batch | normal force one.
+  std::string sched = "auto";
 };
+
+// The Linux policy `cosim run` starts participant processes under: "batch" or "normal".
+inline std::string launch_scheduling(const RunRequest& rq) {
+  if (rq.sched == "batch" || rq.sched == "normal") return rq.sched;
+  return rq.pace > 0 ? "normal" : "batch";
+}
 
 // Steps granted at once (protocol::CoordinatorRules::window), 1..topics::kMaxWindow (the data
 // topics' depth is sized for it). `requested` 0 picks kDefaultWindow; paced runs always get 1
