@@ -20,25 +20,82 @@ namespace fs = std::filesystem;
 
 namespace cosim {
 
-std::optional<nlohmann::json> run_bench_case(const std::string& bin, const std::string& scenario,
-                                             const BenchRequest& rq, const char* vendor,
-                                             const std::vector<std::string>& sets,
-                                             const fs::path& dir, const char* label,
-                                             const std::vector<std::string>& options) {
+namespace {
+
+// cmg_step_bench's time of one closed-loop step of cmg_initial_state's models, µs.
+std::optional<double> run_cmg_step_bench(const std::string& bin) {
+  const ShellResult r =
+      run_shell(bin + "/cmg_step_bench --benchmark_format=json --benchmark_min_time=0.5", false);
+  try {
+    const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+    return j.at("benchmarks").at(0).at("real_time").get<double>();
+  } catch (const std::exception&) {
+    std::printf("  cmg_step_bench FAILED (exit %d): %s\n", r.exit_code, r.output.c_str());
+    return std::nullopt;
+  }
+}
+
+// The shell command of one bench case, its output into DIR.out.
+std::string bench_case_command(const std::string& bin, const std::string& scenario,
+                               const BenchRequest& rq, const char* vendor,
+                               const std::vector<std::string>& sets, const fs::path& dir,
+                               const std::vector<std::string>& options) {
   std::string cmd = bin + "/cosim run " + scenario + " --quiet " + placement_flags(vendor) +
                     " --out " + dir.string() + " --set duration=" + std::to_string(rq.steps * 5) +
                     "ms";
   for (const auto& o : options) cmd += " " + o;
   for (const auto& set : sets) cmd += " --set '" + set + "'";
-  cmd += " > " + dir.string() + ".out 2>&1";
-  fs::create_directories(dir);
-  const int st = run_shell(cmd, false).exit_code;
+  return cmd + " > " + dir.string() + ".out 2>&1";
+}
+
+// The manifest of a finished bench case, or nothing (printed as failed under `label`).
+std::optional<nlohmann::json> bench_case_manifest(const fs::path& dir, int exit_code,
+                                                  const char* label) {
   std::ifstream in(dir / "manifest.json");
-  if (!in || st != 0) {
-    std::printf("  %-22s FAILED (exit %d), see %s.out\n", label, st, dir.c_str());
+  if (!in || exit_code != 0) {
+    std::printf("  %-22s FAILED (exit %d), see %s.out\n", label, exit_code, dir.c_str());
     return std::nullopt;
   }
   return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+std::optional<nlohmann::json> run_bench_case(const std::string& bin, const std::string& scenario,
+                                             const BenchRequest& rq, const char* vendor,
+                                             const std::vector<std::string>& sets,
+                                             const fs::path& dir, const char* label,
+                                             const std::vector<std::string>& options) {
+  fs::create_directories(dir);
+  const int st =
+      run_shell(bench_case_command(bin, scenario, rq, vendor, sets, dir, options), false).exit_code;
+  return bench_case_manifest(dir, st, label);
+}
+
+std::optional<std::vector<nlohmann::json>> run_concurrent_bench_cases(
+    const std::string& bin, const std::string& scenario, const BenchRequest& rq, const char* vendor,
+    int copies, const fs::path& dir_prefix, const char* label) {
+  // One shell starts every copy in the background and waits for all; each copy's exit code
+  // goes to DIR.rc, since `wait` alone returns only the last one's.
+  std::string cmd;
+  std::vector<fs::path> dirs;
+  for (int i = 0; i < copies; ++i) {
+    const fs::path dir = dir_prefix.string() + "_" + std::to_string(i);
+    fs::create_directories(dir);
+    cmd += "( " + bench_case_command(bin, scenario, rq, vendor, {}, dir, {}) + "; echo $? > " +
+           dir.string() + ".rc ) & ";
+    dirs.push_back(dir);
+  }
+  run_shell(cmd + "wait", false);
+  std::vector<nlohmann::json> manifests;
+  for (const auto& dir : dirs) {
+    int rc = -1;
+    std::ifstream(dir.string() + ".rc") >> rc;
+    auto m = bench_case_manifest(dir, rc, label);
+    if (!m) return std::nullopt;
+    manifests.push_back(std::move(*m));
+  }
+  return manifests;
 }
 
 std::optional<nlohmann::json> run_pingpong(const std::string& bin, const char* ping,
@@ -338,17 +395,24 @@ int run_bench(const BenchRequest& rq) {
   }
   {
     // What a step of the chain cannot go below here, whatever runs it: three one-way hops (the
-    // 3-process ring of (a)). The rest of the target's period is all there is for the models,
-    // DDS and the runtime.
+    // 3-process ring of (a)) and the models' own work (cmg_step_bench: the plant's CVODE step
+    // and the law, no runtime). The rest of the target's period is all there is for DDS, the
+    // runtime and the recording.
+    const auto models = run_cmg_step_bench(bin);
+    if (!models) return 1;
     const double period = 1e6 / target.at("cyclone");
+    const double floor = ring[3] + *models;
     std::printf(
-        "  floor: the chain plant -> sensor -> controller is 3 one-way hops a step; the ring of 3 "
-        "processes of (a) takes %.1f us (no DDS, no computation: at most %.0f steps/s), which "
-        "leaves %.1f us of cyclone's %.1f us target period for the models, DDS and the runtime\n",
-        ring[3], 1e6 / ring[3], period - ring[3], period);
+        "  floor of a step: 3 one-way hops (the ring of 3 processes of (a), no DDS) %.1f us + the "
+        "models' own step (cmg_step_bench: plant + law, no runtime) %.1f us = %.1f us, at most "
+        "%.0f steps/s; of cyclone's %.1f us target period that leaves %.1f us for DDS, the "
+        "runtime and the recording\n",
+        ring[3], *models, floor, 1e6 / floor, period, period - floor);
     report["initial_state"]["floor"] = {{"udp_ring_3_us", ring[3]},
-                                        {"max_steps_per_s", 1e6 / ring[3]},
-                                        {"left_of_cyclone_target_us", period - ring[3]}};
+                                        {"models_us", *models},
+                                        {"floor_us", floor},
+                                        {"max_steps_per_s", 1e6 / floor},
+                                        {"left_of_cyclone_target_us", period - floor}};
   }
   // (f) Scaling: N plant/sensor/controller triples and a recorder in one run (cyclone, default
   // window); the cost per step per participant should stay flat (linear growth in N).
@@ -356,12 +420,17 @@ int run_bench(const BenchRequest& rq) {
   // The cost of a step is the marginal one, (wall of 2S steps - wall of S steps) / S: with 25
   // processes, discovery goes on for about a second after every participant is ready, and runs
   // of a few thousand steps would count it as stepping.
+  // The baseline: N separate runs of one triple at once, as many processes doing the same work
+  // with no protocol between the triples. What one run adds over them is the protocol's growth;
+  // what they show themselves is the machine's (2 CPUs taking turns among more processes).
   std::printf(
-      "(f) scaling (cyclone): N CMG plant/sensor/controller triples + a recorder; and the same "
-      "in-process; us/step = (wall of 2S steps - wall of S steps) / S\n");
-  std::printf("  %-8s %13s %7s %10s %12s %18s %20s %20s\n", "triples", "participants", "S",
-              "us/step", "steps/s", "step / round trip", "us/step/participant",
-              "inproc us/st/part");
+      "(f) scaling (cyclone): N CMG plant/sensor/controller triples + a recorder; the same "
+      "in-process; and N separate runs of 1 triple at once (the machine's own growth); us/step = "
+      "(wall of 2S steps - wall of S steps) / S\n");
+  std::printf("  %-8s %13s %7s %10s %12s %18s %20s %20s %20s %9s\n", "triples", "participants", "S",
+              "us/step", "steps/s", "step / round trip", "us/step/participant", "inproc us/st/part",
+              "apart us/st/part", "vs apart");
+  const fs::path one_triple = scratch / "triples_1.yaml";
   for (const int n : {1, 2, 4, 8}) {
     const fs::path file = scratch / ("triples_" + std::to_string(n) + ".yaml");
     {
@@ -397,20 +466,53 @@ int run_bench(const BenchRequest& rq) {
       if (wall_b <= wall_a) return wall_b / longer.steps;
       return (wall_b - wall_a) / shorter.steps;
     };
+    // The same for N runs of one triple at once: the mean of their walls. Longer runs (S =
+    // half the loop's steps, whatever N): the runs start stepping at slightly different times,
+    // and over a short run that skew (about half a second with 8) would pass for stepping
+    // alone.
+    BenchRequest apart_shorter = rq;
+    apart_shorter.steps = std::max(1000, rq.steps / 2);
+    BenchRequest apart_longer = apart_shorter;
+    apart_longer.steps = 2 * apart_shorter.steps;
+    auto apart_marginal_s = [&]() -> std::optional<double> {
+      const std::string name = "apart_" + std::to_string(n);
+      auto mean_wall = [&](const BenchRequest& r, const std::string& tag) -> std::optional<double> {
+        const auto runs = run_concurrent_bench_cases(bin, one_triple.string(), r, "cyclone", n,
+                                                     scratch / (name + tag), "apart");
+        if (!runs) return std::nullopt;
+        double sum = 0;
+        for (const auto& m : *runs) sum += m["wall_s"].get<double>();
+        return sum / n;
+      };
+      const auto a = mean_wall(apart_shorter, "_s");
+      if (!a) return std::nullopt;
+      const auto b = mean_wall(apart_longer, "_2s");
+      if (!b) return std::nullopt;
+      if (*b <= *a) return *b / apart_longer.steps;
+      return (*b - *a) / apart_shorter.steps;
+    };
     const auto dds = marginal_s("cyclone");
     if (!dds) return 1;
     const auto inproc = marginal_s("inproc");
     if (!inproc) return 1;
+    const auto apart = apart_marginal_s();
+    if (!apart) return 1;
     const int participants = 3 * n + 1;
-    std::printf("  %-8d %13d %7d %10.1f %12.0f %18.2f %20.1f %20.1f\n", n, participants,
-                shorter.steps, 1e6 * *dds, 1.0 / *dds, 1e6 * *dds / rtt["cyclone"],
-                1e6 * *dds / participants, 1e6 * *inproc / participants);
+    const double per_participant = 1e6 * *dds / participants;
+    // N runs of 4 participants each (3 + their recorder), stepping side by side.
+    const double apart_per_participant = 1e6 * *apart / (4.0 * n);
+    std::printf("  %-8d %13d %7d %10.1f %12.0f %18.2f %20.1f %20.1f %20.1f %8.2fx\n", n,
+                participants, shorter.steps, 1e6 * *dds, 1.0 / *dds, 1e6 * *dds / rtt["cyclone"],
+                per_participant, 1e6 * *inproc / participants, apart_per_participant,
+                per_participant / apart_per_participant);
     report["scaling"][std::to_string(n)] = {
         {"participants", participants},
         {"steps", shorter.steps},
         {"steps_per_s", 1.0 / *dds},
-        {"us_per_step_per_participant", 1e6 * *dds / participants},
-        {"inproc_us_per_step_per_participant", 1e6 * *inproc / participants}};
+        {"us_per_step_per_participant", per_participant},
+        {"inproc_us_per_step_per_participant", 1e6 * *inproc / participants},
+        {"apart_us_per_step_per_participant", apart_per_participant},
+        {"ratio_to_apart", per_participant / apart_per_participant}};
   }
   std::ofstream(scratch / "bench.json") << report.dump(2) << "\n";
   std::printf("figures written to %s\n", (scratch / "bench.json").c_str());

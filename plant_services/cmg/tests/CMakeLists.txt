@@ -14,3 +14,9 @@ cosim_add_test(NAME cmg_model_fidelity_reference_test LABEL reference
 cosim_add_test(NAME step_segments_test LABEL unit
   SOURCES step_segments_test.cpp
   LIBS cosim_cmg_model)
+
+# The models' own cost of a step of cmg_initial_state.yaml (plant + law, no runtime): a
+# benchmark executable (not a test), read by `cosim bench` (e).
+add_executable(cmg_step_bench cmg_step_bench.cpp)
+target_link_libraries(cmg_step_bench PRIVATE cosim_cmg_model cosim_cmg_time_optimal_law
+                                             benchmark::benchmark cosim_warnings)

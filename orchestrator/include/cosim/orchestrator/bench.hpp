@@ -27,6 +27,12 @@ std::optional<nlohmann::json> run_bench_case(const std::string& bin, const std::
                                              const std::filesystem::path& dir, const char* label,
                                              const std::vector<std::string>& options = {});
 
+// `copies` runs of the same case at once (each into DIR_PREFIX_i, its own run id): their
+// manifests, or nothing if any failed (printed under `label`).
+std::optional<std::vector<nlohmann::json>> run_concurrent_bench_cases(
+    const std::string& bin, const std::string& scenario, const BenchRequest& rq, const char* vendor,
+    int copies, const std::filesystem::path& dir_prefix, const char* label);
+
 // Measures (a) the DDS round trip between two processes per vendor pair and (b) the lock-step
 // rate of the demo loop per vendor, and prints both with their ratio. Returns an exit code.
 int run_bench(const BenchRequest& request);
