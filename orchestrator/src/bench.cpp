@@ -446,9 +446,11 @@ int run_bench(const BenchRequest& rq) {
       }
       y << "  recorder: {service: recorder}\n";
     }
-    // Fewer steps for the bigger runs: the figure is a rate.
+    // Half the loop's steps whatever N: shorter runs of 25 processes (a few seconds) measured
+    // up to 1.4x off their steady rate (the single run and the separate ones alike, each its
+    // own way: discovery still settling, runs starting their steps at different times).
     BenchRequest shorter = rq;
-    shorter.steps = std::max(1000, rq.steps / n);
+    shorter.steps = std::max(1000, rq.steps / 2);
     BenchRequest longer = shorter;
     longer.steps = 2 * shorter.steps;
     // Seconds per step between the two runs' lengths, for one placement.
@@ -466,14 +468,7 @@ int run_bench(const BenchRequest& rq) {
       if (wall_b <= wall_a) return wall_b / longer.steps;
       return (wall_b - wall_a) / shorter.steps;
     };
-    // The same for N runs of one triple at once: the mean of their walls. Longer runs (S =
-    // half the loop's steps, whatever N): the runs start stepping at slightly different times,
-    // and over a short run that skew (about half a second with 8) would pass for stepping
-    // alone.
-    BenchRequest apart_shorter = rq;
-    apart_shorter.steps = std::max(1000, rq.steps / 2);
-    BenchRequest apart_longer = apart_shorter;
-    apart_longer.steps = 2 * apart_shorter.steps;
+    // The same for N runs of one triple at once: the mean of their walls.
     auto apart_marginal_s = [&]() -> std::optional<double> {
       const std::string name = "apart_" + std::to_string(n);
       auto mean_wall = [&](const BenchRequest& r, const std::string& tag) -> std::optional<double> {
@@ -484,12 +479,12 @@ int run_bench(const BenchRequest& rq) {
         for (const auto& m : *runs) sum += m["wall_s"].get<double>();
         return sum / n;
       };
-      const auto a = mean_wall(apart_shorter, "_s");
+      const auto a = mean_wall(shorter, "_s");
       if (!a) return std::nullopt;
-      const auto b = mean_wall(apart_longer, "_2s");
+      const auto b = mean_wall(longer, "_2s");
       if (!b) return std::nullopt;
-      if (*b <= *a) return *b / apart_longer.steps;
-      return (*b - *a) / apart_shorter.steps;
+      if (*b <= *a) return *b / longer.steps;
+      return (*b - *a) / shorter.steps;
     };
     const auto dds = marginal_s("cyclone");
     if (!dds) return 1;
