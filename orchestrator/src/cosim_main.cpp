@@ -54,7 +54,8 @@ void add_run_options(CLI::App& cmd, cosim::RunRequest& rq, std::vector<std::stri
       ->check(CLI::PositiveNumber);
   cmd.add_option("--sched", rq.sched,
                  "POLICY of the participant processes: batch (Linux SCHED_BATCH: no wake-up "
-                 "preemption, 3-5 % faster here) | normal | auto = batch unless --pace")
+                 "preemption, 3-5 % faster here) | normal | auto = batch, but normal with --pace "
+                 "or standbys")
       ->check(CLI::IsMember({"auto", "batch", "normal"}))
       ->capture_default_str();
   cmd.add_option("--pace", rq.pace,

@@ -351,7 +351,7 @@ int execute_run(const RunRequest& rq) {
   if (rq.inproc)
     manifest["placement"] = "inproc";
   else
-    manifest["scheduling"] = launch_scheduling(rq);
+    manifest["scheduling"] = launch_scheduling(rq, sc.has_standbys());
   manifest["orchestrator"] = {{"pid", getpid()}, {"dds", to_string(own_vendor)}};
   manifest["events"] = nlohmann::json::array();
 
@@ -414,7 +414,7 @@ int execute_run(const RunRequest& rq) {
     launcher = std::move(t);
   } else {
     auto p = std::make_unique<ProcessLauncher>();
-    if (launch_scheduling(rq) == "batch") p->use_batch_scheduling();
+    if (launch_scheduling(rq, sc.has_standbys()) == "batch") p->use_batch_scheduling();
     processes = p.get();
     launcher = std::move(p);
   }

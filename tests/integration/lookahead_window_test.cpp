@@ -119,6 +119,8 @@ TEST(LookaheadWindow, PacedRunsKeepStrictLockStep) {
   r = run_cosim({"run", scenario("cmg_swap"), "--out", swap, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_manifest(swap)["window"], 32) << "standbys too";
+  EXPECT_EQ(read_manifest(swap)["scheduling"], "normal")
+      << "a sample with two consumers: under batch the active one waits for the second send";
 }
 
 TEST(LookaheadWindow, AWindowPastTheDataTopicsDepthIsRefused) {

@@ -30,16 +30,20 @@ struct RunRequest {
   // --security DIR: DDS-Security with the identities of `cosim pki init DIR` (overrides the
   // scenario's `security: {dir}`).
   std::string security_dir;
-  // --sched: how launched participants are scheduled. auto = batch for unpaced runs (a
-  // throughput job: no wake-up preemption, docs/performance.md), normal for paced ones (their
-  // wake-ups are deadlines); batch | normal force one.
+  // --sched: how launched participants are scheduled; batch | normal force one, auto picks
+  // (launch_scheduling).
   std::string sched = "auto";
 };
 
 // The Linux policy `cosim run` starts participant processes under: "batch" or "normal".
-inline std::string launch_scheduling(const RunRequest& rq) {
+// auto: batch (no wake-up preemption: a producer runs on to its own wait instead of being
+// preempted by the consumer it woke; +3-5 % on every vendor, docs/performance.md), except for
+// paced runs (their wake-ups are deadlines) and runs with standbys (a sample then has two
+// consumers, and the active one, woken first, would wait for its producer's second send: -4 %
+// measured there).
+inline std::string launch_scheduling(const RunRequest& rq, bool has_standbys) {
   if (rq.sched == "batch" || rq.sched == "normal") return rq.sched;
-  return rq.pace > 0 ? "normal" : "batch";
+  return rq.pace > 0 || has_standbys ? "normal" : "batch";
 }
 
 // Steps granted at once (protocol::CoordinatorRules::window), 1..topics::kMaxWindow (the data
