@@ -259,15 +259,23 @@ int run_bench(const BenchRequest& rq) {
   // The kernel's share, with no DDS: a raw UDP round trip, and a ring of 3 processes, the
   // transport floor under the plant -> sensor -> controller chain of (b) and (e).
   std::map<int, double> ring;
+  // The best of 5 rings (by median): where the scheduler places the processes moves a ring's
+  // median from 28 to 59 us between runs, and a floor is what the machine can do.
+  constexpr int kRings = 5;
   for (const int hops : {2, 3}) {
-    const auto j = run_udp_ring(bin, hops, rq.pings);
-    if (!j) return 1;
-    ring[hops] = (*j)["rtt_us_median"].get<double>();
-    std::printf("  %-8s %-25s median %7.1f us  mean %7.1f us  p99 %7.1f us\n",
+    std::optional<nlohmann::json> best;
+    for (int r = 0; r < kRings; ++r) {
+      const auto j = run_udp_ring(bin, hops, rq.pings);
+      if (!j) return 1;
+      if (!best || (*j)["rtt_us_median"].get<double>() < (*best)["rtt_us_median"].get<double>())
+        best = j;
+    }
+    ring[hops] = (*best)["rtt_us_median"].get<double>();
+    std::printf("  %-8s %-25s median %7.1f us  mean %7.1f us  p99 %7.1f us  (best of %d)\n",
                 hops == 2 ? "udp" : "udp ring",
                 hops == 2 ? "2 processes, no DDS" : "3 processes, no DDS", ring[hops],
-                (*j)["rtt_us_mean"].get<double>(), (*j)["rtt_us_p99"].get<double>());
-    report["udp_ring"][std::to_string(hops)] = *j;
+                (*best)["rtt_us_mean"].get<double>(), (*best)["rtt_us_p99"].get<double>(), kRings);
+    report["udp_ring"][std::to_string(hops)] = *best;
   }
   std::printf("(b) lock-step loop: orchestrator + plant + sensor + controller, recording off\n");
   std::printf("  %-8s %10s %12s %14s %18s\n", "vendor", "us/step", "steps/s", "round trip us",
