@@ -98,31 +98,34 @@ std::optional<std::vector<nlohmann::json>> run_concurrent_bench_cases(
   return manifests;
 }
 
-std::optional<nlohmann::json> run_pingpong(const std::string& bin, const char* ping,
-                                           const char* echo, int count, int size,
-                                           const char* label) {
-  const ShellResult r =
-      run_shell(bin + "/cosim_pingpong --ping-dds " + ping + " --echo-dds " + echo + " --count " +
-                    std::to_string(count) + " --size " + std::to_string(size),
-                false);
+namespace {
+
+// The JSON object a measuring tool (cosim_pingpong, cosim_udp_ring) printed, or nothing (the
+// failure printed under `label`).
+std::optional<nlohmann::json> tool_json(const std::string& command, const std::string& label) {
+  const ShellResult r = run_shell(command, false);
   try {
     return nlohmann::json::parse(r.output.substr(r.output.find('{')));
   } catch (const std::exception&) {
-    std::printf("  %-8s FAILED (exit %d): %s\n", label, r.exit_code, r.output.c_str());
+    std::printf("  %-8s FAILED (exit %d): %s\n", label.c_str(), r.exit_code, r.output.c_str());
     return std::nullopt;
   }
 }
 
+}  // namespace
+
+std::optional<nlohmann::json> run_pingpong(const std::string& bin, const char* ping,
+                                           const char* echo, int count, int size,
+                                           const char* label) {
+  return tool_json(bin + "/cosim_pingpong --ping-dds " + ping + " --echo-dds " + echo +
+                       " --count " + std::to_string(count) + " --size " + std::to_string(size),
+                   label);
+}
+
 std::optional<nlohmann::json> run_udp_ring(const std::string& bin, int hops, int rounds) {
-  const ShellResult r = run_shell(bin + "/cosim_udp_ring --hops " + std::to_string(hops) +
-                                      " --rounds " + std::to_string(rounds),
-                                  false);
-  try {
-    return nlohmann::json::parse(r.output.substr(r.output.find('{')));
-  } catch (const std::exception&) {
-    std::printf("  udp ring of %d FAILED (exit %d): %s\n", hops, r.exit_code, r.output.c_str());
-    return std::nullopt;
-  }
+  return tool_json(bin + "/cosim_udp_ring --hops " + std::to_string(hops) + " --rounds " +
+                       std::to_string(rounds),
+                   "udp ring of " + std::to_string(hops));
 }
 
 namespace {

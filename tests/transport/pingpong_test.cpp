@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -24,13 +25,19 @@ std::string pair_name(const ::testing::TestParamInfo<Pair>& p) {
   return std::string(p.param.ping) + "_" + p.param.echo;
 }
 
-std::string run(const std::string& command) {
+// `command`'s exit status (pclose's) and its output.
+std::pair<int, std::string> run_with_status(const std::string& command) {
   std::string out;
   FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
+  if (pipe == nullptr) return {-1, out};
   char buf[4096];
   while (std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
-  EXPECT_EQ(pclose(pipe), 0) << command;
+  return {pclose(pipe), out};
+}
+
+std::string run(const std::string& command) {
+  const auto [status, out] = run_with_status(command);
+  EXPECT_EQ(status, 0) << command;
   return out;
 }
 
@@ -65,12 +72,8 @@ TEST_P(TransportPingPong, CarriesA256KiBSampleBothWays) {
 }
 
 TEST(TransportPingPongSize, RefusesASizeBelowTheFixedFields) {
-  FILE* pipe = popen((bin_dir() + "/cosim_pingpong --size 10 2>&1").c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
-  EXPECT_NE(pclose(pipe), 0);
+  const auto [status, out] = run_with_status(bin_dir() + "/cosim_pingpong --size 10 2>&1");
+  EXPECT_NE(status, 0);
   EXPECT_NE(out.find("--size"), std::string::npos) << out;
 }
 
@@ -91,12 +94,8 @@ TEST(UdpRing, TimesEveryRoundAroundThreeProcesses) {
 }
 
 TEST(UdpRing, RefusesARingOfOneProcess) {
-  FILE* pipe = popen((bin_dir() + "/cosim_udp_ring --hops 1 2>&1").c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
-  EXPECT_NE(pclose(pipe), 0);
+  const auto [status, out] = run_with_status(bin_dir() + "/cosim_udp_ring --hops 1 2>&1");
+  EXPECT_NE(status, 0);
   EXPECT_NE(out.find("--hops"), std::string::npos) << out;
 }
 
