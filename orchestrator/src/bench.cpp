@@ -22,17 +22,32 @@ namespace cosim {
 
 namespace {
 
-// cmg_step_bench's time of one closed-loop step of cmg_initial_state's models, µs.
-std::optional<double> run_cmg_step_bench(const std::string& bin) {
-  const ShellResult r =
-      run_shell(bin + "/cmg_step_bench --benchmark_format=json --benchmark_min_time=0.5", false);
+// The JSON object a measuring tool (cosim_pingpong, cosim_udp_ring, cmg_step_bench) printed,
+// or nothing (the failure printed under `label`).
+std::optional<nlohmann::json> tool_json(const std::string& command, const std::string& label) {
+  const ShellResult r = run_shell(command, false);
   try {
-    const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
-    return j.at("benchmarks").at(0).at("real_time").get<double>();
+    return nlohmann::json::parse(r.output.substr(r.output.find('{')));
   } catch (const std::exception&) {
-    std::printf("  cmg_step_bench FAILED (exit %d): %s\n", r.exit_code, r.output.c_str());
+    std::printf("  %-8s FAILED (exit %d): %s\n", label.c_str(), r.exit_code, r.output.c_str());
     return std::nullopt;
   }
+}
+
+// cmg_step_bench's time of one closed-loop step of cmg_initial_state's models, µs.
+std::optional<double> run_cmg_step_bench(const std::string& bin) {
+  const auto j = tool_json(bin + "/cmg_step_bench --benchmark_format=json --benchmark_min_time=0.5",
+                           "cmg_step_bench");
+  if (!j) return std::nullopt;
+  return j->at("benchmarks").at(0).at("real_time").get<double>();
+}
+
+// Seconds per step between a run of `shorter` steps and one of `longer` (their walls); a noisy
+// pair that comes out the wrong way round gives the longer run's own rate, start included.
+double marginal_step_s(double wall_shorter, double wall_longer, const BenchRequest& shorter,
+                       const BenchRequest& longer) {
+  if (wall_longer <= wall_shorter) return wall_longer / longer.steps;
+  return (wall_longer - wall_shorter) / shorter.steps;
 }
 
 // The shell command of one bench case, its output into DIR.out.
@@ -97,22 +112,6 @@ std::optional<std::vector<nlohmann::json>> run_concurrent_bench_cases(
   }
   return manifests;
 }
-
-namespace {
-
-// The JSON object a measuring tool (cosim_pingpong, cosim_udp_ring) printed, or nothing (the
-// failure printed under `label`).
-std::optional<nlohmann::json> tool_json(const std::string& command, const std::string& label) {
-  const ShellResult r = run_shell(command, false);
-  try {
-    return nlohmann::json::parse(r.output.substr(r.output.find('{')));
-  } catch (const std::exception&) {
-    std::printf("  %-8s FAILED (exit %d): %s\n", label.c_str(), r.exit_code, r.output.c_str());
-    return std::nullopt;
-  }
-}
-
-}  // namespace
 
 std::optional<nlohmann::json> run_pingpong(const std::string& bin, const char* ping,
                                            const char* echo, int count, int size,
@@ -457,9 +456,10 @@ int run_bench(const BenchRequest& rq) {
       }
       y << "  recorder: {service: recorder}\n";
     }
-    // Half the loop's steps whatever N: shorter runs of 25 processes (a few seconds) measured
-    // up to 1.4x off their steady rate (the single run and the separate ones alike, each its
-    // own way: discovery still settling, runs starting their steps at different times).
+    // Half the loop's steps whatever N: with the 2,500 and 5,000 steps given to 8 triples
+    // before, 8 separate runs' start times' skew passed for stepping (their figure 12 % below
+    // the one of 10,000 and 20,000), and a single run of 25 processes still had discovery
+    // settling.
     BenchRequest shorter = rq;
     shorter.steps = std::max(1000, rq.steps / 2);
     BenchRequest longer = shorter;
@@ -473,11 +473,8 @@ int run_bench(const BenchRequest& rq) {
       const auto b = run_bench_case(bin, file.string(), longer, placement, {},
                                     scratch / (name + "_2s"), "triples", {});
       if (!b) return std::nullopt;
-      const double wall_a = (*a)["wall_s"].get<double>(), wall_b = (*b)["wall_s"].get<double>();
-      // A noisy pair of short runs can come out the wrong way round: then the longer run's
-      // own rate, start included.
-      if (wall_b <= wall_a) return wall_b / longer.steps;
-      return (wall_b - wall_a) / shorter.steps;
+      return marginal_step_s((*a)["wall_s"].get<double>(), (*b)["wall_s"].get<double>(), shorter,
+                             longer);
     };
     // The same for N runs of one triple at once: the mean of their walls.
     auto apart_marginal_s = [&]() -> std::optional<double> {
@@ -494,8 +491,7 @@ int run_bench(const BenchRequest& rq) {
       if (!a) return std::nullopt;
       const auto b = mean_wall(longer, "_2s");
       if (!b) return std::nullopt;
-      if (*b <= *a) return *b / longer.steps;
-      return (*b - *a) / shorter.steps;
+      return marginal_step_s(*a, *b, shorter, longer);
     };
     const auto dds = marginal_s("cyclone");
     if (!dds) return 1;

@@ -348,10 +348,11 @@ int execute_run(const RunRequest& rq) {
   manifest["window"] = copts.window;
   // Threads of this process over the in-process transport: their messages are on this
   // process's stderr, there are no RUN_DIR/logs (README, "In-process runs").
+  const std::string scheduling = launch_scheduling(rq, sc.has_standbys());
   if (rq.inproc)
     manifest["placement"] = "inproc";
   else
-    manifest["scheduling"] = launch_scheduling(rq, sc.has_standbys());
+    manifest["scheduling"] = scheduling;
   manifest["orchestrator"] = {{"pid", getpid()}, {"dds", to_string(own_vendor)}};
   manifest["events"] = nlohmann::json::array();
 
@@ -414,7 +415,7 @@ int execute_run(const RunRequest& rq) {
     launcher = std::move(t);
   } else {
     auto p = std::make_unique<ProcessLauncher>();
-    if (launch_scheduling(rq, sc.has_standbys()) == "batch") p->use_batch_scheduling();
+    if (scheduling == "batch") p->use_batch_scheduling();
     processes = p.get();
     launcher = std::move(p);
   }

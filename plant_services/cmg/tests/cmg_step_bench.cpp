@@ -18,14 +18,6 @@ CmgState initial_state() {
   return x;
 }
 
-CmgMeasurement measured(const CmgState& x) {
-  CmgMeasurement y{};
-#define COSIM_COPY_FIELD(f) y.f = x.f;
-  COSIM_CMG_STATE_FIELDS(COSIM_COPY_FIELD)
-#undef COSIM_COPY_FIELD
-  return y;
-}
-
 // One iteration = one step of the closed loop along the scenario's own trajectory (20,000
 // steps of 5 ms, then from the start again), so the integrator meets the same switching of
 // the law as the co-simulation does.
@@ -35,16 +27,16 @@ void BM_ClosedLoopStep(benchmark::State& state) {
   constexpr double h = 0.005;
   constexpr int kSteps = 20000;
   CmgState x = initial_state();
-  CmgCommand u = law.compute(measured(x));
+  CmgCommand u = law.compute(to_measurement(x));
   int k = 0;
   for (auto _ : state) {
     x = plant.step(x, u, CmgDisturbance{}, k * h, h);
-    u = law.compute(measured(x));
+    u = law.compute(to_measurement(x));
     benchmark::DoNotOptimize(u);
     if (++k == kSteps) {
       k = 0;
       x = initial_state();
-      u = law.compute(measured(x));
+      u = law.compute(to_measurement(x));
     }
   }
 }
