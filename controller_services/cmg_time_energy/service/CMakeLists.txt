@@ -1,0 +1,6 @@
+# The service (its entry, linked by its executable and by `cosim run --inproc`) and its executable.
+add_library(cosim_service_cmg_time_energy STATIC cmg_time_energy_service.cpp)
+target_link_libraries(cosim_service_cmg_time_energy PUBLIC cosim_service_entries
+  PRIVATE cosim_cmg_time_energy_law cosim_cmg_law_service cosim_warnings)
+add_executable(cmg_time_energy cmg_time_energy_main.cpp)
+target_link_libraries(cmg_time_energy PRIVATE cosim_service_cmg_time_energy cosim_warnings)
