@@ -6,6 +6,7 @@ add_library(cosim_orchestrator
   src/cmg_run_metrics.cpp
   src/tendon_run_metrics.cpp
   src/run_directory.cpp
+  src/run_metrics.cpp
   src/run_session.cpp
   src/bench.cpp
   src/sweep_bench.cpp

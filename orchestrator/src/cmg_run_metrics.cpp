@@ -1,6 +1,8 @@
 #include "cosim/orchestrator/cmg_run_metrics.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <vector>
 
@@ -118,6 +120,58 @@ nlohmann::json CmgRunMetrics::to_json() const {
   j["energy_eq25"] = energy_eq25 ? nlohmann::json(*energy_eq25) : nlohmann::json(nullptr);
   j["saturation_events"] = saturation_events ? *saturation_events : nlohmann::json(nullptr);
   return j;
+}
+
+std::optional<nlohmann::json> cmg_metrics_for_run(const Scenario& sc,
+                                                  const std::filesystem::path& dir) {
+  for (const auto& p : sc.participants) {
+    if (p.service != "cmg_plant") continue;
+    const std::filesystem::path state_csv = dir / (p.name + ".state.csv");
+    if (!std::filesystem::exists(state_csv)) return std::nullopt;
+    nlohmann::json metrics = nlohmann::json::object();
+    try {
+      CmgMetricsOptions mo;
+      mo.settle_radius = sc.metrics.get_double("settle_radius", mo.settle_radius);
+      mo.after_s = sc.metrics.get_double("after", mo.after_s);
+      mo.k_time = sc.metrics.get_double("k", mo.k_time);
+      const CsvTable state = read_csv_table(state_csv.string());
+      std::optional<CsvTable> command;
+      if (const InputWire* w = p.find_input("command")) {
+        const std::filesystem::path cmd_csv = dir / (w->signal() + ".csv");
+        if (std::filesystem::exists(cmd_csv)) command = read_csv_table(cmd_csv.string());
+      }
+      std::optional<CsvTable> saturation;
+      const std::filesystem::path sat_csv = dir / (p.name + ".saturation.csv");
+      if (std::filesystem::exists(sat_csv)) saturation = read_csv_table(sat_csv.string());
+      metrics = compute_cmg_metrics(state, command ? &*command : nullptr, mo,
+                                    saturation ? &*saturation : nullptr)
+                    .to_json();
+      metrics["settle_radius"] = mo.settle_radius;
+      metrics["signal"] = p.name + ".state";
+    } catch (const std::exception& e) {
+      metrics["error"] = e.what();
+    }
+    return metrics;
+  }
+  return std::nullopt;
+}
+
+void print_cmg_summary(const nlohmann::json& x) {
+  if (!x.is_object() || !x.contains("final_theta_x")) return;
+  std::printf("final        theta_x = %.3e rad, theta_y = %.3e rad, theta_z = %.3e rad\n",
+              x["final_theta_x"].get<double>(), x["final_theta_y"].get<double>(),
+              x["final_theta_z"].get<double>());
+  if (x["settle_time_s"].is_null())
+    std::printf("settle       not settled within radius %.1e rad\n",
+                x["settle_radius"].get<double>());
+  else
+    std::printf("settle       %.3f s to enter and stay within %.1e rad of (theta_x, theta_y) = 0\n",
+                x["settle_time_s"].get<double>(), x["settle_radius"].get<double>());
+  std::printf(
+      "peak         |theta_x| %.3e, |theta_y| %.3e rad; gimbals |theta1| %.4f, "
+      "|theta2| %.4f rad\n",
+      x["max_abs_theta_x"].get<double>(), x["max_abs_theta_y"].get<double>(),
+      x["peak_abs_theta1"].get<double>(), x["peak_abs_theta2"].get<double>());
 }
 
 }  // namespace cosim

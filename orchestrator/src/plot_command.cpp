@@ -10,6 +10,7 @@
 
 #include "cosim/core/duration.hpp"
 #include "cosim/orchestrator/gnuplot.hpp"
+#include "cosim/orchestrator/run_metrics.hpp"
 
 namespace fs = std::filesystem;
 
@@ -159,10 +160,14 @@ std::vector<PlotPanel> run_plot_panels(const std::string& run_dir,
   if (signals.empty()) throw PlotInputError(run_dir + " has no recorded signal (no SIGNAL.csv)");
   std::vector<std::string> wanted = fields;
   if (wanted.empty()) {
-    // The plant's state: every participant whose service is a plant.
+    // The plant's state: every participant whose service is a plant with run metrics.
+    const auto is_plant = [](const std::string& service) {
+      const auto& ps = run_metrics_providers();
+      return std::any_of(ps.begin(), ps.end(),
+                         [&](const RunMetricsProvider& r) { return service == r.plant_service; });
+    };
     for (const auto& p : m.value("participants", nlohmann::json::array())) {
-      const std::string svc = p.value("service", "");
-      if (svc != "cmg_plant" && svc != "tendon_plant") continue;
+      if (!is_plant(p.value("service", ""))) continue;
       const std::string sig = p.value("name", "") + ".state";
       if (std::find(signals.begin(), signals.end(), sig) != signals.end()) wanted.push_back(sig);
     }

@@ -21,17 +21,16 @@
 #include "cosim/core/security_dir.hpp"
 #include "cosim/core/signal_flag.hpp"
 #include "cosim/core/step_graph.hpp"
-#include "cosim/orchestrator/cmg_run_metrics.hpp"
 #include "cosim/orchestrator/coordinator.hpp"
 #include "cosim/orchestrator/inproc_launcher.hpp"
 #include "cosim/orchestrator/participant_command.hpp"
 #include "cosim/orchestrator/plot_command.hpp"
 #include "cosim/orchestrator/process_launcher.hpp"
 #include "cosim/orchestrator/run_directory.hpp"
+#include "cosim/orchestrator/run_metrics.hpp"
 #include "cosim/orchestrator/run_placement.hpp"
 #include "cosim/orchestrator/set_up_check.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
-#include "cosim/orchestrator/tendon_run_metrics.hpp"
 #include "cosim/service_registry/service_registry.hpp"
 
 namespace fs = std::filesystem;
@@ -135,25 +134,7 @@ void print_summary(const nlohmann::json& m, const fs::path& dir, const std::stri
                   p["worst_step"].get<long long>());
     std::printf("\n");
   }
-  if (m.contains("metrics") && m["metrics"].is_object() && m["metrics"].contains("final_theta_x")) {
-    const auto& x = m["metrics"];
-    std::printf("final        theta_x = %.3e rad, theta_y = %.3e rad, theta_z = %.3e rad\n",
-                x["final_theta_x"].get<double>(), x["final_theta_y"].get<double>(),
-                x["final_theta_z"].get<double>());
-    if (x["settle_time_s"].is_null())
-      std::printf("settle       not settled within radius %.1e rad\n",
-                  x["settle_radius"].get<double>());
-    else
-      std::printf(
-          "settle       %.3f s to enter and stay within %.1e rad of (theta_x, theta_y) = 0\n",
-          x["settle_time_s"].get<double>(), x["settle_radius"].get<double>());
-    std::printf(
-        "peak         |theta_x| %.3e, |theta_y| %.3e rad; gimbals |theta1| %.4f, "
-        "|theta2| %.4f rad\n",
-        x["max_abs_theta_x"].get<double>(), x["max_abs_theta_y"].get<double>(),
-        x["peak_abs_theta1"].get<double>(), x["peak_abs_theta2"].get<double>());
-  }
-  if (m.contains("metrics")) print_tendon_summary(m["metrics"]);
+  if (m.contains("metrics")) print_run_metrics(m["metrics"]);
   print_handovers(m["events"]);
   if (m.contains("failure"))
     std::printf("failure      %s\n", m["failure"].get<std::string>().c_str());
@@ -634,39 +615,8 @@ int execute_run(const RunRequest& rq) {
     for (const auto& s : coord->strays())
       manifest["events"].push_back(
           {{"kind", "stray"}, {"detail", "ignored samples of '" + s + "', not in the roster"}});
-    // Metrics from what is on disk: the first cmg_plant's recorded state (and its command).
-    nlohmann::json metrics = nlohmann::json::object();
-    for (const auto& p : sc.participants) {
-      if (p.service != "cmg_plant") continue;
-      const fs::path state_csv = dir / (p.name + ".state.csv");
-      if (!fs::exists(state_csv)) break;
-      try {
-        CmgMetricsOptions mo;
-        mo.settle_radius = sc.metrics.get_double("settle_radius", mo.settle_radius);
-        mo.after_s = sc.metrics.get_double("after", mo.after_s);
-        mo.k_time = sc.metrics.get_double("k", mo.k_time);
-        const CsvTable state = read_csv_table(state_csv.string());
-        std::optional<CsvTable> command;
-        if (const InputWire* w = p.find_input("command")) {
-          const fs::path cmd_csv = dir / (w->signal() + ".csv");
-          if (fs::exists(cmd_csv)) command = read_csv_table(cmd_csv.string());
-        }
-        std::optional<CsvTable> saturation;
-        const fs::path sat_csv = dir / (p.name + ".saturation.csv");
-        if (fs::exists(sat_csv)) saturation = read_csv_table(sat_csv.string());
-        metrics = compute_cmg_metrics(state, command ? &*command : nullptr, mo,
-                                      saturation ? &*saturation : nullptr)
-                      .to_json();
-        metrics["settle_radius"] = mo.settle_radius;
-        metrics["signal"] = p.name + ".state";
-      } catch (const std::exception& e) {
-        metrics["error"] = e.what();
-      }
-      break;
-    }
-    // A tendon arm move (AI Memo 617 chapter 6): the same, from the tendon plant's CSVs.
-    if (auto tendon = tendon_metrics_for_run(sc, dir, manifest["events"])) metrics = *tendon;
-    manifest["metrics"] = metrics;
+    // Metrics from what is on disk (run_metrics.hpp: one provider per plant service).
+    manifest["metrics"] = run_metrics(sc, dir, manifest["events"]);
     try {
       rundir->write_manifest(manifest.dump(2) + "\n");
     } catch (const RunDirectoryWriteError& e) {

@@ -7,7 +7,7 @@ cosim_add_test(NAME scenario_input_unit_test LABEL unit
   SOURCES scenario_input_test.cpp step_graph_scale_test.cpp
   LIBS cosim_core cosim_transport_internal)
 cosim_add_test(NAME orchestrator_unit_test LABEL unit
-  SOURCES cmg_run_metrics_test.cpp sweep_plan_test.cpp run_directory_test.cpp placement_test.cpp
+  SOURCES cmg_run_metrics_test.cpp run_metrics_test.cpp sweep_plan_test.cpp run_directory_test.cpp placement_test.cpp
     step_pacer_test.cpp service_registry_test.cpp process_launcher_test.cpp
   LIBS cosim_orchestrator)
 cosim_add_test(NAME security_documents_test LABEL unit

@@ -8,10 +8,12 @@
 // limit_cycle_period_s = the mean spacing of upward zero crossings of theta_x, counted with a
 // hysteresis of 5 % of the amplitude (theta_x must go below -5 % and then above +5 %), so chatter
 // around zero does not count; null with fewer than two crossings.
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 
 #include "cosim/core/csv_signal_file.hpp"
+#include "cosim/core/scenario.hpp"
 
 namespace cosim {
 
@@ -43,5 +45,15 @@ struct CmgRunMetrics {
 CmgRunMetrics compute_cmg_metrics(const CsvTable& state, const CsvTable* command,
                                   const CmgMetricsOptions& options,
                                   const CsvTable* saturation = nullptr);
+
+// The run's CMG metrics: the first cmg_plant participant's recorded state, with the command
+// driving it and its saturation flags when recorded (options from the scenario's `metrics`).
+// Returns nullopt when the run has no cmg_plant with a recorded state; a JSON object with
+// "error" when the metrics cannot be computed (a bad CSV).
+std::optional<nlohmann::json> cmg_metrics_for_run(const Scenario& sc,
+                                                  const std::filesystem::path& dir);
+
+// The run summary's lines for the metrics above (no-op for other metrics).
+void print_cmg_summary(const nlohmann::json& metrics);
 
 }  // namespace cosim

@@ -1,0 +1,84 @@
+// run_metrics.hpp: the manifest's metrics come from the provider of the scenario's plant, read
+// from the CSVs on disk; a run without a known plant gets an empty object.
+#include "cosim/orchestrator/run_metrics.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class RunMetrics : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("run_metrics_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void write(const std::string& file, const std::string& text) {
+    std::ofstream(dir_ / file) << text;
+  }
+  fs::path dir_;
+};
+
+constexpr const char* kCmgScenario = R"(name: m
+step: 100ms
+duration: 300ms
+participants:
+  plant: {service: cmg_plant, inputs: {command: controller.command}}
+  sensor: {service: cmg_sensor, inputs: {state: plant.state}}
+  controller: {service: cmg_time_optimal, inputs: {measurement: sensor.measurement}}
+  recorder: {service: recorder}
+metrics: {settle_radius: 1.0e-5}
+)";
+
+constexpr const char* kCmgState =
+    "step,t,theta_x,theta_x_dot,theta_y,theta_y_dot,theta_z,theta_z_dot,theta1,theta2,theta3,"
+    "theta3_dot\n"
+    "0,0,1e-4,0,0,0,0,0,0,0,0,0\n"
+    "1,0.1,1e-6,0,0,0,0,0,0.01,0,0,0\n"
+    "2,0.2,0,0,0,0,3e-6,0,0.02,0,0,0\n";
+
+}  // namespace
+
+TEST_F(RunMetrics, TheCmgPlantsRecordedStateGivesTheCmgMetrics) {
+  write("plant.state.csv", kCmgState);
+  const auto m = cosim::run_metrics(cosim::parse_scenario(kCmgScenario, "m.yaml"), dir_,
+                                    nlohmann::json::array());
+  EXPECT_EQ(m.value("signal", ""), "plant.state");
+  EXPECT_DOUBLE_EQ(m.at("final_theta_z").get<double>(), 3e-6);
+  EXPECT_DOUBLE_EQ(m.at("settle_time_s").get<double>(), 0.1);  // enter and stay from row 1
+  EXPECT_DOUBLE_EQ(m.at("settle_radius").get<double>(), 1e-5);
+}
+
+TEST_F(RunMetrics, ABadCsvIsAnErrorInTheMetricsNotAFailedRun) {
+  write("plant.state.csv", "step,t,theta_x\n0,0,1e-4\n");  // columns missing
+  const auto m = cosim::run_metrics(cosim::parse_scenario(kCmgScenario, "m.yaml"), dir_,
+                                    nlohmann::json::array());
+  ASSERT_TRUE(m.contains("error"));
+  EXPECT_NE(m["error"].get<std::string>().find("theta_y"), std::string::npos) << m.dump();
+}
+
+TEST_F(RunMetrics, NoRecordedPlantStateIsAnEmptyObject) {
+  // Aborted before the recorder wrote anything: nothing to measure.
+  const auto m = cosim::run_metrics(cosim::parse_scenario(kCmgScenario, "m.yaml"), dir_,
+                                    nlohmann::json::array());
+  EXPECT_TRUE(m.is_object());
+  EXPECT_TRUE(m.empty()) << m.dump();
+}
+
+TEST(RunMetricsProviders, OnePerPlantServiceAndEachPrintsOnlyItsOwn) {
+  const auto& ps = cosim::run_metrics_providers();
+  ASSERT_EQ(ps.size(), 2u);
+  EXPECT_STREQ(ps[0].plant_service, "tendon_plant");
+  EXPECT_STREQ(ps[1].plant_service, "cmg_plant");
+  // A tendon provider's printer given CMG metrics (and the reverse) prints nothing.
+  ::testing::internal::CaptureStdout();
+  ps[0].print(nlohmann::json{{"final_theta_x", 0.0}});
+  ps[1].print(nlohmann::json{{"final_error", 0.0}, {"target_theta", 0.0}});
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
+}
