@@ -1,6 +1,7 @@
 #include "cosim/core/channel_settings.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -27,17 +28,27 @@ bool set(const Settings& s, const std::string& key) {
   return s.has(key) && !s.node()[key].IsNull();
 }
 
-// A time in seconds: a duration with its unit (2ms, 250us) or a plain number of seconds.
+// A time in seconds: a duration with its unit (2ms, 250us) or a plain number of seconds. A
+// plain number is always seconds (2 and 2.5 alike), never parse_duration's bare nanoseconds.
 double seconds_of(const Settings& s, const std::string& key) {
   if (!s.has(key)) s.fail(key, "is missing");
   const std::string text = s.get_string(key, "");
-  try {
-    return static_cast<double>(parse_duration(text)) * 1e-9;
-  } catch (const std::invalid_argument&) {
-  }
-  const double v = s.get_double(key, 0.0);
-  if (v < 0) s.fail(key, "must be >= 0 (a duration such as 2ms, or seconds), got " + text);
-  return v;
+  const bool has_unit = std::any_of(text.begin(), text.end(),
+                                    [](unsigned char ch) { return std::isalpha(ch) && ch != 'e'; });
+  const bool negative = text.find_first_not_of(" \t") != std::string::npos &&
+                        text[text.find_first_not_of(" \t")] == '-';
+  if (negative) s.fail(key, "must be >= 0 (a duration such as 2ms, or seconds), got " + text);
+  if (has_unit) return static_cast<double>(s.get_duration(key, 0)) * 1e-9;
+  return s.get_double(key, 0.0);
+}
+
+// `count` steps of h ns, refused when it does not fit a time in ns (about 292 years).
+SimTimeNs steps_ns(const Settings& s, const std::string& key, std::int64_t count, SimTimeNs h) {
+  SimTimeNs ns = 0;
+  if (__builtin_mul_overflow(count, h, &ns))
+    s.fail(key, "= " + std::to_string(count) + " steps of " + format_seconds(h) +
+                    " s is longer than any run (more than 2^63 ns)");
+  return ns;
 }
 
 double probability(const Settings& s, const std::string& key, double fallback) {
@@ -359,7 +370,7 @@ ChannelSettings parse_channel_settings(const Settings& s, const Scenario& sc,
   if (set(s, "delay_steps")) {
     const std::int64_t d = s.get_int("delay_steps", 0);
     if (d < 0) s.fail("delay_steps", "must be >= 0, got " + std::to_string(d));
-    c.delay_ns = d * h;
+    c.delay_ns = steps_ns(s, "delay_steps", d, h);
   }
   if (set(s, "delay")) {
     const std::string text = s.get_string("delay", "");
@@ -383,7 +394,7 @@ ChannelSettings parse_channel_settings(const Settings& s, const Scenario& sc,
   if (set(s, "buffer_steps")) {
     const std::int64_t b = s.get_int("buffer_steps", kDefaultBufferSteps);
     if (b < 1) s.fail("buffer_steps", "must be >= 1, got " + std::to_string(b));
-    c.buffer_ns = b * h;
+    c.buffer_ns = steps_ns(s, "buffer_steps", b, h);
   } else {
     const SimTimeNs fallback = kDefaultBufferSteps * h;
     c.buffer_ns = set(s, "buffer") ? s.get_duration("buffer", fallback) : fallback;

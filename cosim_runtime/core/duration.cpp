@@ -1,5 +1,6 @@
 #include "cosim/core/duration.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <limits>
@@ -82,6 +83,14 @@ std::string format_seconds(SimTimeNs ns) {
   while (!frac.empty() && frac.back() == '0') frac.pop_back();
   if (!frac.empty()) out += "." + frac;
   return negative ? "-" + out : out;
+}
+
+SimTimeNs parse_user_duration(const std::string& text) {
+  const SimTimeNs ns = parse_duration(text);
+  const bool has_unit =
+      std::any_of(text.begin(), text.end(), [](unsigned char ch) { return std::isalpha(ch) != 0; });
+  if (!has_unit && ns != 0) bad(text, "a number needs its unit: ns, us, ms, s or min");
+  return ns;
 }
 
 }  // namespace cosim

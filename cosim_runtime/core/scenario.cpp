@@ -231,7 +231,7 @@ SimTimeNs read_duration(const YAML::Node& root, const char* key, const std::stri
   if (!n.IsScalar())
     throw ScenarioError(location_of(n, origin), std::string(key) + ": expected a duration");
   try {
-    return parse_duration(n.Scalar());
+    return parse_user_duration(n.Scalar());
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(location_of(n, origin), std::string(key) + ": " + e.what());
   }
@@ -528,9 +528,16 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
                         "metrics: expected a mapping such as {settle_radius: 1e-5}");
   sc.metrics = Settings(metrics, origin, "metrics");
   for (const auto& key : sc.metrics.keys()) {
-    if (key != "settle_radius" && key != "after" && key != "k")
-      sc.metrics.fail(key, "is not a metrics setting (known: settle_radius, after, k)");
-    sc.metrics.get_double(key, 0);
+    // settle_radius, after and k: the CMG's (cmg_run_metrics.hpp); settle_radius and
+    // diverge_bound: the tendon arm's (tendon_run_metrics.hpp).
+    if (key != "settle_radius" && key != "after" && key != "k" && key != "diverge_bound")
+      sc.metrics.fail(key,
+                      "is not a metrics setting (known: settle_radius, after, k, diverge_bound)");
+    const double v = sc.metrics.get_double(key, 0);
+    if ((key == "settle_radius" || key == "diverge_bound") && !(v > 0))
+      sc.metrics.fail(key, "must be > 0 (rad), got " + sc.metrics.get_string(key, ""));
+    if (key == "after" && v < 0)
+      sc.metrics.fail(key, "must be >= 0 (s), got " + sc.metrics.get_string(key, ""));
   }
 
   YAML::Node parts = root["participants"];

@@ -159,11 +159,16 @@ std::vector<double> Settings::get_double_list(const std::string& key) const {
   if (!n || n->IsNull()) return out;
   if (!n->IsSequence()) fail(key, "must be a list of numbers, e.g. [0, 4, 0, 4]");
   for (const auto& item : *n) {
+    double v = 0;
     try {
-      out.push_back(item.as<double>());
+      v = item.as<double>();
     } catch (const YAML::Exception&) {
       fail(key, "must be a list of numbers, got '" + (item.IsScalar() ? item.Scalar() : "?") + "'");
     }
+    // As get_double: a NaN or an infinity is no setting (it would reach the wire as one).
+    if (!std::isfinite(v))
+      fail(key, "must be a list of finite numbers, got '" + item.Scalar() + "'");
+    out.push_back(v);
   }
   return out;
 }
@@ -173,7 +178,7 @@ SimTimeNs Settings::get_duration(const std::string& key, SimTimeNs fallback) con
   if (!n) return fallback;
   if (!n->IsScalar()) fail(key, "must be a duration such as 5ms or 2s");
   try {
-    return parse_duration(n->Scalar());
+    return parse_user_duration(n->Scalar());
   } catch (const std::invalid_argument& e) {
     fail(key, e.what());
   }

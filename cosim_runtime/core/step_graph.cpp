@@ -62,6 +62,9 @@ std::vector<std::string> recorded_signals(const Scenario& sc, const ParticipantS
     if (dot == std::string::npos || !find_output(sc, sig.substr(0, dot), sig.substr(dot + 1)))
       rec.settings.fail("record",
                         "names '" + sig + "', which is no participant's output (PARTICIPANT.PORT)");
+    // One file per signal: a second entry would be a second writer of the same CSV.
+    if (std::find(out.begin(), out.end(), sig) != out.end())
+      rec.settings.fail("record", "names '" + sig + "' twice");
     out.push_back(sig);
   }
   return out;

@@ -135,6 +135,12 @@ std::optional<nlohmann::json> cmg_metrics_for_run(const Scenario& sc,
       mo.after_s = sc.metrics.get_double("after", mo.after_s);
       mo.k_time = sc.metrics.get_double("k", mo.k_time);
       const CsvTable state = read_csv_table(state_csv.string());
+      if (state.rows.empty()) return std::nullopt;  // aborted before the first step
+      const double last_t = state.rows.back()[state.require_column("t")];
+      if (mo.after_s > last_t)
+        throw std::runtime_error("metrics.after = " + std::to_string(mo.after_s) +
+                                 " s is past the last recorded step (t = " +
+                                 std::to_string(last_t) + " s): no row to take maxima over");
       std::optional<CsvTable> command;
       if (const InputWire* w = p.find_input("command")) {
         const std::filesystem::path cmd_csv = dir / (w->signal() + ".csv");

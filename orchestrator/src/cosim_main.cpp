@@ -38,8 +38,12 @@ void add_run_options(CLI::App& cmd, cosim::RunRequest& rq, std::vector<std::stri
   cmd.add_option("--dds", rq.dds, "DDS vendor of the participants: fast | cyclone | mixed")
       ->check(CLI::IsMember({"fast", "cyclone", "mixed"}))
       ->capture_default_str();
-  cmd.add_option("--domain", rq.domain, "DDS domain id")->capture_default_str();
+  // DDSI's port mapping (7400 + 250 * domain + ...) leaves no UDP port above domain 232.
+  cmd.add_option("--domain", rq.domain, "DDS domain id, 0 to 232")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
   cmd.add_option("--join-timeout", rq.join_timeout_s, "seconds to wait for every participant")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd.add_option("--security", rq.security_dir,
                  "DDS-Security: the directory `cosim pki init` made (overrides the scenario's "
@@ -51,7 +55,18 @@ void add_run_options(CLI::App& cmd, cosim::RunRequest& rq, std::vector<std::stri
                      ": 1 = strict lock step; default " + std::to_string(cosim::kDefaultWindow) +
                      "; paced runs always use 1. Results are the same "
                      "bytes for every window")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            // The same words as run_session's check of the upper bound (0 is "automatic"
+            // inside, not a window a user asks for).
+            try {
+              if (std::stoi(v) >= 1) return "";
+            } catch (const std::exception&) {
+            }
+            return "must be 1 to " + std::to_string(cosim::topics::kMaxWindow) +
+                   " (1 = strict lock step), got " + v;
+          },
+          ""));
   cmd.add_option("--sched", rq.sched,
                  "POLICY of the participant processes: batch (Linux SCHED_BATCH: no wake-up "
                  "preemption, 3-5 % faster here) | normal | auto = batch, but normal with --pace "
@@ -135,7 +150,8 @@ int main(int argc, char** argv) {
   swap->add_option("--to", swap_cmd.to, "the instance (participant name) to make active")
       ->required();
   auto* at_step =
-      swap->add_option("--at-step", swap_cmd.at_step, "first step under the new instance");
+      swap->add_option("--at-step", swap_cmd.at_step, "first step under the new instance")
+          ->check(CLI::NonNegativeNumber);
   swap->add_option("--at-time", swap_cmd.at_time,
                    "or a simulated time (first step starting at or after it), e.g. 1s")
       ->excludes(at_step);
@@ -150,6 +166,7 @@ int main(int argc, char** argv) {
   swap->add_option("--security", swap_cmd.security_dir,
                    "DDS-Security directory of the run (default: the run's, from run.json)");
   swap->add_option("--timeout", swap_cmd.timeout_s, "seconds to wait for the answer")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
 
   // Read-only looks into a live run (what `ros2 topic list / hz / echo` give).
@@ -162,6 +179,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"fast", "cyclone"}))
         ->capture_default_str();
     cmd->add_option("--timeout", target.timeout_s, "seconds to wait for the run to answer")
+        ->check(CLI::PositiveNumber)
         ->capture_default_str();
   };
   cosim::InspectCommand inspect_cmd;
@@ -177,7 +195,8 @@ int main(int argc, char** argv) {
       "echo", "print a live run's samples of one signal as the recorder's CSV rows (read-only)");
   add_live_run(echo, echo_cmd.target);
   echo->add_option("signal", echo_cmd.signal, "PARTICIPANT.PORT, e.g. plant.state")->required();
-  echo->add_option("--count", echo_cmd.count, "stop after N samples (default: until the run ends)");
+  echo->add_option("--count", echo_cmd.count, "stop after N samples (default: until the run ends)")
+      ->check(CLI::PositiveNumber);
   echo->add_option("--for", echo_cmd.duration,
                    "stop this long after the signal's writer is matched, e.g. 2s");
   echo->add_flag("--no-header", echo_cmd.no_header, "rows only");

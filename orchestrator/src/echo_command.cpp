@@ -24,7 +24,7 @@ constexpr std::chrono::seconds kMatchTimeout{30};
 int run_echo_command(const EchoCommand& cmd) {
   SimTimeNs for_ns = 0;
   try {
-    if (!cmd.duration.empty()) for_ns = parse_duration(cmd.duration);
+    if (!cmd.duration.empty()) for_ns = parse_user_duration(cmd.duration);
     if (!cmd.duration.empty() && for_ns <= 0)
       throw std::invalid_argument("must be longer than 0 s");
   } catch (const std::exception& e) {

@@ -70,7 +70,7 @@ Snapshot snapshot(RunView& v) {
 int run_inspect_command(const InspectCommand& cmd) {
   SimTimeNs watch_ns = 0;
   try {
-    watch_ns = parse_duration(cmd.watch);
+    watch_ns = parse_user_duration(cmd.watch);
     if (watch_ns <= 0) throw std::invalid_argument("must be longer than 0 s");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: --watch: %s\n", e.what());

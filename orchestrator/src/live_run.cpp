@@ -60,6 +60,19 @@ LiveRun find_live_run(const std::string& run, std::uint32_t domain, const std::s
     // them.
     throw LiveRunError(run + " is an in-process run (cosim run --inproc): it cannot be reached " +
                        "from another process; " + what_instead);
+  if (!r.run_dir.empty()) {
+    // The manifest is written once, when the run is over: nobody is left to answer.
+    std::ifstream manifest(fs::path(run) / "manifest.json");
+    if (manifest) {
+      std::string status = "ended";
+      try {
+        status = nlohmann::json::parse(manifest).value("status", status);
+      } catch (const std::exception&) {
+        // Unreadable: still a finished run.
+      }
+      throw LiveRunError(run + ": the run is over (" + status + ", manifest.json written)");
+    }
+  }
   if (r.run_id == run && run.find('/') != std::string::npos)
     throw LiveRunError(run + ": no such run directory");
   // A run id is a DDS partition, where `*` would match every run: reach exactly one.

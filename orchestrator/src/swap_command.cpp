@@ -47,7 +47,7 @@ int run_swap_command(const SwapCommand& cmd) {
   rq.strict = cmd.strict;
   if (!cmd.at_time.empty()) {
     try {
-      rq.at_time_ns = parse_duration(cmd.at_time);
+      rq.at_time_ns = parse_user_duration(cmd.at_time);
     } catch (const std::invalid_argument& e) {
       std::fprintf(stderr, "error: --at-time: %s\n", e.what());
       return 2;

@@ -139,7 +139,7 @@ class SweepExecutor {
 // A grid value as an x coordinate: a duration in seconds, a number as is; NAN otherwise.
 double as_x(const std::string& v) {
   try {
-    return static_cast<double>(parse_duration(v)) * 1e-9;
+    return static_cast<double>(parse_user_duration(v)) * 1e-9;  // 2ms; a bare 2 is a number
   } catch (const std::invalid_argument&) {
   }
   try {

@@ -1,5 +1,7 @@
 #include "cosim/orchestrator/sweep_plan.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -162,11 +164,14 @@ namespace {
 
 BisectValue parse_bound(const std::string& text, const std::string& what) {
   BisectValue v;
-  try {
-    v.ns = parse_duration(text);
-    v.duration = true;
-    return v;
-  } catch (const std::invalid_argument&) {
+  // A duration has its unit (2ms); a bare number (2, 0.5) is a number, not nanoseconds.
+  if (std::any_of(text.begin(), text.end(), [](unsigned char c) { return std::isalpha(c); })) {
+    try {
+      v.ns = parse_user_duration(text);
+      v.duration = true;
+      return v;
+    } catch (const std::invalid_argument&) {
+    }
   }
   std::size_t used = 0;
   try {

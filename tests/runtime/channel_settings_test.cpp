@@ -85,6 +85,27 @@ TEST(ChannelSettings, DelayStepsIsAShorthandThatMayNotContradictDelay) {
   EXPECT_EQ(error_of({"sensor.buffer=null", "sensor.delay_steps=3"}), "");
 }
 
+TEST(ChannelSettings, APlainNumberOfAJitterIsSecondsWhetherWholeOrNot) {
+  // Not parse_duration's bare nanoseconds for 2 and seconds for 2.5.
+  const auto whole =
+      settings_of({"sensor.jitter={distribution: uniform, min: 0, max: 2}", "sensor.buffer=10s"});
+  EXPECT_DOUBLE_EQ(whole.jitter.max, 2.0);
+  const auto half =
+      settings_of({"sensor.jitter={distribution: uniform, min: 0, max: 2.5}", "sensor.buffer=10s"});
+  EXPECT_DOUBLE_EQ(half.jitter.max, 2.5);
+  EXPECT_DOUBLE_EQ(
+      settings_of({"sensor.jitter={distribution: uniform, min: 1ms, max: 0.004}"}).jitter.max,
+      0.004);
+  expect_error({"sensor.jitter={distribution: uniform, min: -5ms, max: 2ms}"},
+               "'min' must be >= 0");
+}
+
+TEST(ChannelSettings, ADelayInStepsTooLongForNanosecondsIsRefusedNotWrapped) {
+  // 3689348814742 steps of 5 ms wrapped round to 0.45 ms before.
+  expect_error({"sensor.delay_steps=3689348814742"}, "'delay_steps' = 3689348814742 steps");
+  expect_error({"sensor.buffer_steps=10000000000000"}, "longer than any run");
+}
+
 TEST(ChannelSettings, EachBadImpairmentIsOneErrorNamingTheKey) {
   expect_error({"sensor.delay=-5ms"},
                "'delay' invalid duration '-5ms': a duration cannot be negative");

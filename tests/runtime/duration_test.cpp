@@ -34,3 +34,15 @@ TEST(Duration, FormatsExactDecimalSeconds) {
   EXPECT_EQ(format_seconds(12'000'000'000), "12");
   EXPECT_EQ(format_seconds(1'000'000'001), "1.000000001");
 }
+
+TEST(Duration, WhatAUserWritesNeedsItsUnitUnlessItIsZero) {
+  // `step: 5` would be 5 ns where 5 ms was meant: refused, naming the units.
+  EXPECT_EQ(cosim::parse_user_duration("5ms"), 5'000'000);
+  EXPECT_EQ(cosim::parse_user_duration("0"), 0);
+  try {
+    cosim::parse_user_duration("5");
+    ADD_FAILURE() << "a bare 5 was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("needs its unit"), std::string::npos) << e.what();
+  }
+}

@@ -63,6 +63,26 @@ TEST_F(RunMetrics, ABadCsvIsAnErrorInTheMetricsNotAFailedRun) {
   EXPECT_NE(m["error"].get<std::string>().find("theta_y"), std::string::npos) << m.dump();
 }
 
+TEST_F(RunMetrics, MaximaAfterTheLastRowAreAnErrorNotZeros) {
+  write("plant.state.csv", kCmgState);
+  std::string text = kCmgScenario;
+  const std::string metrics = "metrics: {settle_radius: 1.0e-5}";
+  text.replace(text.find(metrics), metrics.size(), "metrics: {settle_radius: 1.0e-5, after: 100}");
+  const auto m =
+      cosim::run_metrics(cosim::parse_scenario(text, "m.yaml"), dir_, nlohmann::json::array());
+  ASSERT_TRUE(m.contains("error")) << m.dump();
+  EXPECT_NE(m["error"].get<std::string>().find("past the last recorded step"), std::string::npos);
+  EXPECT_FALSE(m.contains("max_abs_theta_x"));
+}
+
+TEST_F(RunMetrics, AHeaderWithoutRowsIsAnEmptyObject) {
+  // Aborted at step 0: the recorder wrote the header only.
+  write("plant.state.csv", std::string(kCmgState).substr(0, std::string(kCmgState).find('\n') + 1));
+  EXPECT_TRUE(cosim::run_metrics(cosim::parse_scenario(kCmgScenario, "m.yaml"), dir_,
+                                 nlohmann::json::array())
+                  .empty());
+}
+
 TEST_F(RunMetrics, NoRecordedPlantStateIsAnEmptyObject) {
   // Aborted before the recorder wrote anything: nothing to measure.
   const auto m = cosim::run_metrics(cosim::parse_scenario(kCmgScenario, "m.yaml"), dir_,

@@ -205,7 +205,10 @@ TEST(ScenarioInput, ASecondDocumentIsRefusedAtItsStart) {
 TEST(ScenarioInput, MetricsKeysAndValuesAreCheckedBeforeTheRun) {
   EXPECT_EQ(error_of(named("ok") + "metrics: {settle: 1e-5}\n"),
             "s.yaml:11:19: metrics: 'settle' is not a metrics setting (known: settle_radius, "
-            "after, k)");
+            "after, k, diverge_bound)");
+  EXPECT_EQ(error_of(named("ok") + "metrics: {settle_radius: -1}\n"),
+            "s.yaml:11:26: metrics: 'settle_radius' must be > 0 (rad), got -1");
+  EXPECT_EQ(error_of(named("ok") + "metrics: {diverge_bound: 0.5}\n"), "");
   EXPECT_EQ(error_of(named("ok") + "metrics: {after: soon}\n"),
             "s.yaml:11:18: metrics: 'after' must be a number, got 'soon'");
   EXPECT_EQ(error_of(named("ok") + "metrics: [1]\n"),

@@ -28,8 +28,8 @@ std::string build_error(const cosim::Scenario& sc) {
   return "";
 }
 
-// plant -> sensor -> controller -> a0 -> a1 -> ... -> a{n-1} -> plant; the actuators pass their command
-// on within the step (feedthrough), the plant breaks the loop. `loop` wires a0 to the last
+// plant -> sensor -> controller -> a0 -> a1 -> ... -> a{n-1} -> plant; the actuators pass their
+// command on within the step (feedthrough), the plant breaks the loop. `loop` wires a0 to the last
 // actuator instead of the controller, which closes an algebraic loop over every actuator.
 std::string actuator_chain(std::size_t n, bool loop) {
   std::string text = "name: chain\nstep: 5ms\nduration: 1s\nparticipants:\n";

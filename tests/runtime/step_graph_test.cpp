@@ -111,6 +111,11 @@ TEST(StepGraph, RecorderSignalsMustExist) {
   const std::string text =
       replaced(kDemo, "service: recorder", "service: recorder\n    record: [plant.stat]");
   EXPECT_NE(build_error(text).find("'plant.stat'"), std::string::npos);
+  // Twice the same signal would be two writers of one CSV (the run then stalled 10 s at step 0).
+  const std::string twice = replaced(kDemo, "service: recorder",
+                                     "service: recorder\n    record: [plant.state, plant.state]");
+  EXPECT_NE(build_error(twice).find("names 'plant.state' twice"), std::string::npos)
+      << build_error(twice);
 }
 
 TEST(StepRoles, DemoSendsGrantsOnlyWhereNoInputImpliesThem) {
