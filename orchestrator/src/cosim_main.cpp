@@ -29,6 +29,22 @@
 
 namespace {
 
+// A whole number of at least `min`, refused in words ("must be >= 1, got 0"): CLI11's
+// PositiveNumber prints its range up to DBL_MAX in full.
+CLI::Validator at_least(long long min) {
+  return CLI::Validator(
+      [min](std::string& v) -> std::string {
+        try {
+          std::size_t used = 0;
+          const long long n = std::stoll(v, &used);
+          if (used == v.size() && n >= min) return "";
+        } catch (const std::exception&) {
+        }
+        return "must be a whole number >= " + std::to_string(min) + ", got " + v;
+      },
+      "");
+}
+
 void add_run_options(CLI::App& cmd, cosim::RunRequest& rq, std::vector<std::string>& sets) {
   cmd.add_option("scenario", rq.scenario_path, "scenario file (YAML)")->required();
   cmd.add_option("--out", rq.out_dir, "run directory (default runs/<name>-<timestamp>)");
@@ -43,7 +59,7 @@ void add_run_options(CLI::App& cmd, cosim::RunRequest& rq, std::vector<std::stri
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
   cmd.add_option("--join-timeout", rq.join_timeout_s, "seconds to wait for every participant")
-      ->check(CLI::PositiveNumber)
+      ->check(at_least(1))
       ->capture_default_str();
   cmd.add_option("--security", rq.security_dir,
                  "DDS-Security: the directory `cosim pki init` made (overrides the scenario's "
@@ -151,7 +167,7 @@ int main(int argc, char** argv) {
       ->required();
   auto* at_step =
       swap->add_option("--at-step", swap_cmd.at_step, "first step under the new instance")
-          ->check(CLI::NonNegativeNumber);
+          ->check(at_least(0));
   swap->add_option("--at-time", swap_cmd.at_time,
                    "or a simulated time (first step starting at or after it), e.g. 1s")
       ->excludes(at_step);
@@ -166,7 +182,7 @@ int main(int argc, char** argv) {
   swap->add_option("--security", swap_cmd.security_dir,
                    "DDS-Security directory of the run (default: the run's, from run.json)");
   swap->add_option("--timeout", swap_cmd.timeout_s, "seconds to wait for the answer")
-      ->check(CLI::PositiveNumber)
+      ->check(at_least(1))
       ->capture_default_str();
 
   // Read-only looks into a live run (what `ros2 topic list / hz / echo` give).
@@ -179,7 +195,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"fast", "cyclone"}))
         ->capture_default_str();
     cmd->add_option("--timeout", target.timeout_s, "seconds to wait for the run to answer")
-        ->check(CLI::PositiveNumber)
+        ->check(at_least(1))
         ->capture_default_str();
   };
   cosim::InspectCommand inspect_cmd;
@@ -196,7 +212,7 @@ int main(int argc, char** argv) {
   add_live_run(echo, echo_cmd.target);
   echo->add_option("signal", echo_cmd.signal, "PARTICIPANT.PORT, e.g. plant.state")->required();
   echo->add_option("--count", echo_cmd.count, "stop after N samples (default: until the run ends)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least(1));
   echo->add_option("--for", echo_cmd.duration,
                    "stop this long after the signal's writer is matched, e.g. 2s");
   echo->add_flag("--no-header", echo_cmd.no_header, "rows only");
@@ -210,10 +226,14 @@ int main(int argc, char** argv) {
   sweep->add_option("--grid", sweep_rq.grids,
                     "KEY=V1,V2,... (repeatable: the grids are crossed), e.g. "
                     "--grid actuator.delay=10ms,12.5ms,15ms");
-  sweep->add_option("--seeds", sweep_rq.seeds, "run every point with seeds 1..N");
-  sweep->add_option("--seed-list", sweep_rq.seed_list, "or with these seeds, e.g. 1,5,9");
+  sweep->add_option("--seeds", sweep_rq.seeds, "run every point with seeds 1..N")
+      ->check(at_least(1));
+  sweep->add_option("--seed-list", sweep_rq.seed_list, "or with these seeds, e.g. 1,5,9")
+      ->check(CLI::Validator(
+          [](std::string& v) { return v.empty() ? std::string("is empty") : std::string(); }, ""));
   sweep->add_option("--set", sweep_rq.sets, "override KEY=VALUE in every run (repeatable)");
-  sweep->add_option("--jobs", sweep_rq.jobs, "runs at a time (default: the machine's cores)");
+  sweep->add_option("--jobs", sweep_rq.jobs, "runs at a time (default: the machine's cores)")
+      ->check(at_least(1));
   sweep
       ->add_option("--dds", sweep_rq.dds,
                    "DDS vendor of the runs: fast | cyclone | mixed, or inproc (each run's "

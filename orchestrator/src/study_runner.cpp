@@ -14,7 +14,9 @@ namespace fs = std::filesystem;
 namespace cosim {
 namespace {
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+// Every word of the command through shell_quoted: an --out such as `it's` or `x'; rm ...` is one
+// word, not shell syntax.
+std::string quoted(const std::string& s) { return shell_quoted(s); }
 
 }  // namespace
 

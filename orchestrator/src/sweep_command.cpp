@@ -209,18 +209,21 @@ void summarize(const SweepRequest& rq, const std::vector<GridAxis>& axes,
       dat += line;
     }
     dat += "\n\n";
-    plot += std::string(block ? ", " : "") + "'" + (fs::path(rq.out_dir) / "plot.dat").string() +
-            "' index " + std::to_string(block) + " using 1:2:3 with yerrorlines title '" +
-            (title.empty() ? metric : title) + "'";
+    plot += std::string(block ? ", " : "") +
+            gnuplot_string((fs::path(rq.out_dir) / "plot.dat").string()) + " index " +
+            std::to_string(block) + " using 1:2:3 with yerrorlines title " +
+            gnuplot_string(title.empty() ? metric : title);
     ++block;
   }
   std::ofstream(fs::path(rq.out_dir) / "plot.dat") << dat;
   const fs::path png = fs::path(rq.out_dir) / (metric + "_vs_" + axes[xi].key + ".png");
-  const std::string script = "set terminal pngcairo size 900,600 noenhanced\nset output '" +
-                             png.string() + "'\nset title '" + metric + " against " + axes[xi].key +
-                             " (mean and sd over seeds)'\nset xlabel '" + axes[xi].key +
-                             "'\nset ylabel '" + metric +
-                             "'\nset grid\nset key outside right\nplot " + plot + "\n";
+  // Every text through gnuplot_string: an --out or a grid value with a quote stays one string.
+  const std::string script =
+      "set terminal pngcairo size 900,600 noenhanced\nset output " + gnuplot_string(png.string()) +
+      "\nset title " +
+      gnuplot_string(metric + " against " + axes[xi].key + " (mean and sd over seeds)") +
+      "\nset xlabel " + gnuplot_string(axes[xi].key) + "\nset ylabel " + gnuplot_string(metric) +
+      "\nset grid\nset key outside right\nplot " + plot + "\n";
   run_gnuplot((fs::path(rq.out_dir) / "plot.gp").string(), script);
   std::printf("plot: %s\n", png.c_str());
 }
@@ -288,7 +291,13 @@ SweepOutcome bisect_sweep(const SweepRequest& rq) {
   if (rq.until.empty()) throw std::invalid_argument("--bisect needs --until 'METRIC OP VALUE'");
   const BisectValue tol = parse_tolerance(rq.tol, range);
   const Predicate pred = parse_predicate(rq.until);
-  const std::uint64_t seed = seeds_of(rq).front();
+  const auto seeds = seeds_of(rq);
+  if (seeds.size() != 1)
+    throw std::invalid_argument(
+        "--bisect runs one seed (--seed-list S, or the scenario's): its "
+        "boundary is one run's; got " +
+        std::to_string(seeds.size()) + " seeds");
+  const std::uint64_t seed = seeds.front();
   auto point = [&](const BisectValue& v) {
     SweepPoint p{{{range.key, v.text()}}, seed, ""};
     p.name = point_name(p.values, seed);
@@ -336,6 +345,9 @@ SweepOutcome bisect_sweep(const SweepRequest& rq) {
   BisectValue below = range.lo, above = range.hi;
   while (!within(below, above, tol)) {
     const BisectValue mid = midpoint(below, above);
+    // A --tol finer than the values can resolve (a double's spacing, a nanosecond): no value
+    // lies between the two any more.
+    if (mid.text() == below.text() || mid.text() == above.text()) break;
     (holds_at({mid})[0] ? above : below) = mid;
   }
   nlohmann::json out = {{"key", range.key},
@@ -369,7 +381,11 @@ SweepOutcome sweep(const SweepRequest& rq_in) {
       throw std::invalid_argument("--bisect and --grid cannot be combined");
     if (rq.seeds > 0 && !rq.seed_list.empty())
       throw std::invalid_argument("give --seeds or --seed-list, not both");
-    fs::create_directories(rq.out_dir);
+    std::error_code ec;
+    fs::create_directories(rq.out_dir, ec);
+    if (ec || !fs::is_directory(rq.out_dir))
+      throw std::invalid_argument("--out " + rq.out_dir + ": cannot be the sweep's directory (" +
+                                  (ec ? ec.message() : "not a directory") + ")");
     return rq.bisect.empty() ? grid_sweep(rq) : bisect_sweep(rq);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -30,6 +32,7 @@ std::string trim(std::string s) {
 std::string csv_cell(const nlohmann::json& v) {
   if (v.is_null()) return "";
   if (v.is_boolean()) return v.get<bool>() ? "1" : "0";
+  if (v.is_number_unsigned()) return std::to_string(v.get<std::uint64_t>());  // seeds >= 2^63
   if (v.is_number_integer()) return std::to_string(v.get<std::int64_t>());
   if (v.is_number()) {
     char buf[40];
@@ -59,10 +62,17 @@ GridAxis parse_grid(const std::string& spec) {
   if (eq == std::string::npos || eq == 0)
     throw std::invalid_argument("--grid '" + spec + "': expected KEY=V1,V2,...");
   GridAxis a{trim(spec.substr(0, eq)), {}};
+  // Each point's seed is set last (SweepPoint::overrides): a grid over it would be overridden.
+  if (a.key == "seed")
+    throw std::invalid_argument(
+        "--grid seed=...: a sweep's seeds are --seeds N or --seed-list "
+        "S1,S2,...");
   for (auto& v : split(spec.substr(eq + 1), ',')) {
     v = trim(v);
     if (v.empty())
       throw std::invalid_argument("--grid " + a.key + ": an empty value in '" + spec + "'");
+    if (std::find(a.values.begin(), a.values.end(), v) != a.values.end())
+      throw std::invalid_argument("--grid " + a.key + ": '" + v + "' is given twice");
     a.values.push_back(v);
   }
   if (a.values.empty()) throw std::invalid_argument("--grid " + a.key + ": no values");
@@ -81,6 +91,8 @@ std::vector<std::uint64_t> parse_seed_list(const std::string& spec) {
     }
     if (v.empty() || used != v.size() || v[0] == '-')
       throw std::invalid_argument("--seed-list: '" + v + "' is not a seed (a whole number >= 0)");
+    if (std::find(out.begin(), out.end() - 1, out.back()) != out.end() - 1)
+      throw std::invalid_argument("--seed-list: seed " + v + " is given twice");
   }
   if (out.empty()) throw std::invalid_argument("--seed-list: no seeds");
   return out;
@@ -112,8 +124,21 @@ std::vector<SweepPoint> expand_grid(const std::vector<GridAxis>& axes,
     combos = std::move(next);
   }
   std::vector<SweepPoint> out;
+  std::map<std::string, std::size_t> by_name;  // run directory name -> its point
   for (const auto& c : combos)
-    for (std::uint64_t s : seeds) out.push_back({c, s, point_name(c, s)});
+    for (std::uint64_t s : seeds) {
+      out.push_back({c, s, point_name(c, s)});
+      // point_name maps every character it cannot keep to '_': two values may meet.
+      const auto [it, fresh] = by_name.emplace(out.back().name, out.size() - 1);
+      if (!fresh) {
+        std::string a, b;
+        for (const auto& o : out[it->second].overrides()) a += (a.empty() ? "" : " ") + o;
+        for (const auto& o : out.back().overrides()) b += (b.empty() ? "" : " ") + o;
+        throw std::invalid_argument("two points of the grid would share the run directory " +
+                                    out.back().name + " (" + a + "; " + b +
+                                    "): give values that differ in letters, digits or . = -");
+      }
+    }
   return out;
 }
 
@@ -187,9 +212,14 @@ BisectValue parse_bound(const std::string& text, const std::string& what) {
 }  // namespace
 
 std::string BisectValue::text() const {
-  if (duration) return std::to_string(ns) + "ns";
+  // What the run is given: exact seconds for a duration; for a number the shortest text that
+  // reads back as the same double, so that bisect.json's values are the runs' own.
+  if (duration) return format_seconds(ns) + "s";
   char buf[40];
-  std::snprintf(buf, sizeof(buf), "%.10g", number);
+  for (int digits = 10; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof(buf), "%.*g", digits, number);
+    if (std::strtod(buf, nullptr) == number) break;
+  }
   return buf;
 }
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 namespace cosim {
 namespace {
 
@@ -57,9 +59,18 @@ TEST(SweepPlan, BisectionOnDurationsStaysInIntegerNanoseconds) {
   EXPECT_EQ(steps, 6);  // 30 ms / 2^6 = 0.47 ms <= 0.5 ms
   EXPECT_LE(lo.ns, 34'900'000);
   EXPECT_GE(hi.ns, 34'900'000);
-  EXPECT_EQ(midpoint(r.lo, r.hi).text(), "35000000ns");
+  EXPECT_EQ(midpoint(r.lo, r.hi).text(), "0.035s");
   const BisectRange n = parse_bisect("controller.rho=0.1:0.3");
   EXPECT_DOUBLE_EQ(midpoint(n.lo, n.hi).number, 0.2);
+  EXPECT_EQ(midpoint(n.lo, n.hi).text(), "0.2");
+  // The text a run gets reads back as the value bisect.json reports.
+  BisectValue third = n.lo;
+  third.number = 1.0 / 3.0;
+  EXPECT_EQ(std::strtod(third.text().c_str(), nullptr), third.number);
+  // A bare number is a number, not nanoseconds: integer settings bisect (delay_steps=0:40).
+  const BisectRange counts = parse_bisect("sensor.delay_steps=0:40");
+  EXPECT_FALSE(counts.lo.duration);
+  EXPECT_EQ(midpoint(counts.lo, counts.hi).text(), "20");
 }
 
 TEST(SweepPlan, ResultsCsvHasTheContractColumnsAndAFailedRunIsARow) {
@@ -76,6 +87,26 @@ TEST(SweepPlan, ResultsCsvHasTheContractColumnsAndAFailedRunIsARow) {
             "s,failure\n"
             "sensor.delay=1ms__seed=1,completed,1ms,1,0,1.25,2000,0.5,\n"
             "sensor.delay=2ms__seed=1,failed,2ms,1,,,,,exit 2: bad\n");
+}
+
+TEST(SweepPlan, AGridOverTheSeedDuplicatesAndCollidingNamesAreRefused) {
+  // The seed is set after the grid's values: a grid over it was silently seed 1 for every point.
+  EXPECT_THROW(parse_grid("seed=1,2"), std::invalid_argument);
+  EXPECT_THROW(parse_grid("sensor.delay=10ms,10ms"), std::invalid_argument);
+  EXPECT_THROW(parse_seed_list("1,1"), std::invalid_argument);
+  // 'a b.csv' and 'a_b.csv' both name the run directory ..._a_b.csv: one run overwrote the other.
+  try {
+    expand_grid({parse_grid("sensor.delay=replay a b.csv,replay a_b.csv")}, {1});
+    ADD_FAILURE() << "a collision was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("share the run directory"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SweepPlan, SeedsAtOrAbove2To63AreWrittenAsTheyAre) {
+  const auto pts = expand_grid({parse_grid("sensor.delay=1ms")}, {18446744073709551615ull});
+  const std::string csv = results_csv({"sensor.delay"}, {result_row(pts[0], std::nullopt, "x")});
+  EXPECT_NE(csv.find(",18446744073709551615,"), std::string::npos) << csv;
 }
 
 }  // namespace
