@@ -17,7 +17,8 @@ namespace cosim {
 
 CsvSignalFile::CsvSignalFile(const std::string& path, const std::vector<std::string>& fields)
     : path_(path), columns_(fields.size()) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW,
+               0644);  // never through a link
   if (fd_ < 0) throw CsvWriteError("cannot write " + path + ": " + std::strerror(errno));
   pending_ = "step,t";
   for (const auto& name : fields) pending_ += "," + name;

@@ -65,7 +65,7 @@ bool is_run_file_name(const std::string& name) {
 }  // namespace
 
 RunDirectory::RunDirectory(const std::string& out_dir, const fs::path& default_dir,
-                           const std::string& run_id) {
+                           const std::string& run_id, const std::vector<std::string>& files) {
   std::error_code ec;
   if (out_dir.empty()) {
     fs::create_directories(default_dir.parent_path(), ec);
@@ -89,15 +89,25 @@ RunDirectory::RunDirectory(const std::string& out_dir, const fs::path& default_d
       throw RunDirectoryRefused("cannot create run directory " + dir_.string() + ": " +
                                 ec.message());
   }
+  // A directory no run of ours used has none of run.lock, run.json, manifest.json: whatever it
+  // holds under the names this run writes (scenario.yaml included) is somebody else's.
+  const bool had_lock = fs::exists(dir_ / kLockFile);
+  const bool used_by_us =
+      had_lock || fs::exists(dir_ / "run.json") || fs::exists(dir_ / "manifest.json");
   try {
     lock(run_id);
+    if (!used_by_us) refuse_files_not_ours(files);
     clear_previous_run();
+    refuse_files_not_ours(files);
     fs::create_directories(dir_ / "logs", ec);
     if (ec)
       throw RunDirectoryWriteError("cannot create " + (dir_ / "logs").string() + ": " +
                                    ec.message());
     reserve_manifest();
   } catch (...) {
+    // A refused directory is left as it was found: without our lock file, the next run does
+    // not take it for one of ours. Only while we hold it: another run's is never touched.
+    if (!had_lock && lock_fd_ >= 0) ::unlink((dir_ / kLockFile).c_str());
     release();  // no destructor runs for a constructor that throws
     throw;
   }
@@ -156,8 +166,11 @@ void RunDirectory::clear_previous_run() const {
         listed = true;
       }
     }
-    // A run of an older cosim lists no files: its resolved scenario says what it wrote.
-    if (!listed && fs::exists(scenario_yaml)) {
+    // A run of an older cosim lists no files: its resolved scenario says what it wrote. Only
+    // beside its run.json or manifest: a scenario.yaml alone is a user's (cosim run
+    // scenario.yaml --out .), refused before this (refuse_files_not_ours).
+    if (!listed && fs::exists(scenario_yaml) &&
+        (fs::exists(run_json) || fs::exists(dir_ / "manifest.json"))) {
       std::ifstream in(scenario_yaml);
       const std::string text((std::istreambuf_iterator<char>(in)),
                              std::istreambuf_iterator<char>());
@@ -185,6 +198,19 @@ void RunDirectory::clear_previous_run() const {
     if (ec)
       throw RunDirectoryRefused("cannot remove " + (dir_ / f).string() +
                                 " of the previous run: " + ec.message());
+  }
+}
+
+void RunDirectory::refuse_files_not_ours(const std::vector<std::string>& files) const {
+  // A previous run's files are gone by now: whatever of ours is still there, nobody listed.
+  std::vector<std::string> ours = files;
+  ours.insert(ours.end(), {"scenario.yaml", "manifest.json", "run.json"});
+  for (const auto& f : ours) {
+    std::error_code ec;
+    if (is_run_file_name(f) && fs::symlink_status(dir_ / f, ec).type() != fs::file_type::not_found)
+      throw RunDirectoryRefused("run directory " + dir_.string() + " holds " + f +
+                                ", which no run of ours listed (no run.json names it): this run "
+                                "would overwrite it; move it or choose another --out");
   }
 }
 

@@ -254,8 +254,9 @@ int execute_run(const RunRequest& rq) {
   // reserved; every write below is checked and a failed one ends the run as data lost.
   std::unique_ptr<RunDirectory> rundir;
   try {
-    rundir = std::make_unique<RunDirectory>(
-        rq.out_dir, fs::path("runs") / (sc.name + "-" + timestamp()), cfg.run_id);
+    rundir =
+        std::make_unique<RunDirectory>(rq.out_dir, fs::path("runs") / (sc.name + "-" + timestamp()),
+                                       cfg.run_id, run_files(sc, rq.launch && !rq.inproc));
     rundir->write_file("scenario.yaml", sc.to_yaml());
   } catch (const RunDirectoryRefused& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

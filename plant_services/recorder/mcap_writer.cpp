@@ -79,7 +79,8 @@ constexpr std::uint64_t kRecordPrefix = 1 + 8;
 
 Writer::Writer(const std::string& path, WriterOptions options)
     : path_(path), options_(std::move(options)) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW,
+               0644);  // never through a link
   if (fd_ < 0) throw McapWriteError("cannot write " + path + ": " + std::strerror(errno));
   pending_.assign(reinterpret_cast<const char*>(kMagic), sizeof(kMagic));
   data_crc_ = crc32_of(kMagic, sizeof(kMagic));

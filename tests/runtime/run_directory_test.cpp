@@ -107,6 +107,31 @@ TEST(RunDirectory, RefusesADirectoryWithARunOfUnknownFiles) {
   EXPECT_TRUE(fs::exists(dir / "run.json"));
 }
 
+TEST(RunDirectory, NeverOverwritesAFileNoRunOfOursListed) {
+  // `cosim run scenario.yaml --out .` in the user's own folder: their scenario.yaml (and a CSV
+  // the run would write) stay as they were, and the refused folder keeps no lock file.
+  const fs::path dir = fresh_dir("users");
+  fs::create_directories(dir);
+  std::ofstream(dir / "scenario.yaml") << "# my notes\n";
+  EXPECT_THROW(cosim::RunDirectory(dir.string(), "", "new_run", {"plant.state.csv"}),
+               cosim::RunDirectoryRefused);
+  EXPECT_EQ(read(dir / "scenario.yaml"), "# my notes\n");
+  EXPECT_FALSE(fs::exists(dir / "run.lock"));
+  fs::remove(dir / "scenario.yaml");
+  std::ofstream(dir / "plant.state.csv") << "mine\n";
+  EXPECT_THROW(cosim::RunDirectory(dir.string(), "", "new_run", {"plant.state.csv"}),
+               cosim::RunDirectoryRefused);
+  EXPECT_EQ(read(dir / "plant.state.csv"), "mine\n");
+  // A symbolic link under such a name is refused too (the recorder would write through it).
+  fs::remove(dir / "plant.state.csv");
+  fs::create_symlink("/nonexistent/elsewhere.csv", dir / "plant.state.csv");
+  EXPECT_THROW(cosim::RunDirectory(dir.string(), "", "new_run", {"plant.state.csv"}),
+               cosim::RunDirectoryRefused);
+  fs::remove(dir / "plant.state.csv");
+  cosim::RunDirectory rd(dir.string(), "", "new_run", {"plant.state.csv"});
+  EXPECT_TRUE(fs::exists(dir / "run.lock"));
+}
+
 TEST(RunDirectory, WritesTheManifestWholeIntoItsReservation) {
   const fs::path dir = fresh_dir("manifest");
   cosim::RunDirectory rd(dir.string(), "", "run");

@@ -9,7 +9,9 @@
 // - Reuse: a directory that held a run of ours is cleared of the files that run listed in its
 //   run.json (`files`; for a run of an older cosim, the files its scenario.yaml implies) before
 //   anything is written; other files are left alone. A directory with a run.json or
-//   manifest.json whose files cannot be told that way is refused rather than guessed at.
+//   manifest.json whose files cannot be told that way is refused rather than guessed at, and so
+//   is one holding a file this run would write that no run of ours listed (a user's own
+//   scenario.yaml or CSV is never overwritten).
 // - Every write is checked (a short write, fsync or rename that fails throws
 //   RunDirectoryWriteError naming the file), and manifest.json is written atomically into space
 //   reserved when the run starts, so a disk the run itself filled still takes the manifest.
@@ -45,8 +47,9 @@ class RunDirectory {
   // `out_dir` empty: a new directory `default_dir`, or `default_dir`-N when that exists.
   // Takes the lock for `run_id`, clears a previous run's files and reserves the manifest's
   // space. Throws RunDirectoryRefused or RunDirectoryWriteError.
+  // `files`: what this run will write (run_files), checked against files not ours.
   RunDirectory(const std::string& out_dir, const std::filesystem::path& default_dir,
-               const std::string& run_id);
+               const std::string& run_id, const std::vector<std::string>& files = {});
   ~RunDirectory();  // releases the lock; drops an unused manifest reservation
   RunDirectory(const RunDirectory&) = delete;
   RunDirectory& operator=(const RunDirectory&) = delete;
@@ -61,6 +64,7 @@ class RunDirectory {
   void lock(const std::string& run_id);
   void release();
   void clear_previous_run() const;
+  void refuse_files_not_ours(const std::vector<std::string>& files) const;
   void reserve_manifest();
 
   std::filesystem::path dir_;
