@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <sstream>
 #include <type_traits>
@@ -73,7 +74,8 @@ void validate(std::size_t n, const Rhs& rhs, const CvodeSettings& s) {
     throw std::invalid_argument("CvodeIntegrator: max_step must be >= 0 (0 = no limit)");
   }
   if (!(s.init_step >= 0.0) || !std::isfinite(s.init_step)) {
-    throw std::invalid_argument("CvodeIntegrator: init_step must be finite and >= 0 (0 = estimate)");
+    throw std::invalid_argument(
+        "CvodeIntegrator: init_step must be finite and >= 0 (0 = estimate)");
   }
   const int order_limit = s.method == CvodeMethod::kBdf ? 5 : 12;
   if (s.max_order < 0 || s.max_order > order_limit) {
@@ -113,6 +115,7 @@ struct CvodeIntegrator::Impl {
   // Set by the C callbacks, consumed by advance().
   std::exception_ptr rhs_exception;
   std::string last_error_message;
+  bool step_not_integrated = false;  // see error_handler
 
   // Declaration order = construction order; destruction runs in reverse, so the CVODE memory
   // goes first and the context last.
@@ -137,12 +140,17 @@ struct CvodeIntegrator::Impl {
   }
 
   // Keep CVODE's messages (it would print them to stderr) for the CvodeError text.
-  static void error_handler(int /*error_code*/, const char* module, const char* function, char* msg,
+  static void error_handler(int error_code, const char* module, const char* function, char* msg,
                             void* user_data) noexcept {
     auto* self = static_cast<Impl*>(user_data);
     try {
       self->last_error_message = std::string(module ? module : "") +
                                  "::" + (function ? function : "") + ": " + (msg ? msg : "");
+      // CVode may return CV_SUCCESS after these: "t + h = t" (the step no longer moves time:
+      // the state comes back unchanged, seen with a rate of 1e300) or an error of an inner
+      // call (CVodeGetDky's "Illegal value for t" then). Either way the step did not integrate.
+      if (error_code < 0 || (msg != nullptr && std::strstr(msg, "t + h = t") != nullptr))
+        self->step_not_integrated = true;
     } catch (...) {  // Out of memory while building a message: drop it.
     }
   }
@@ -184,7 +192,8 @@ struct CvodeIntegrator::Impl {
       check(CVodeSetEtaMaxEarlyStep(mem.get(), settings.eta_max_early_step),
             "CVodeSetEtaMaxEarlyStep");
     }
-    if (settings.eta_max > 0.0) check(CVodeSetEtaMax(mem.get(), settings.eta_max), "CVodeSetEtaMax");
+    if (settings.eta_max > 0.0)
+      check(CVodeSetEtaMax(mem.get(), settings.eta_max), "CVodeSetEtaMax");
     if (settings.max_order > 0) {
       check(CVodeSetMaxOrd(mem.get(), settings.max_order), "CVodeSetMaxOrd");
     }
@@ -240,6 +249,7 @@ struct CvodeIntegrator::Impl {
     for (std::size_t i = 0; i < n; ++i) y_data[i] = x[i];
     rhs_exception = nullptr;
     last_error_message.clear();
+    step_not_integrated = false;
 
     // The held input jumps at t0 (zero-order hold): restart from order 1 so no history from
     // the previous step (a different RHS) is reused.
@@ -256,6 +266,10 @@ struct CvodeIntegrator::Impl {
       std::rethrow_exception(e);
     }
     if (flag < 0) throw CvodeError(flag, flag_name(flag), t_reached, last_error_message);
+    if (step_not_integrated)
+      throw CvodeError(CV_TOO_CLOSE, "CV_TOO_CLOSE", t_reached,
+                       last_error_message + " (CVode returned " + flag_name(flag) +
+                           ", the state not integrated: a rate too large for the step)");
     for (std::size_t i = 0; i < n; ++i) x[i] = y_data[i];
     ++stats.advances;
   }

@@ -146,6 +146,44 @@ TEST(CvodeIntegrator, ReportsCvodeFailureAsCvodeError) {
 
 // Same inputs -> bit-identical outputs: two integrators, and one integrator reused after
 // unrelated work (CVodeReInit forgets all history).
+TEST(CvodeIntegrator, AStepThatDoesNotMoveTheStateIsAnErrorNotSuccess) {
+  // x1' = x2, x2' = 0 from x2 = 1e300 (a hostile initial rate): CVode returns CV_SUCCESS
+  // with the state unchanged after "t + h = t" warnings; the advance must fail instead.
+  for (const CvodeMethod m : {CvodeMethod::kAdams, CvodeMethod::kBdf}) {
+    CvodeIntegrator integ(
+        2,
+        [](double, const double* x, double* xdot) {
+          xdot[0] = x[1];
+          xdot[1] = 0;
+        },
+        settings_for(m));
+    std::array<double, 2> x{0.0, 1e300};
+    try {
+      integ.advance(0.0, 0.005, x.data());
+      // Integrated after all: then x1 moved as x2 * t says.
+      EXPECT_NEAR(x[0], 5e297, 1e285);
+    } catch (const CvodeError& e) {
+      // Adams (the plants' default) is the one that returned CV_SUCCESS; BDF's Newton fails
+      // with an error of its own (CV_CONV_FAILURE).
+      if (m == CvodeMethod::kAdams) {
+        EXPECT_NE(std::string(e.what()).find("not integrated"), std::string::npos) << e.what();
+      }
+      EXPECT_EQ(x[0], 0.0);  // the caller's state is left as it was
+    }
+  }
+  // A rate that CVODE can integrate still goes through (1e290 did before as well).
+  CvodeIntegrator ok(
+      2,
+      [](double, const double* x, double* xdot) {
+        xdot[0] = x[1];
+        xdot[1] = 0;
+      },
+      settings_for(CvodeMethod::kBdf));
+  std::array<double, 2> y{0.0, 1.0};
+  ok.advance(0.0, 0.005, y.data());
+  EXPECT_NEAR(y[0], 0.005, 1e-9);
+}
+
 TEST(CvodeIntegrator, IsBitDeterministic) {
   auto rhs = [](double t, const double* x, double* xdot) {
     xdot[0] = x[1];
