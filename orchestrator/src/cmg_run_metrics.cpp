@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cosim/orchestrator/run_metrics.hpp"
+
 namespace cosim {
 
 CmgRunMetrics compute_cmg_metrics(const CsvTable& state, const CsvTable* command,
@@ -124,8 +126,9 @@ nlohmann::json CmgRunMetrics::to_json() const {
 
 std::optional<nlohmann::json> cmg_metrics_for_run(const Scenario& sc,
                                                   const std::filesystem::path& dir) {
+  // The first plant of CmgState (cmg_plant, an FMU of it, cmg_linear_plant, ...).
   for (const auto& p : sc.participants) {
-    if (p.service != "cmg_plant") continue;
+    if (!is_plant_of(sc, p, TypeId::cmg_state)) continue;
     const std::filesystem::path state_csv = dir / (p.name + ".state.csv");
     if (!std::filesystem::exists(state_csv)) return std::nullopt;
     nlohmann::json metrics = nlohmann::json::object();

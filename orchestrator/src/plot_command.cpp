@@ -160,15 +160,17 @@ std::vector<PlotPanel> run_plot_panels(const std::string& run_dir,
   if (signals.empty()) throw PlotInputError(run_dir + " has no recorded signal (no SIGNAL.csv)");
   std::vector<std::string> wanted = fields;
   if (wanted.empty()) {
-    // The plant's state: every participant whose service is a plant with run metrics.
-    const auto is_plant = [](const std::string& service) {
-      const auto& ps = run_metrics_providers();
-      return std::any_of(ps.begin(), ps.end(),
-                         [&](const RunMetricsProvider& r) { return service == r.plant_service; });
-    };
-    for (const auto& p : m.value("participants", nlohmann::json::array())) {
-      if (!is_plant(p.value("service", ""))) continue;
-      const std::string sig = p.value("name", "") + ".state";
+    // The plant's state: every participant of the run's scenario that is a plant some run
+    // metrics describe (its output `state` a CmgState or a TendonArmState).
+    std::vector<std::string> plants;
+    try {
+      const Scenario sc = load_scenario_file((dir / "scenario.yaml").string());
+      for (const auto* p : plants_with_metrics(sc)) plants.push_back(p->name);
+    } catch (const std::exception&) {
+      // No readable scenario: name what to plot.
+    }
+    for (const auto& name : plants) {
+      const std::string sig = name + ".state";
       if (std::find(signals.begin(), signals.end(), sig) != signals.end()) wanted.push_back(sig);
     }
     if (wanted.empty())

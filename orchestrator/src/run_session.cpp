@@ -210,6 +210,13 @@ int execute_run(const RunRequest& rq) {
                      "a python participant (a process of its own): run it without --inproc\n",
                      p.name.c_str());
         return kRunBadInput;
+      } else if (!find_linked_service(p.service)) {
+        // A service built outside cosim (the SDK's cmg_pd, a service of your own): a process.
+        std::fprintf(stderr,
+                     "error: --inproc runs participants as threads of this process, but service "
+                     "'%s' of participant '%s' is not linked into cosim: run it without --inproc\n",
+                     p.service.c_str(), p.name.c_str());
+        return kRunBadInput;
       }
   }
   // Each participant's vendor, and this process's (the orchestrator's).
@@ -401,13 +408,6 @@ int execute_run(const RunRequest& rq) {
     processes = p.get();
     launcher = std::move(p);
   }
-  if (threads)
-    for (const auto& p : sc.participants)
-      if (!find_linked_service(p.service)) {
-        std::fprintf(stderr, "error: service '%s' of participant '%s' is not linked into cosim\n",
-                     p.service.c_str(), p.name.c_str());
-        return kRunAborted;
-      }
   if (!write_failures.empty()) {
     // Nothing is started into a directory that cannot be written.
   } else if (threads) {

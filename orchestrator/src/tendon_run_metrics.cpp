@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "cosim/orchestrator/run_metrics.hpp"
 #include "tendon_target_settings.hpp"
 
 namespace cosim {
@@ -198,7 +199,7 @@ std::optional<nlohmann::json> tendon_metrics_for_run(const Scenario& sc,
                                                      const std::filesystem::path& dir,
                                                      const nlohmann::json& events) {
   for (const auto& p : sc.participants) {
-    if (p.service != "tendon_plant") continue;
+    if (!is_plant_of(sc, p, TypeId::tendon_state)) continue;
     const std::filesystem::path state_csv = dir / (p.name + ".state.csv");
     if (!std::filesystem::exists(state_csv)) return std::nullopt;
     nlohmann::json out = nlohmann::json::object();

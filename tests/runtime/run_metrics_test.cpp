@@ -91,11 +91,26 @@ TEST_F(RunMetrics, NoRecordedPlantStateIsAnEmptyObject) {
   EXPECT_TRUE(m.empty()) << m.dump();
 }
 
-TEST(RunMetricsProviders, OnePerPlantServiceAndEachPrintsOnlyItsOwn) {
+TEST_F(RunMetrics, AnyPlantOfTheCmgStateGetsTheCmgMetricsNotOnlyCmgPlant) {
+  // The SDK's linear CMG plant (the FMU plant is the same case): its state is a CmgState.
+  std::string text = kCmgScenario;
+  const std::string plant = "plant: {service: cmg_plant, inputs: {command: controller.command}}";
+  text.replace(text.find(plant), plant.size(),
+               "plant: {service: cmg_linear_plant, inputs: {command: controller.command}}");
+  const auto sc = cosim::parse_scenario(text, "m.yaml");
+  ASSERT_NE(cosim::first_plant_of(sc, cosim::TypeId::cmg_state), nullptr);
+  EXPECT_EQ(cosim::first_plant_of(sc, cosim::TypeId::cmg_state)->name, "plant");
+  EXPECT_EQ(cosim::first_plant_of(sc, cosim::TypeId::tendon_state), nullptr);
+  write("plant.state.csv", kCmgState);
+  EXPECT_EQ(cosim::run_metrics(sc, dir_, nlohmann::json::array()).value("signal", ""),
+            "plant.state");
+}
+
+TEST(RunMetricsProviders, OnePerPlantStateTypeAndEachPrintsOnlyItsOwn) {
   const auto& ps = cosim::run_metrics_providers();
   ASSERT_EQ(ps.size(), 2u);
-  EXPECT_STREQ(ps[0].plant_service, "tendon_plant");
-  EXPECT_STREQ(ps[1].plant_service, "cmg_plant");
+  EXPECT_EQ(ps[0].state_type, cosim::TypeId::tendon_state);
+  EXPECT_EQ(ps[1].state_type, cosim::TypeId::cmg_state);
   // A tendon provider's printer given CMG metrics (and the reverse) prints nothing.
   ::testing::internal::CaptureStdout();
   ps[0].print(nlohmann::json{{"final_theta_x", 0.0}});

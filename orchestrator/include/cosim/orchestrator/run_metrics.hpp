@@ -9,11 +9,14 @@
 #include <vector>
 
 #include "cosim/core/scenario.hpp"
+#include "cosim/core/service_catalog.hpp"
 
 namespace cosim {
 
 struct RunMetricsProvider {
-  const char* plant_service;  // the service whose recorded state the metrics describe
+  // The plant's state type: a participant with an output `state` of this type is a plant the
+  // metrics describe (cmg_plant, an FMU of the CMG, the SDK's cmg_linear_plant, ...).
+  TypeId state_type;
   // The run's metrics, or nullopt when the run has no such plant with a recorded state.
   std::optional<nlohmann::json> (*compute)(const Scenario& sc, const std::filesystem::path& dir,
                                            const nlohmann::json& events);
@@ -23,6 +26,13 @@ struct RunMetricsProvider {
 
 // The tendon arm's (AI Memo 617 chapter 6) first, then the CMG's (NASA CR-66904).
 const std::vector<RunMetricsProvider>& run_metrics_providers();
+
+// Whether participant `p` of `sc` is a plant with state type `state` (its output `state`).
+bool is_plant_of(const Scenario& sc, const ParticipantSpec& p, TypeId state);
+// The first participant of `sc` that is a plant with state type `state`, or nullptr.
+const ParticipantSpec* first_plant_of(const Scenario& sc, TypeId state);
+// Every participant of `sc` that is a plant some provider describes.
+std::vector<const ParticipantSpec*> plants_with_metrics(const Scenario& sc);
 
 // The manifest's "metrics": the first provider's result, or an empty object.
 nlohmann::json run_metrics(const Scenario& sc, const std::filesystem::path& dir,
