@@ -1,10 +1,16 @@
 #include "cosim/orchestrator/sweep_command.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -29,12 +35,29 @@ namespace {
 
 std::string quoted(const std::string& s) { return shell_quoted(s); }
 
-// Checks a point's scenario as `cosim run` would, before anything runs.
-void validate_point(const SweepRequest& rq, const std::vector<std::string>& point_sets) {
+std::vector<Override> point_overrides(const SweepRequest& rq,
+                                      const std::vector<std::string>& point_sets) {
   std::vector<Override> ov;
   for (const auto& s : rq.sets) ov.push_back(parse_override(s));
   for (const auto& s : point_sets) ov.push_back(parse_override(s));
-  StepGraph::build(load_scenario_file(rq.scenario_path, ov));
+  return ov;
+}
+
+// Checks a point's scenario before anything runs: its keys, values, wiring and types. What a
+// participant's own set-up refuses (an initial state outside the arm's domain, a model it does
+// not know) is that point's outcome, a failed row: a sweep may well cross such a boundary.
+void validate_point(const SweepRequest& rq, const std::vector<std::string>& point_sets) {
+  StepGraph::build(load_scenario_file(rq.scenario_path, point_overrides(rq, point_sets)));
+}
+
+// The resolved scenario the point's run writes as its scenario.yaml (the run's own sc.to_yaml()).
+std::string resolved_scenario(const SweepRequest& rq, const SweepPoint& p) {
+  return load_scenario_file(rq.scenario_path, point_overrides(rq, p.overrides())).to_yaml();
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 // Runs points, `jobs` at a time, skipping those completed in an earlier sweep of the same DIR.
@@ -49,10 +72,19 @@ class SweepExecutor {
     std::vector<std::size_t> todo;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const auto m = read_json_file(run_dir(points[i]) / "manifest.json");
-      if (m && m->value("status", "") == "completed") {
+      // Done before only if it ran this point: the same resolved scenario (the --set values, the
+      // scenario file's contents) on the same placement; anything else runs again.
+      const bool same =
+          m && m->value("status", "") == "completed" && m->value("dds", "") == rq_.dds &&
+          read_text(run_dir(points[i]) / "scenario.yaml") == resolved_scenario(rq_, points[i]);
+      if (same) {
         rows_[i] = result_row(points[i], m, "");
         ++skipped_;
       } else {
+        if (m && m->value("status", "") == "completed" && !rq_.quiet)
+          std::fprintf(stderr,
+                       "[sweep] %s: its run in %s was of another scenario or --dds: again\n",
+                       points[i].name.c_str(), run_dir(points[i]).c_str());
         todo.push_back(i);
       }
     }
@@ -386,6 +418,21 @@ SweepOutcome sweep(const SweepRequest& rq_in) {
     if (ec || !fs::is_directory(rq.out_dir))
       throw std::invalid_argument("--out " + rq.out_dir + ": cannot be the sweep's directory (" +
                                   (ec ? ec.message() : "not a directory") + ")");
+    // One sweep at a time in a directory: two would run the same points twice and each rewrite
+    // results.csv with its own rows only. The lock goes with the process.
+    const fs::path lock_path = fs::path(rq.out_dir) / "sweep.lock";
+    const int lock_fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lock_fd < 0)
+      throw std::invalid_argument("--out " + rq.out_dir + ": cannot create " + lock_path.string() +
+                                  ": " + std::strerror(errno));
+    struct Closer {
+      int fd;
+      ~Closer() { ::close(fd); }
+    } closer{lock_fd};
+    if (::flock(lock_fd, LOCK_EX | LOCK_NB) != 0)
+      throw std::invalid_argument("--out " + rq.out_dir +
+                                  " is in use by another cosim sweep (its sweep.lock is held): "
+                                  "wait for it or choose another --out");
     return rq.bisect.empty() ? grid_sweep(rq) : bisect_sweep(rq);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -2,7 +2,10 @@
 // isolated run (its own run id); results.csv with the contract columns; resumable; a failed
 // run is a row, not the end of the sweep; bad input refused before anything runs; --plot; and
 // --bisect on the tendon arm's delay boundary.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <set>
@@ -101,6 +104,37 @@ TEST(Sweep, AFailedRunIsARowWithItsFailureAndTheSweepGoesOn) {
   EXPECT_NE(csv.find("outside its domain"), std::string::npos) << csv;
 }
 
+TEST(Sweep, AResumeRunsAgainWhatChangedAndTwoSweepsNeverShareADirectory) {
+  const std::string dir = scratch_dir("sweep_resume_changed");
+  const std::vector<std::string> grid = {scenario("cmg_initial_state"), "--grid",
+                                         "sensor.delay=0ms", "--out", dir};
+  auto with = [&](const std::string& duration) {
+    auto a = grid;
+    a.insert(a.end(), {"--set", "duration=" + duration});
+    return sweep(a);
+  };
+  ASSERT_EQ(with("0.1s").exit_code, 0);
+  const std::string run = dir + "/runs/sensor.delay=0ms__seed=1";
+  EXPECT_EQ(read_manifest(run)["steps"], 20);
+  // Another --set: the run of 0.1 s is not this point's any more, it runs again.
+  const auto again = with("0.2s");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("was of another scenario or --dds: again"), std::string::npos)
+      << again.output;
+  EXPECT_EQ(read_manifest(run)["steps"], 40);
+  EXPECT_NE(with("0.2s").output.find("(1 already done before this sweep)"), std::string::npos);
+  // A sweep holding the directory (its sweep.lock): a second one is refused, nothing runs.
+  const int fd = ::open((dir + "/sweep.lock").c_str(), O_RDWR | O_CLOEXEC);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const auto refused = with("0.3s");
+  ::close(fd);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.output.find("in use by another cosim sweep"), std::string::npos)
+      << refused.output;
+  EXPECT_EQ(read_manifest(run)["steps"], 40);
+}
+
 TEST(Sweep, BadInputIsOneLineAndNothingRuns) {
   const std::string dir = scratch_dir("sweep_bad");
   struct Case {
@@ -154,16 +188,30 @@ TEST(Sweep, BisectAwayFromUprightMatchesTheSampledDataMargin) {
   ASSERT_EQ(m.exit_code, 0) << m.output;
   const double critical = nlohmann::json::parse(m.output)["sampled_critical_delay_s"];
   const std::string dir = scratch_dir("sweep_bisect_30_45");
-  const auto r = sweep({scenario("tendon_delay"), "--bisect", "sensor.delay=20ms:50ms", "--tol",
-                        "0.5ms", "--until", "metrics.envelope_ratio > 1", "--set", "duration=6s",
-                        "--set", "controller.target.alpha=30", "--set",
-                        "controller.target.beta=45", "--set", "plant.initial_state.theta=0.3814",
-                        "--set", "plant.initial_state.phi=0.3876", "--out", dir, "--quiet"});
+  const auto r = sweep({scenario("tendon_delay"),
+                        "--bisect",
+                        "sensor.delay=20ms:50ms",
+                        "--tol",
+                        "0.5ms",
+                        "--until",
+                        "metrics.envelope_ratio > 1",
+                        "--set",
+                        "duration=6s",
+                        "--set",
+                        "controller.target.alpha=30",
+                        "--set",
+                        "controller.target.beta=45",
+                        "--set",
+                        "plant.initial_state.theta=0.3814",
+                        "--set",
+                        "plant.initial_state.phi=0.3876",
+                        "--out",
+                        dir,
+                        "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto b = nlohmann::json::parse(read_file(dir + "/bisect.json"));
   const double below = b["below_value"], above = b["above_value"];
-  std::printf("(30, 45) deg: analytic %.4f s, co-simulated %.4f-%.4f s\n", critical, below,
-              above);
+  std::printf("(30, 45) deg: analytic %.4f s, co-simulated %.4f-%.4f s\n", critical, below, above);
   // The clamped, nonlinear arm 0.02 rad off its target, over 6 s, against the linear loop:
   // within 1 ms (the upright study, cosim study delay_margin, finds them within 0.5 ms).
   EXPECT_LT(below, critical + 1e-3);
