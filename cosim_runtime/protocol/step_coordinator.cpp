@@ -337,8 +337,17 @@ void StepCoordinator::tick(Time now, const ProcessCheck& stopped, CoordinatorAct
 
 void StepCoordinator::end(CoordinatorActions& out) {
   driving_ = false;
-  for (const auto& s : swaps_)
-    reply(s, false, -1, "the run ended before step " + std::to_string(s.at_step), out);
+  for (const auto& s : swaps_) {
+    const std::string why = "the run ended before step " + std::to_string(s.at_step);
+    reply(s, false, -1, why, out);
+    // Told "scheduled" long ago, its asker is gone: the run's record says it never landed.
+    if (s.answered)
+      record({{"step", current_},
+              {"kind", "swap_refused"},
+              {"participant", s.to},
+              {"role", s.role},
+              {"detail", why}});
+  }
 }
 
 std::optional<std::size_t> StepCoordinator::stall_root(std::string& report) const {
@@ -467,7 +476,7 @@ std::string StepCoordinator::check_swap(const PendingSwap& s) const {
 
 void StepCoordinator::reply(const PendingSwap& s, bool accepted, StepIndex step,
                             const std::string& why, CoordinatorActions& out) const {
-  if (s.mode != "requested") return;
+  if (s.mode != "requested" || s.answered) return;
   SwapReply r;
   r.request_id = s.request_id;
   r.accepted = accepted;
@@ -505,6 +514,13 @@ void StepCoordinator::on_swap_request(const SwapRequest& r, CoordinatorActions& 
             {"detail", why}});
     reply(s, false, -1, why, out);
     return;
+  }
+  // A step past the next boundary may be minutes of wall time away: the asker learns now that
+  // it is scheduled (detail kSwapScheduled). Should it be refused when its step comes (its
+  // instance lost by then), that is a swap_refused event of the run.
+  if (s.at_step > boundary) {
+    reply(s, true, s.at_step, kSwapScheduled, out);
+    s.answered = true;
   }
   swaps_.push_back(s);
 }

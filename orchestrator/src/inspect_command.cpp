@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include "cosim/core/data_type_dispatch.hpp"
@@ -48,6 +50,9 @@ struct RunView {
   std::optional<Shutdown> shutdown;
   std::vector<SignalSeen> signals;
   StepIndex step = -1;  // the highest step of any active (unshadowed) sample
+  // Samples count only from a step past this one (set when watching starts): the history a
+  // transient-local topic replays to a new reader may still arrive then, with older steps.
+  StepIndex counted_after = std::numeric_limits<StepIndex>::max();
 };
 
 struct Snapshot {
@@ -56,8 +61,10 @@ struct Snapshot {
   std::chrono::steady_clock::time_point at;
 };
 
-Snapshot snapshot(RunView& v) {
+// `start`: from now on only samples of steps after the newest one seen so far count.
+Snapshot snapshot(RunView& v, bool start = false) {
   std::lock_guard<std::mutex> lock(v.mu);
+  if (start) v.counted_after = v.step;
   Snapshot s;
   for (const auto& sig : v.signals) s.samples.push_back(sig.samples);
   s.step = v.step;
@@ -125,7 +132,7 @@ int run_inspect_command(const InspectCommand& cmd) {
         if (s.header.part != 0) return;
         std::lock_guard<std::mutex> lock(view.mu);
         auto& sig = view.signals[i];
-        ++sig.samples;
+        if (s.header.step > view.counted_after) ++sig.samples;
         sig.last_step = std::max(sig.last_step, s.header.step);
         if (!s.header.shadow) view.step = std::max(view.step, s.header.step);
       };
@@ -142,14 +149,21 @@ int run_inspect_command(const InspectCommand& cmd) {
                       [](const auto& r) { return r->matched_writers() > 0; }))
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  const Snapshot s0 = snapshot(view);
+  const Snapshot s0 = snapshot(view, true);
   std::this_thread::sleep_for(std::chrono::nanoseconds(watch_ns));
   const Snapshot s1 = snapshot(view);
   const double seconds = std::chrono::duration<double>(s1.at - s0.at).count();
 
   std::lock_guard<std::mutex> lock(view.mu);
+  // The participants' own vendors (mixed when they differ), not the one we listen with.
+  std::set<std::string> vendors;
+  for (const auto& [name, a] : view.announced)
+    if (!a.vendor.empty()) vendors.insert(a.vendor);
+  const std::string run_vendor = vendors.empty()       ? to_string(live.vendor)
+                                 : vendors.size() == 1 ? *vendors.begin()
+                                                       : std::string("mixed");
   std::printf("run %s (%s, DDS domain %u): scenario %s, %lld steps of %s s\n", live.run_id.c_str(),
-              to_string(live.vendor), live.domain, sc.name.c_str(),
+              run_vendor.c_str(), live.domain, sc.name.c_str(),
               static_cast<long long>(config.steps), format_seconds(config.step_ns).c_str());
   if (view.shutdown) {
     std::printf("ended: %s at step %lld%s%s\n",
@@ -173,7 +187,10 @@ int run_inspect_command(const InspectCommand& cmd) {
       for (const auto& e : view.roster->entries)
         if (e.name == p.name) {
           active = e.active ? "active" : (e.shadow ? "shadow" : "standby");
-          if (!e.present) state = "lost";
+          if (!e.present) {
+            state = "lost";
+            active = "-";  // neither active nor a standby any more (a failover's old instance)
+          }
         }
     }
     const auto a = view.announced.find(p.name);

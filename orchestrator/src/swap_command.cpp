@@ -112,13 +112,16 @@ int run_swap_command(const SwapCommand& cmd) {
                 answer_ms, discovery_ms);
     return 1;
   }
+  const bool scheduled = reply->detail == kSwapScheduled;
+  const std::string verb =
+      scheduled ? "swap scheduled: " + cmd.to + " becomes" : "swap applied: " + cmd.to + " is";
   if (step_ns > 0)
-    std::printf("swap applied: %s is the active %s from step %lld (t = %s s)\n", cmd.to.c_str(),
-                cmd.role.c_str(), static_cast<long long>(reply->step),
+    std::printf("%s the active %s from step %lld (t = %s s)\n", verb.c_str(), cmd.role.c_str(),
+                static_cast<long long>(reply->step),
                 format_seconds(step_start(reply->step, step_ns)).c_str());
   else
-    std::printf("swap applied: %s is the active %s from step %lld\n", cmd.to.c_str(),
-                cmd.role.c_str(), static_cast<long long>(reply->step));
+    std::printf("%s the active %s from step %lld\n", verb.c_str(), cmd.role.c_str(),
+                static_cast<long long>(reply->step));
   std::printf("answered %.1f ms after the request (DDS discovery took %.0f ms before it)\n",
               answer_ms, discovery_ms);
   return 0;

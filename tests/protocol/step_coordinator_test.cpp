@@ -276,14 +276,33 @@ TEST(StepCoordinatorSwap, ARequestedSwapIsRepliedAndLandsAtTheFirstStepStartingA
   r.at_time_ns = 2 * kStep + 1;  // inside step 2: the first step starting at or after it is 3
   out.clear();
   c.on_swap_request(r, out);
-  EXPECT_TRUE(out.swap_replies.empty()) << "accepted requests are answered when they land";
-  complete_steps(c, 0, 2);
-  out.clear();
-  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 2), out);
+  // Step 3 is past the next boundary (step 1): answered at once, "scheduled", not when it lands
+  // (which may be minutes of wall time away: the asker timed out before).
   ASSERT_EQ(out.swap_replies.size(), 1u);
   EXPECT_TRUE(out.swap_replies[0].accepted);
   EXPECT_EQ(out.swap_replies[0].step, 3);
+  EXPECT_EQ(out.swap_replies[0].detail, kSwapScheduled);
   EXPECT_EQ(out.swap_replies[0].request_id, "q1");
+  complete_steps(c, 0, 2);
+  out.clear();
+  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 2), out);
+  EXPECT_TRUE(out.swap_replies.empty()) << "answered once";
+  ASSERT_EQ(out.rosters.size(), 1u);
+  EXPECT_EQ(out.rosters[0].effective_step, 3);
+}
+
+TEST(StepCoordinatorSwap, ARequestForTheNextBoundaryIsAnsweredWhenItLands) {
+  StepCoordinator c(loop_with_standby("abort"), rules());
+  CoordinatorActions out;
+  c.start(t0, out);
+  out.clear();
+  c.on_swap_request(swap_to_b("q2", -1), out);
+  EXPECT_TRUE(out.swap_replies.empty()) << "the next step: answered when it lands";
+  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 0), out);
+  ASSERT_EQ(out.swap_replies.size(), 1u);
+  EXPECT_TRUE(out.swap_replies[0].accepted);
+  EXPECT_EQ(out.swap_replies[0].step, 1);
+  EXPECT_EQ(out.swap_replies[0].detail, "applied at step 1");
 }
 
 TEST(StepCoordinatorSwap, RefusesWhatCannotBeDoneWithTheReason) {
@@ -322,13 +341,19 @@ TEST(StepCoordinatorSwap, APendingRequestIsRefusedWhenTheRunEndsFirst) {
   StepCoordinator c(loop_with_standby("abort"), rules(10));
   CoordinatorActions out;
   c.start(t0, out);
-  c.on_swap_request(swap_to_b("late", 8), out);
+  c.on_swap_request(swap_to_b("next", -1), out);  // answered when it lands
+  c.on_swap_request(swap_to_b("late", 8), out);   // answered "scheduled" at once
   c.fail("interrupted");
   out.clear();
   c.end(out);
   ASSERT_EQ(out.swap_replies.size(), 1u);
+  EXPECT_EQ(out.swap_replies[0].request_id, "next");
   EXPECT_FALSE(out.swap_replies[0].accepted);
-  EXPECT_EQ(out.swap_replies[0].detail, "the run ended before step 8");
+  EXPECT_EQ(out.swap_replies[0].detail, "the run ended before step 1");
+  // The scheduled one's asker is gone: the run's record tells.
+  const auto* e = event_of(c, "swap_refused");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ((*e)["detail"], "the run ended before step 8");
 }
 
 TEST(StepCoordinatorFaults, FailoverPromotesTheStandbyAndGrantsTheUnfinishedStepAgain) {

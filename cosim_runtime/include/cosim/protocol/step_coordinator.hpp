@@ -161,6 +161,7 @@ class StepCoordinator {
     bool strict = false;
     std::string mode;  // scheduled | requested
     std::string request_id;
+    bool answered = false;  // a request for a later step, answered "scheduled" when it came
   };
 
   void grant(StepIndex k, bool to_all, CoordinatorActions& out) const;

@@ -120,11 +120,14 @@ struct SwapRequest {
   bool operator==(const SwapRequest&) const = default;
 };
 
+// SwapReply::detail of a request accepted for a later step: not applied yet, scheduled.
+inline constexpr const char* kSwapScheduled = "scheduled";
+
 struct SwapReply {
   std::string request_id;
   bool accepted = false;
   StepIndex step = -1;  // first step under the new active instance
-  std::string detail;
+  std::string detail;   // why refused; kSwapScheduled when accepted for a later step
   bool operator==(const SwapReply&) const = default;
 };
 
