@@ -481,7 +481,7 @@ Scenario parse_scenario(const std::string& text, const std::string& origin,
       throw ScenarioError(location_of(kv.first, origin),
                           "unknown scenario key '" + key +
                               "' (known: name, description, step, duration, seed, participants, "
-                              "metrics, swaps, faults)");
+                              "metrics, swaps, faults, hosts, security)");
   }
   for (const auto& ov : overrides) apply_override(root, ov);
   sc.root = root;

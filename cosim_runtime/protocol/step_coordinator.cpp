@@ -457,7 +457,19 @@ std::string StepCoordinator::check_swap(const PendingSwap& s) const {
   auto to = index_.find(s.to);
   if (to == index_.end()) return "'" + s.to + "' is not a participant of this run";
   const RosterEntry& t = roster_.entries[to->second];
-  if (t.role != s.role) return "'" + s.to + "' is not an instance of role '" + s.role + "'";
+  if (t.role != s.role) {
+    const bool role_exists =
+        std::any_of(expected_.begin(), expected_.end(),
+                    [&](const ExpectedParticipant& e) { return e.role == s.role; });
+    if (!role_exists) {
+      std::string roles;
+      for (const auto& e : expected_)
+        if (roles.find(" " + e.role + ",") == std::string::npos) roles += " " + e.role + ",";
+      return "no role '" + s.role + "' in this run (roles:" + roles.substr(0, roles.size() - 1) +
+             ")";
+    }
+    return "'" + s.to + "' is not an instance of role '" + s.role + "'";
+  }
   if (!t.present) return "'" + s.to + "' is not present (lost)";
   if (t.active) return "'" + s.to + "' is already the active instance of role '" + s.role + "'";
   const auto from = active_of(s.role);

@@ -322,6 +322,11 @@ TEST(StepCoordinatorSwap, RefusesWhatCannotBeDoneWithTheReason) {
   EXPECT_EQ(ask(r), "'nobody' is not a participant of this run");
   r.to = "plant";
   EXPECT_EQ(ask(r), "'plant' is not an instance of role 'controller'");
+  r.role = "nosuchrole";
+  r.to = "controller_b";
+  EXPECT_EQ(ask(r),
+            "no role 'nosuchrole' in this run (roles: plant, sensor, controller, recorder)");
+  r.role = "";
   r.to = "controller";
   EXPECT_EQ(ask(r), "'controller' is already the active instance of role 'controller'");
   r.to = "controller_b";
