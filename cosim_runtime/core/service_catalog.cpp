@@ -123,6 +123,10 @@ void check_target_schedule(const Settings& s, const Scenario& sc) {
 
 // One recording.mcap per run directory: a second recorder writing it would clobber the first.
 void check_recorder(const Settings& s, const Scenario& sc) {
+  // What the recorder's set-up refuses (recorder_service.cpp), here since validate does not run
+  // that set-up (it creates the run's files).
+  if (s.has("flush_every") && s.get_int("flush_every", 0) < 1)
+    s.fail("flush_every", "must be >= 1, got " + s.get_string("flush_every", ""));
   if (!recording_formats(s).mcap) return;
   int writers = 0;
   for (const auto& p : sc.participants) {

@@ -116,6 +116,12 @@ TEST(StepGraph, RecorderSignalsMustExist) {
                                      "service: recorder\n    record: [plant.state, plant.state]");
   EXPECT_NE(build_error(twice).find("names 'plant.state' twice"), std::string::npos)
       << build_error(twice);
+  // The recorder's set-up is not run by validate (it makes the files): its catalog entry
+  // refuses what the set-up would (the run otherwise started and died at exit 3).
+  const std::string never =
+      replaced(kDemo, "service: recorder", "service: recorder\n    flush_every: 0");
+  EXPECT_NE(build_error(never).find("'flush_every' must be >= 1, got 0"), std::string::npos)
+      << build_error(never);
 }
 
 TEST(StepRoles, DemoSendsGrantsOnlyWhereNoInputImpliesThem) {
