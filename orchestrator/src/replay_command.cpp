@@ -224,6 +224,16 @@ Plan make_plan(const Recording& r, const std::string& replace, const fs::path& o
   }
   YAML::Node spec = YAML::Clone(r.sc.root["participants"][live->name]);
   for (const char* k : {"standby", "shadow", "on_fault", "after_swap", "host"}) spec.remove(k);
+  // A Python participant's script is relative to the recorded scenario's file (its manifest's
+  // scenario_file), not to the run directory nor to replay.yaml in --out: made absolute.
+  if (spec["script"] && spec["script"].IsScalar()) {
+    const fs::path script = spec["script"].as<std::string>();
+    const fs::path origin = r.manifest.value("scenario_file", std::string());
+    if (script.is_relative() && !origin.empty()) {
+      const fs::path resolved = (fs::absolute(origin).parent_path() / script).lexically_normal();
+      if (fs::exists(resolved)) spec["script"] = resolved.string();
+    }
+  }
   if (value.IsScalar()) {
     spec["service"] = value.as<std::string>();
   } else if (value.IsMap()) {

@@ -125,6 +125,18 @@ TEST(PythonParticipant, Kill9OfTheCppControllerFailsOverToThePythonStandbyByteId
       << "killed after " << kill_after << " rows, failover at step " << fo[0]["step"];
 }
 
+TEST(PythonParticipant, AReplayOfThePythonControllerAsItselfReproducesItsOutputs) {
+  // Its script is relative to the scenario's file: replay.yaml, written in --out, names it by
+  // its absolute path (it could not be read from there before).
+  const std::string dir = run_scenario("cmg_python_controller", "py_for_replay");
+  const auto r = run_cosim(
+      {"replay", dir, "--replace", "controller=python", "--out", scratch_dir("py_replayed")}, 300);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("no departure: controller reproduces its recorded outputs"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST(PythonParticipant, APythonExceptionFailsTheStepWithThePythonMessage) {
   const std::string dir = scratch_dir("py_raise");
   const auto r =
