@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
@@ -116,12 +117,33 @@ void print_handovers(const nlohmann::json& events) {
   }
 }
 
+// The fewest data rows of the CSVs among `files` (header excluded), or nothing without one.
+std::optional<long long> steps_in_every_csv(const fs::path& dir,
+                                            const std::vector<std::string>& files) {
+  std::optional<long long> fewest;
+  for (const auto& f : files) {
+    if (!f.ends_with(".csv")) continue;
+    std::ifstream in(dir / f, std::ios::binary);
+    if (!in) return 0;  // a recorded signal with no file: nothing of it is on disk
+    long long lines = 0;
+    char buf[1 << 16];
+    while (in.read(buf, sizeof(buf)) || in.gcount() > 0)
+      lines += std::count(buf, buf + in.gcount(), '\n');
+    const long long rows = std::max(0LL, lines - 1);
+    fewest = fewest ? std::min(*fewest, rows) : rows;
+  }
+  return fewest;
+}
+
 void print_summary(const nlohmann::json& m, const fs::path& dir, const std::string& plot) {
   std::printf("\n== %s: %s ==\n", m["scenario"].get<std::string>().c_str(),
               m["status"].get<std::string>().c_str());
-  std::printf("steps        %lld of %lld (step %s s)\n", m["steps"].get<long long>(),
-              m["steps_planned"].get<long long>(),
+  const long long steps = m["steps"].get<long long>();
+  const long long recorded = m.value("steps_recorded", steps);
+  std::printf("steps        %lld of %lld (step %s s)", steps, m["steps_planned"].get<long long>(),
               format_seconds(m["step_ns"].get<std::int64_t>()).c_str());
+  if (recorded != steps) std::printf("; %lld on disk in every recorded signal", recorded);
+  std::printf("\n");
   std::printf("wall time    %.3f s, %.0f steps/s\n", m["wall_s"].get<double>(),
               m["steps_per_s"].get<double>());
   if (m.contains("pace")) {
@@ -616,7 +638,12 @@ int execute_run(const RunRequest& rq) {
     for (const auto& s : coord->strays())
       manifest["events"].push_back(
           {{"kind", "stray"}, {"detail", "ignored samples of '" + s + "', not in the roster"}});
-    // Metrics from what is on disk (run_metrics.hpp: one provider per plant service).
+    // The steps every recorded CSV holds: with a window, participants compute past the last
+    // step all of them reported done (`steps`), and what the recorder got of those is on disk
+    // too; the metrics read those rows.
+    if (const auto recorded = steps_in_every_csv(dir, run_files(sc, false)))
+      manifest["steps_recorded"] = *recorded;
+    // Metrics from what is on disk (run_metrics.hpp: one provider per plant state type).
     manifest["metrics"] = run_metrics(sc, dir, manifest["events"]);
     try {
       rundir->write_manifest(manifest.dump(2) + "\n");
