@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
+#include <string_view>
 
 #include "cosim/core/duration.hpp"
 #include "cosim/core/handler_cpu.hpp"
@@ -398,6 +399,9 @@ int execute_run(const RunRequest& rq) {
   // What went wrong writing the run directory, first failure first: the run is then
   // `aborted` with exit code kRunDataLost, whatever else happened.
   std::vector<std::string> write_failures;
+  // A participant that could not be started (a pipe, a fork that failed): the run ends aborted,
+  // with its manifest.
+  std::string launch_failure;
   // Where `cosim swap RUN_DIR` finds the running orchestrator (run id, DDS domain and vendor),
   // and the files this run writes, which the next run in this directory clears.
   nlohmann::json live;
@@ -489,18 +493,27 @@ int execute_run(const RunRequest& rq) {
           coord->set_remote(p.name);
         if (!p.standby) launched_first.push_back(p.name);
       } catch (const std::exception& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
+        // A log file the run directory does not take is a failed write of the run: the run
+        // ends with its manifest (exit 5), like any other write that fails.
+        if (std::string_view(e.what()).starts_with("cannot create ")) {
+          write_failures.push_back(e.what());
+        } else {
+          launch_failure = "cannot start participant '" + p.name + "': " + e.what();
+        }
         return false;
       }
       return true;
     };
-    for (std::size_t i = 0; i < sc.participants.size(); ++i)
-      if (!sc.participants[i].standby && !launch(i)) return kRunAborted;
+    bool launched_all = true;
+    for (std::size_t i = 0; i < sc.participants.size() && launched_all; ++i)
+      if (!sc.participants[i].standby && !launch(i)) launched_all = false;
     // Not for long: one that fails at start is reported by the launcher, and readiness is
     // waited for below in any case.
-    if (sc.has_standbys()) coord->wait_announced(launched_first, std::chrono::seconds(3));
-    for (std::size_t i = 0; i < sc.participants.size(); ++i)
-      if (sc.participants[i].standby && !launch(i)) return kRunAborted;
+    if (launched_all && sc.has_standbys())
+      coord->wait_announced(launched_first, std::chrono::seconds(3));
+    for (std::size_t i = 0; i < sc.participants.size() && launched_all; ++i)
+      if (sc.participants[i].standby && !launch(i)) launched_all = false;
+
     // The launched participants' pids, for `cosim kill RUN --participant NAME` (which checks
     // the process's command line for the run id before it signals it).
     live["participants"] = nlohmann::json::array();
@@ -658,6 +671,10 @@ int execute_run(const RunRequest& rq) {
     return code;
   };
 
+  if (!launch_failure.empty() && write_failures.empty()) {
+    std::fprintf(stderr, "error: %s\n", launch_failure.c_str());
+    return finish("aborted", 0, 0.0, launch_failure, kRunAborted);
+  }
   if (!write_failures.empty()) {
     std::fprintf(stderr, "error: %s\n", write_failures.front().c_str());
     return finish("aborted", 0, 0.0, "", kRunDataLost);
