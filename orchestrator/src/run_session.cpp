@@ -118,22 +118,15 @@ void print_handovers(const nlohmann::json& events) {
   }
 }
 
-// The fewest data rows of the CSVs among `files` (header excluded), or nothing without one.
-std::optional<long long> steps_in_every_csv(const fs::path& dir,
-                                            const std::vector<std::string>& files) {
-  std::optional<long long> fewest;
-  for (const auto& f : files) {
-    if (!f.ends_with(".csv")) continue;
-    std::ifstream in(dir / f, std::ios::binary);
-    if (!in) return 0;  // a recorded signal with no file: nothing of it is on disk
-    long long lines = 0;
-    char buf[1 << 16];
-    while (in.read(buf, sizeof(buf)) || in.gcount() > 0)
-      lines += std::count(buf, buf + in.gcount(), '\n');
-    const long long rows = std::max(0LL, lines - 1);
-    fewest = fewest ? std::min(*fewest, rows) : rows;
-  }
-  return fewest;
+// The data rows of a CSV (header excluded), or nothing when there is no such file.
+std::optional<long long> csv_rows(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  long long lines = 0;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof(buf)) || in.gcount() > 0)
+    lines += std::count(buf, buf + in.gcount(), '\n');
+  return std::max(0LL, lines - 1);
 }
 
 void print_summary(const nlohmann::json& m, const fs::path& dir, const std::string& plot) {
@@ -143,7 +136,7 @@ void print_summary(const nlohmann::json& m, const fs::path& dir, const std::stri
   const long long recorded = m.value("steps_recorded", steps);
   std::printf("steps        %lld of %lld (step %s s)", steps, m["steps_planned"].get<long long>(),
               format_seconds(m["step_ns"].get<std::int64_t>()).c_str());
-  if (recorded != steps) std::printf("; %lld on disk in every recorded signal", recorded);
+  if (recorded != steps) std::printf("; %lld in the plant's state CSV", recorded);
   std::printf("\n");
   std::printf("wall time    %.3f s, %.0f steps/s\n", m["wall_s"].get<double>(),
               m["steps_per_s"].get<double>());
@@ -651,11 +644,13 @@ int execute_run(const RunRequest& rq) {
     for (const auto& s : coord->strays())
       manifest["events"].push_back(
           {{"kind", "stray"}, {"detail", "ignored samples of '" + s + "', not in the roster"}});
-    // The steps every recorded CSV holds: with a window, participants compute past the last
-    // step all of them reported done (`steps`), and what the recorder got of those is on disk
-    // too; the metrics read those rows.
-    if (const auto recorded = steps_in_every_csv(dir, run_files(sc, false)))
-      manifest["steps_recorded"] = *recorded;
+    // The steps the plant's state CSV holds (the one the metrics read): with a window,
+    // participants compute past the last step all of them reported done (`steps`), and what
+    // the recorder got of those is on disk too.
+    const auto plants = plants_with_metrics(sc);
+    if (!plants.empty())
+      if (const auto recorded = csv_rows(dir / (plants.front()->name + ".state.csv")))
+        manifest["steps_recorded"] = *recorded;
     // Metrics from what is on disk (run_metrics.hpp: one provider per plant state type).
     manifest["metrics"] = run_metrics(sc, dir, manifest["events"]);
     try {

@@ -198,8 +198,8 @@ TEST(FaultDetection, ASecondProcessUnderARosterNameInUseIsRefused) {
   EXPECT_EQ(wait_exit(pid), 130) << read_file(dir + ".log");
   reaper.own.clear();
   const auto m = read_manifest(dir);
-  // Interrupted inside a window: what is on disk is told, every CSV holding that many rows
-  // (the header aside), at least the steps everyone reported done.
+  // Interrupted inside a window: what is on disk is told, the plant's state CSV holding that
+  // many rows (the header aside), at least the steps everyone reported done.
   ASSERT_TRUE(m.contains("steps_recorded")) << m.dump(1);
   EXPECT_EQ(m["steps_recorded"].get<std::size_t>(), rows_of(dir + "/plant.state.csv") - 1);
   EXPECT_GE(m["steps_recorded"].get<long long>(), m["steps"].get<long long>());
