@@ -209,7 +209,11 @@ void summarize(const SweepRequest& rq, const std::vector<GridAxis>& axes,
   for (const auto& key : order) {
     const Cell& c = cells[key];
     for (const auto& v : key) std::printf("%-18s ", v.c_str());
-    std::printf("%5d %9d %14.6g %12.3g\n", c.runs, c.completed, mean_of(c.values), sd_of(c.values));
+    std::printf("%5d %9d %14.6g %12.3g", c.runs, c.completed, mean_of(c.values), sd_of(c.values));
+    // A run whose metric is null (never settled) or absent is not in the mean: say so.
+    if (static_cast<int>(c.values.size()) < c.runs)
+      std::printf("  (over %zu of %d runs)", c.values.size(), c.runs);
+    std::printf("\n");
   }
   if (rq.plot.empty() || axes.empty()) return;
   std::size_t xi = 0;
