@@ -19,6 +19,7 @@
 #include "cosim/core/service_catalog.hpp"
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/plot_command.hpp"
+#include "cosim/orchestrator/set_up_check.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 
 namespace fs = std::filesystem;
@@ -451,9 +452,15 @@ int run_replay_command(const ReplayRequest& rq) {
       if (!f.flush()) throw std::runtime_error("cannot write " + scenario_file.string());
     }
     try {
-      StepGraph::build(load_scenario_file(scenario_file.string()));
+      // As `cosim run` would check it: wiring and types, then what the live participant's own
+      // set-up refuses (a setting of --replace out of range), before anything is printed.
+      const Scenario replay = load_scenario_file(scenario_file.string());
+      StepGraph::build(replay);
+      check_participant_set_ups(replay, {});
     } catch (const ScenarioError& e) {
-      throw ReplayInputError(std::string("the replay scenario is refused: ") + e.what());
+      fs::remove(scenario_file);  // ours, and of no use
+      throw ReplayInputError("--replace " + rq.replace +
+                             ": the replay scenario is refused: " + e.what());
     }
     const std::string dds =
         !rq.dds.empty() ? rq.dds : r.manifest.value("dds", std::string("cyclone"));

@@ -224,6 +224,18 @@ TEST(CosimReplay, BadInputNamesTheProblem) {
   r = run_cosim({"replay", run, "--replace", "controller=cmg_time_optimus"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("unknown service 'cmg_time_optimus'"), std::string::npos) << r.output;
+  // A setting the live participant's own set-up refuses: exit 2 before anything runs or is
+  // printed, naming --replace; no replay.yaml is left behind.
+  const std::string bad_out = scratch_dir("replay_bad_setting");
+  r = run_cosim({"replay", run, "--replace", "controller={alpha: -1}", "--out", bad_out});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("error: --replace controller={alpha: -1}: the replay scenario is "
+                          "refused:"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("'alpha' must be > 0"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("replay of "), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(bad_out + "/replay.yaml"));
   r = run_cosim({"replay", run + "_missing", "--replace", "controller=cmg_time_optimal"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("error: no such run directory"), std::string::npos) << r.output;
