@@ -12,6 +12,8 @@
 #include <optional>
 
 #include "cosim/core/run_id.hpp"
+#include "cosim/core/scenario.hpp"
+#include "cosim/core/scenario.hpp"
 #include "cosim/orchestrator/run_directory.hpp"
 
 namespace fs = std::filesystem;
@@ -117,6 +119,27 @@ int run_kill_command(const KillCommand& cmd) {
       return 2;
     }
     run_id = (*live)["run_id"].get<std::string>();
+    // Threads of cosim, not processes: the pids its files list are the orchestrator's.
+    if (live->value("dds", "") == "inproc") {
+      std::fprintf(stderr,
+                   "error: %s is an in-process run (cosim run --inproc): its participants are "
+                   "threads of cosim, not processes to signal\n",
+                   cmd.run.c_str());
+      return 2;
+    }
+    // A name the run's scenario does not have: say so rather than look for its process.
+    try {
+      const Scenario sc = load_scenario_file((fs::path(cmd.run) / "scenario.yaml").string());
+      if (sc.find(cmd.participant) == nullptr) {
+        std::string names;
+        for (const auto& p : sc.participants) names += (names.empty() ? "" : ", ") + p.name;
+        std::fprintf(stderr, "error: '%s' is not a participant of this run (participants: %s)\n",
+                     cmd.participant.c_str(), names.c_str());
+        return 2;
+      }
+    } catch (const std::exception&) {
+      // No readable scenario: the pid lookup below says what it finds.
+    }
     std::string file;
     pid = listed_pid(cmd.run, cmd.participant, file);
     where = pid ? "listed in " + file : "";

@@ -60,6 +60,28 @@ TEST(CosimKill, RefusesAListedPidWhoseCommandLineLacksTheRunId) {
   stop(decoy);
 }
 
+TEST(CosimKill, ANameNotInTheRunAndAnInProcessRunAreRefusedWithoutLookingForProcesses) {
+  const std::string dir = scratch_dir("kill_names");
+  auto r = run_cosim({"run", scenario("cmg_step"), "--inproc", "--quiet", "--set", "duration=0.05s",
+                      "--out", dir});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Its files list the orchestrator's pid for every participant: threads, not processes.
+  r = run_cosim({"kill", dir, "--participant", "plant"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("is an in-process run (cosim run --inproc)"), std::string::npos)
+      << r.output;
+  const std::string procs = scratch_dir("kill_names_processes");
+  r = run_cosim(
+      {"run", scenario("cmg_step"), "--quiet", "--set", "duration=0.05s", "--out", procs});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_cosim({"kill", procs, "--participant", "nosuch"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(
+      r.output.find("error: 'nosuch' is not a participant of this run (participants: plant, "),
+      std::string::npos)
+      << r.output;
+}
+
 TEST(CosimKill, ARunIdMatchesOnlyAsAWholeWord) {
   // A participant of run cmg_fake_12 is not one of run cmg_fake_1 (`pgrep -f "--run
   // cmg_fake_1"` matched it), and an empty or patterned id is refused before any lookup.
