@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,6 +22,7 @@
 
 #include "cosim/core/duration.hpp"
 #include "cosim/core/scenario.hpp"
+#include "cosim/core/signal_flag.hpp"
 #include "cosim/core/step_graph.hpp"
 #include "cosim/orchestrator/gnuplot.hpp"
 #include "cosim/orchestrator/placement_flags.hpp"
@@ -95,7 +97,7 @@ class SweepExecutor {
     std::vector<std::thread> workers;
     for (int w = 0; w < std::min<int>(jobs, static_cast<int>(todo.size())); ++w)
       workers.emplace_back([&] {
-        for (std::size_t t; (t = next++) < todo.size();) {
+        for (std::size_t t; !signal_flag().raised() && (t = next++) < todo.size();) {
           const std::size_t i = todo[t];
           nlohmann::json row = run_one(points[i]);
           std::lock_guard<std::mutex> lock(mu_);
@@ -106,7 +108,21 @@ class SweepExecutor {
           progress_locked();
         }
       });
+    // Until the workers are done: a signal to the sweep is passed on to the runs going on.
+    std::atomic<bool> joined{false};
+    std::thread forwarder([&] {
+      bool forwarded = false;
+      while (!joined.load()) {
+        if (signal_flag().raised() && !forwarded) {
+          forward_signal();
+          forwarded = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    });
     for (auto& w : workers) w.join();
+    joined = true;
+    forwarder.join();
     write_results_locked();
     history_.insert(history_.end(), rows_.begin(), rows_.end());
     return rows_;
@@ -115,7 +131,38 @@ class SweepExecutor {
   int failed() const { return failed_; }
   int skipped() const { return skipped_; }
 
+  // A SIGINT or SIGTERM the sweep got (signal_flag) passed on to every run going on: each ends
+  // as `cosim run` does on it (aborted, its completed steps on disk, a manifest), its row is
+  // written, and no further point starts. A signal to the sweep's pid alone left them running.
+  void forward_signal() {
+    std::lock_guard<std::mutex> lock(children_mu_);
+    for (const pid_t pid : children_) ::kill(pid, signal_flag().signal_number());
+  }
+
  private:
+  // `sh -c COMMAND` (which execs cosim run, so the child's pid is the run's) as a child of ours
+  // whose pid forward_signal() knows while it runs.
+  ShellResult run_tracked(const std::string& command) const {
+    const pid_t pid = ::fork();
+    if (pid < 0) return {127, std::string("fork failed: ") + std::strerror(errno)};
+    if (pid == 0) {
+      ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    {
+      std::lock_guard<std::mutex> lock(children_mu_);
+      children_.insert(pid);
+    }
+    int st = 0;
+    while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+    }
+    {
+      std::lock_guard<std::mutex> lock(children_mu_);
+      children_.erase(pid);
+    }
+    return {WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st), ""};
+  }
+
   fs::path run_dir(const SweepPoint& p) const { return fs::path(rq_.out_dir) / "runs" / p.name; }
 
   nlohmann::json run_one(const SweepPoint& p) const {
@@ -125,7 +172,8 @@ class SweepExecutor {
                       placement_flags(rq_.dds) + " --out " + quoted(dir.string());
     for (const auto& s : rq_.sets) cmd += " --set " + quoted(s);
     for (const auto& s : p.overrides()) cmd += " --set " + quoted(s);
-    const ShellResult r = run_shell(cmd + " > " + quoted(dir.string() + ".out") + " 2>&1");
+    const ShellResult r =
+        run_tracked("exec " + cmd + " > " + quoted(dir.string() + ".out") + " 2>&1");
     std::string failure;
     if (r.exit_code != 0) {
       std::ifstream in(dir.string() + ".out");
@@ -163,6 +211,8 @@ class SweepExecutor {
   std::vector<nlohmann::json> rows_;
   std::vector<nlohmann::json> history_;  // rows of earlier batches
   std::mutex mu_;
+  mutable std::mutex children_mu_;
+  mutable std::set<pid_t> children_;  // runs going on (run_tracked)
   std::size_t done_ = 0, total_ = 0;
   int failed_ = 0, skipped_ = 0;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
@@ -304,6 +354,8 @@ SweepOutcome grid_sweep(const SweepRequest& rq) {
                  rq.out_dir.c_str());
   SweepExecutor ex(rq, grid_keys);
   const auto rows = ex.run(points);
+  // Interrupted: the points never started have no row; results.csv has the others.
+  if (signal_flag().raised()) return {130, rows, nullptr};
   if (!metric.empty()) {
     bool reported = false;
     for (const auto& r : rows) reported |= Predicate::lookup(r, metric).has_value();
@@ -379,13 +431,14 @@ SweepOutcome bisect_sweep(const SweepRequest& rq) {
     return {1, {}, nullptr};
   }
   BisectValue below = range.lo, above = range.hi;
-  while (!within(below, above, tol)) {
+  while (!within(below, above, tol) && !signal_flag().raised()) {
     const BisectValue mid = midpoint(below, above);
     // A --tol finer than the values can resolve (a double's spacing, a nanosecond): no value
     // lies between the two any more.
     if (mid.text() == below.text() || mid.text() == above.text()) break;
     (holds_at({mid})[0] ? above : below) = mid;
   }
+  if (signal_flag().raised()) return {130, {}, nullptr};  // not converged: no bisect.json
   nlohmann::json out = {{"key", range.key},
                         {"until", pred.text()},
                         {"below", below.text()},
@@ -437,7 +490,18 @@ SweepOutcome sweep(const SweepRequest& rq_in) {
       throw std::invalid_argument("--out " + rq.out_dir +
                                   " is in use by another cosim sweep (its sweep.lock is held): "
                                   "wait for it or choose another --out");
-    return rq.bisect.empty() ? grid_sweep(rq) : bisect_sweep(rq);
+    // Ctrl-C, or a SIGINT/SIGTERM to this pid alone (with run_sweep's handler): the runs going
+    // on get it too (see SweepExecutor::forward_signal), the rows so far are kept, and a rerun
+    // resumes.
+    SweepOutcome outcome = rq.bisect.empty() ? grid_sweep(rq) : bisect_sweep(rq);
+    if (signal_flag().raised()) {
+      std::fprintf(stderr,
+                   "[sweep] interrupted by signal %d: the rows so far are in %s; the same "
+                   "command resumes\n",
+                   signal_flag().signal_number(), (fs::path(rq.out_dir) / "results.csv").c_str());
+      outcome.exit_code = 130;
+    }
+    return outcome;
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return {2, {}, nullptr};
@@ -447,6 +511,9 @@ SweepOutcome sweep(const SweepRequest& rq_in) {
   }
 }
 
-int run_sweep(const SweepRequest& rq) { return sweep(rq).exit_code; }
+int run_sweep(const SweepRequest& rq) {
+  signal_flag().install();  // `cosim sweep` itself: a signal is passed on to its runs
+  return sweep(rq).exit_code;
+}
 
 }  // namespace cosim

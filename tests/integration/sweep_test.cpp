@@ -7,9 +7,12 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "run_helpers.hpp"
 
@@ -133,6 +136,26 @@ TEST(Sweep, AResumeRunsAgainWhatChangedAndTwoSweepsNeverShareADirectory) {
   EXPECT_NE(refused.output.find("in use by another cosim sweep"), std::string::npos)
       << refused.output;
   EXPECT_EQ(read_manifest(run)["steps"], 40);
+}
+
+TEST(Sweep, ASigintToTheSweepAloneEndsItsRunsKeepsTheirRowsAndLeavesNoProcess) {
+  // Not the process group (Ctrl-C): the sweep's pid only, as a script or a job manager sends it.
+  const std::string dir = scratch_dir("sweep_sigint");
+  const pid_t pid = start_background(
+      bin_dir() + "/cosim",
+      {"sweep", scenario("cmg_initial_state"), "--grid", "sensor.delay=0ms,1ms,2ms", "--set",
+       "duration=300s", "--jobs", "2", "--out", dir, "--quiet"},
+      dir + ".log");
+  const std::string first = dir + "/runs/sensor.delay=0ms__seed=1/plant.state.csv";
+  ASSERT_TRUE(wait_for_lines(first, 200)) << read_file(dir + ".log");
+  ::kill(pid, SIGINT);
+  EXPECT_EQ(wait_exit(pid), 130) << read_file(dir + ".log");
+  EXPECT_NE(read_file(dir + ".log").find("the same command resumes"), std::string::npos);
+  // Both runs going on got the signal: aborted rows, manifests, no process left.
+  const auto rows = csv_rows(dir + "/results.csv");
+  ASSERT_EQ(rows.size(), 3u) << read_file(dir + "/results.csv");
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i][1], "aborted");
+  EXPECT_TRUE(processes_matching(dir + "/runs/").empty());
 }
 
 TEST(Sweep, BadInputIsOneLineAndNothingRuns) {
