@@ -62,12 +62,7 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
         cv_.notify_all();
       });
   shutdown_reader_ = make_reader<Shutdown>(*transport_, topics::kShutdown, topics::shutdown_qos(),
-                                           [this](const Shutdown& s) {
-                                             std::lock_guard<std::mutex> lock(mu_);
-                                             shutdown_ = true;
-                                             shutdown_msg_ = s;
-                                             cv_.notify_all();
-                                           });
+                                           [this](const Shutdown& s) { on_shutdown(s); });
   grant_reader_ =
       make_reader<StepGrant>(*transport_, topics::grant(options_.name), topics::grant_qos(),
                              [this](const StepGrant& g) { on_grant(g); });
@@ -434,6 +429,21 @@ void ParticipantRuntime::on_record_batch(RecordFeed& feed, const RecordBatch& b)
   }
 }
 
+void ParticipantRuntime::on_shutdown(const Shutdown& s) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (s.status == RunStatus::draining) {
+    // Not the end yet: complete the steps before the failure (ParticipantStepper::drain);
+    // the final Shutdown follows.
+    if (failed_) return;
+    stepper_->drain(s.last_step);
+    progress_locked();
+    return;
+  }
+  shutdown_ = true;
+  shutdown_msg_ = s;
+  cv_.notify_all();
+}
+
 void ParticipantRuntime::on_roster(const Roster& r) {
   std::lock_guard<std::mutex> lock(mu_);
   apply_locked(stepper_->on_roster(r));
@@ -464,9 +474,14 @@ void ParticipantRuntime::fail_locked(StepIndex k, const std::string& why) {
   failed_ = true;
   failure_ = why;
   // What it wrote before the failure still reaches the recorder (the steps before it, which
-  // the recorder may complete, show what led there).
+  // the recorder completes, show what led there); what it wrote of step k does not, so that
+  // the recording ends at step k - 1 whatever the window and the timing (Shutdown, draining).
   try {
-    flush_records_locked(k);
+    RecordBatch b;
+    b.source = options_.name;
+    b.last_step = k - 1;
+    b.entries = record_batch_.take_before(k);
+    if (!b.entries.empty()) record_writer_.write(b);
   } catch (...) {
   }
   StepDone d;

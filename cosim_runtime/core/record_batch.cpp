@@ -7,10 +7,11 @@
 
 namespace cosim {
 
-void RecordBatchBuilder::append(const std::string& port, const std::uint8_t* data,
+void RecordBatchBuilder::append(const std::string& port, StepIndex step, const std::uint8_t* data,
                                 std::size_t size) {
   if (port.size() > 255)
     throw std::invalid_argument("record batch: port name '" + port + "' too long");
+  starts_.emplace_back(entries_.size(), step);
   std::uint8_t head[1 + 255 + 4];
   std::size_t n = 0;
   head[n++] = static_cast<std::uint8_t>(port.size());
@@ -23,6 +24,19 @@ void RecordBatchBuilder::append(const std::string& port, const std::uint8_t* dat
 std::string RecordBatchBuilder::take() {
   std::string out = std::move(entries_);
   entries_.clear();
+  starts_.clear();
+  return out;
+}
+
+std::string RecordBatchBuilder::take_before(StepIndex step) {
+  std::string out;
+  for (std::size_t i = 0; i < starts_.size(); ++i) {
+    if (starts_[i].second >= step) continue;
+    const std::size_t end = i + 1 < starts_.size() ? starts_[i + 1].first : entries_.size();
+    out.append(entries_, starts_[i].first, end - starts_[i].first);
+  }
+  entries_.clear();
+  starts_.clear();
   return out;
 }
 

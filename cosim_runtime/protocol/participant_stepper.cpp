@@ -110,6 +110,10 @@ void ParticipantStepper::on_implied_grant(StepIndex k) {
   if (k > granted_) granted_ = k;
 }
 
+void ParticipantStepper::drain(StepIndex last) {
+  if (!drain_to_ || last < *drain_to_) drain_to_ = last;
+}
+
 bool ParticipantStepper::done_due(StepIndex k) const {
   // With a lookahead window, a done every window / 2 steps keeps the orchestrator sliding it
   // ahead of us (done_every: the orchestrator ends its windows on those steps), and one at the
@@ -122,14 +126,14 @@ bool ParticipantStepper::done_due(StepIndex k) const {
   // reports (its done carries the outgoing instance's state), and a failover hands over only a
   // state of the step before the one it lands on (StepCoordinator::hand_over).
   if (config_.window <= 1) return true;
-  return k == explicitly_granted_ || k + 1 >= config_.steps ||
+  return k == explicitly_granted_ || (drain_to_ && k == *drain_to_) || k + 1 >= config_.steps ||
          (k + 1) % done_every(config_.window) == 0;
 }
 
 StepAction ParticipantStepper::next(const StepInputs& inputs) {
   using Kind = StepAction::Kind;
   while (started_ && !failed_ && !swapped_out_ && next_step_ < config_.steps &&
-         granted_ >= next_step_) {
+         granted_ >= next_step_ && (!drain_to_ || next_step_ <= *drain_to_)) {
     const StepIndex k = next_step_;
     if (config_.dynamic_roster) {
       if (!roster_for(k)) return {};  // its grant's roster version has not arrived yet
@@ -171,6 +175,13 @@ StepAction ParticipantStepper::next(const StepInputs& inputs) {
     }
     if (early) return {Kind::early_outputs, k + 1, ""};
   }
+  if (drain_to_ && started_ && !failed_ && !swapped_out_ && next_step_ > *drain_to_) {
+    // Past the drain's last step before the drain came (inside a window): what it completed
+    // goes out now, since no done_due step comes any more.
+    const StepIndex last = next_step_ - 1;
+    if (config_.records && flushed_through_ < last) return {Kind::flush_records, last, ""};
+    if (config_.reports_done && reported_through_ < last) return {Kind::report_done, last, ""};
+  }
   return {};
 }
 
@@ -200,10 +211,13 @@ void ParticipantStepper::done(const StepAction& a) {
       break;
     case Kind::flush_records:
       records_flushed_ = true;
+      flushed_through_ = std::max(flushed_through_, a.step);
+      break;
+    case Kind::report_done:
+      reported_through_ = std::max(reported_through_, a.step);
       break;
     case Kind::wait:
     case Kind::import_state:
-    case Kind::report_done:
     case Kind::stop:
       break;
   }

@@ -177,6 +177,10 @@ bool StepCoordinator::on_done(const StepDone& d, CoordinatorActions& out) {
   const std::size_t i = it->second;
   if (!roster_.entries[i].present) return false;  // a lost or swapped-out instance
   if (d.status == StepStatus::failed) {
+    if (failure_.empty() && !finished_) {
+      failed_step_ = d.step;
+      failed_index_ = i;
+    }
     note_failure(
         "participant '" + d.name + "' failed at step " + std::to_string(d.step) + ": " + d.detail,
         d.name);
@@ -333,6 +337,35 @@ void StepCoordinator::tick(Time now, const ProcessCheck& stopped, CoordinatorAct
     last_change_ = now;
     if (first) on_lost(*first, "missed the step deadline; " + reason, now, out);
   }
+}
+
+std::optional<StepIndex> StepCoordinator::drain_to() const {
+  if (!failed_step_ || finished_ || !driving_) return std::nullopt;
+  const StepIndex last = *failed_step_ - 1;
+  if (last < completed_) return std::nullopt;  // strict lock step: nothing done past it
+  return last;
+}
+
+bool StepCoordinator::drained() const {
+  const auto last = drain_to();
+  if (!last) return true;
+  for (std::size_t i = 0; i < expected_.size(); ++i)
+    if (i != failed_index_ && roster_.entries[i].present && expected_[i].reports_done &&
+        last_done_[i] < *last)
+      return false;
+  return true;
+}
+
+void StepCoordinator::end_drain() {
+  const auto last = drain_to();
+  if (!last) return;
+  // The failed participant completed every step before its failed one.
+  StepIndex through = *last;
+  for (std::size_t i = 0; i < expected_.size(); ++i)
+    if (i != failed_index_ && roster_.entries[i].present && expected_[i].reports_done)
+      through = std::min(through, last_done_[i]);
+  completed_ = std::max(completed_, through + 1);
+  failed_step_.reset();
 }
 
 void StepCoordinator::end(CoordinatorActions& out) {

@@ -12,6 +12,8 @@ namespace {
 // At most this many liveliness events per participant go into the manifest (a loaded machine
 // with a short lease lapses often; the count of the rest is told in one more event).
 constexpr int kLivelinessEventsKept = 10;
+// How long an aborting run waits for the steps before a failure to complete (drive()).
+constexpr std::chrono::seconds kDrainTimeout{5};
 
 LivenessJudge::Options judge_options(const CoordinatorOptions& o) {
   LivenessJudge::Options j;
@@ -400,6 +402,21 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
                     {"detail", std::to_string(liveliness_events_[i] - kLivelinessEventsKept) +
                                    " more liveliness lapses and regains of " + core_.describe(i) +
                                    " not listed"}});
+  if (const auto last = core_.drain_to()) {
+    // A participant failed inside a lookahead window: the others complete the steps before
+    // its failure first (their dones and record batches lag behind inside a window), so the
+    // run keeps what strict lock step would have kept. Bounded: one that cannot finish them
+    // (stalled, gone) leaves the steps its dones said.
+    Shutdown s;
+    s.status = RunStatus::draining;
+    s.last_step = *last;
+    s.reason = core_.failure().substr(0, 1000);
+    shutdown_writer_.write(s);
+    const auto until = std::chrono::steady_clock::now() + kDrainTimeout;
+    while (!core_.drained() && std::chrono::steady_clock::now() < until)
+      cv_.wait_for(lock, std::chrono::milliseconds(5));
+    core_.end_drain();
+  }
   core_.end(out_);
   send_locked();
   if (on_progress && core_.finished()) {

@@ -309,7 +309,8 @@ int main(int argc, char** argv) {
   plot->add_option("fields", plot_rq.fields,
                    "SIGNAL.FIELD (e.g. plant.state.theta_x) or SIGNAL (all its fields); "
                    "default: the plant's state");
-  plot->add_option("--out", plot_rq.out, "the PNG (default RUN_DIR/plot.png)");
+  plot->add_option("--out", plot_rq.out,
+                   "the PNG, or a directory for DIR/plot.png (default RUN_DIR/plot.png)");
 
   cosim::ReplayRequest replay_rq;
   auto* replay = app.add_subcommand(

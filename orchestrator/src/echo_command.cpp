@@ -74,6 +74,7 @@ int run_echo_command(const EchoCommand& cmd) {
   std::string ended_how;
   auto shutdown = make_reader<Shutdown>(
       *transport, topics::kShutdown, topics::shutdown_qos(), [&](const Shutdown& s) {
+        if (s.status == RunStatus::draining) return;  // the final one follows
         std::lock_guard<std::mutex> lock(mu);
         ended = true;
         ended_how = (s.status == RunStatus::completed ? "completed" : "aborted") +

@@ -166,8 +166,11 @@ int run_inspect_command(const InspectCommand& cmd) {
               run_vendor.c_str(), live.domain, sc.name.c_str(),
               static_cast<long long>(config.steps), format_seconds(config.step_ns).c_str());
   if (view.shutdown) {
-    std::printf("ended: %s at step %lld%s%s\n",
-                view.shutdown->status == RunStatus::completed ? "completed" : "aborted",
+    std::printf("%s at step %lld%s%s\n",
+                view.shutdown->status == RunStatus::completed ? "ended: completed"
+                : view.shutdown->status == RunStatus::draining
+                    ? "aborting: completing the steps up to the failure, through"
+                    : "ended: aborted",
                 static_cast<long long>(view.shutdown->last_step),
                 view.shutdown->reason.empty() ? "" : ": ", view.shutdown->reason.c_str());
   } else if (s1.step < 0) {

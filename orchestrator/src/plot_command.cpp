@@ -212,7 +212,10 @@ std::vector<PlotPanel> run_plot_panels(const std::string& run_dir,
 std::string write_run_plot(const PlotRequest& rq) {
   const auto panels = run_plot_panels(rq.run_dir, rq.fields);
   const nlohmann::json m = read_manifest(rq.run_dir);
-  const std::string png = rq.out.empty() ? (fs::path(rq.run_dir) / "plot.png").string() : rq.out;
+  // An existing directory as --out holds the plot as plot.png, as the run directory does.
+  const std::string png = rq.out.empty()             ? (fs::path(rq.run_dir) / "plot.png").string()
+                          : fs::is_directory(rq.out) ? (fs::path(rq.out) / "plot.png").string()
+                                                     : rq.out;
   if (const fs::path parent = fs::path(png).parent_path();
       !parent.empty() && !fs::is_directory(parent))
     throw PlotInputError("--out " + png + ": no such directory " + parent.string());

@@ -27,6 +27,7 @@
 #include "cosim/orchestrator/gnuplot.hpp"
 #include "cosim/orchestrator/placement_flags.hpp"
 #include "cosim/orchestrator/run_directory.hpp"
+#include "cosim/orchestrator/run_metrics.hpp"
 #include "cosim/orchestrator/shell_command.hpp"
 #include "cosim/orchestrator/sweep_plan.hpp"
 
@@ -50,6 +51,25 @@ std::vector<Override> point_overrides(const SweepRequest& rq,
 // not know) is that point's outcome, a failed row: a sweep may well cross such a boundary.
 void validate_point(const SweepRequest& rq, const std::vector<std::string>& point_sets) {
   StepGraph::build(load_scenario_file(rq.scenario_path, point_overrides(rq, point_sets)));
+}
+
+// Refuses, before any run, a metric (--plot, --until) that no run of the point could report:
+// a results.csv column of every run (steps_per_s, wall_s, the grid keys) or a metric of the
+// scenario's plant (metric_columns).
+void check_metric(const SweepRequest& rq, const std::vector<std::string>& point_sets,
+                  const std::vector<std::string>& grid_keys, const std::string& option,
+                  const std::string& metric) {
+  std::vector<std::string> known = {"steps_per_s", "wall_s"};
+  known.insert(known.end(), grid_keys.begin(), grid_keys.end());
+  const Scenario sc = load_scenario_file(rq.scenario_path, point_overrides(rq, point_sets));
+  if (std::find(known.begin(), known.end(), metric) != known.end() || is_metric_column(sc, metric))
+    return;
+  const auto plant = metric_columns(sc);
+  known.insert(known.end(), plant.begin(), plant.end());
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  throw std::invalid_argument(option + ": no run of " + rq.scenario_path + " reports '" + metric +
+                              "' (its results.csv columns: " + list + ")");
 }
 
 // The resolved scenario the point's run writes as its scenario.yaml (the run's own sc.to_yaml()).
@@ -348,6 +368,7 @@ SweepOutcome grid_sweep(const SweepRequest& rq) {
   }
   std::vector<std::string> grid_keys;
   for (const auto& a : axes) grid_keys.push_back(a.key);
+  if (!metric.empty()) check_metric(rq, points.front().overrides(), grid_keys, "--plot", metric);
   if (!rq.quiet)
     std::fprintf(stderr, "[sweep] %zu runs (%zu grid points x %zu seeds), %d at a time, into %s\n",
                  points.size(), points.size() / seeds.size(), seeds.size(), rq.jobs,
@@ -393,6 +414,7 @@ SweepOutcome bisect_sweep(const SweepRequest& rq) {
   };
   validate_point(rq, point(range.lo).overrides());
   validate_point(rq, point(range.hi).overrides());
+  check_metric(rq, point(range.lo).overrides(), {range.key}, "--until", pred.metric);
   SweepExecutor ex(rq, {range.key});
   nlohmann::json tried = nlohmann::json::array();
   auto holds_at = [&](const std::vector<BisectValue>& values) {

@@ -92,6 +92,33 @@ TEST(LookaheadWindow, AStandbyRunSwapsOnTheSameStepForEveryWindowAndVendor) {
                    run_with_window("cmg_swap", 32, "cyclone", laws));
 }
 
+TEST(LookaheadWindow, ARunAbortedByAFailedStepKeepsTheSameStepsForEveryWindowAndVendor) {
+  // The Python law raises at step 301: every participant first completes steps 0..300 (the
+  // drain), so the manifest and the recording are strict lock step's, not the last done's
+  // (with a window of 32, dones come every 16 steps: 288 before the drain).
+  auto aborted = [](int window, const std::string& dds) {
+    const std::string dir = scratch_dir("window_failed_" + dds + "_" + std::to_string(window));
+    const auto r = run_cosim(
+        {"run", scenario("cmg_python_controller"), "--out", dir, "--quiet", "--dds", dds,
+         "--window", std::to_string(window), "--set",
+         "controller.script=" + source_dir() + "/tests/integration/python/fail_at_step.py", "--set",
+         "controller.settings.fail_at=301"});
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("run aborted at step 301: participant 'controller' failed at step 301"),
+              std::string::npos)
+        << r.output;
+    const auto m = read_manifest(dir);
+    EXPECT_EQ(m["status"], "aborted");
+    EXPECT_EQ(m["steps"], 301) << dds << " window " << window;
+    EXPECT_EQ(m["steps_recorded"], 301) << dds << " window " << window;
+    return dir;
+  };
+  const std::string strict = aborted(1, "cyclone");
+  expect_same_csvs(strict, aborted(32, "cyclone"));
+  expect_same_csvs(strict, aborted(8, "fast"));
+  expect_same_csvs(strict, aborted(32, "mixed"));
+}
+
 TEST(LookaheadWindow, TheSchedulingPolicyDoesNotChangeTheBytes) {
   // Unpaced runs start their participants under SCHED_BATCH; the same run under the normal
   // policy, and in strict lock step, gives the same recording.

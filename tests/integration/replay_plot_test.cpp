@@ -74,6 +74,17 @@ TEST(CosimPlot, ChosenFieldsOfSeveralSignals) {
   EXPECT_EQ(s.height, 640u);
 }
 
+TEST(CosimPlot, ADirectoryAsOutHoldsPlotPng) {
+  const std::string run = recorded_cmg_run();
+  const std::string dir = scratch_dir("plot_into_dir");
+  fs::create_directories(dir);
+  const auto r = run_cosim({"plot", run, "plant.state.theta_x", "--out", dir});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string png = (fs::path(dir) / "plot.png").string();
+  EXPECT_NE(r.output.find("plot: " + png), std::string::npos) << r.output;
+  EXPECT_EQ(png_size(png).width, 1000u);
+}
+
 TEST(CosimPlot, BadFieldSignalOrDirectoryIsOneLineNamingWhatExists) {
   const std::string run = recorded_cmg_run();
   auto r = run_cosim({"plot", run, "plant.state.theta_q"});

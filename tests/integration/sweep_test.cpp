@@ -172,6 +172,12 @@ TEST(Sweep, BadInputIsOneLineAndNothingRuns) {
        "LO must be smaller than HI"},
       {{"--bisect", "sensor.delay=1ms:5ms", "--tol", "1ms", "--until", "wall_s ~ 1"},
        "OP must be one of"},
+      {{"--grid", "sensor.delay=1ms,2ms", "--plot", "metrics.settle_tmie_s"},
+       "--plot: no run of " + scenario("cmg_jitter") +
+           " reports 'metrics.settle_tmie_s' (its results.csv columns: steps_per_s, wall_s, "
+           "sensor.delay, metrics.energy_eq25, metrics.final_theta_x"},
+      {{"--bisect", "sensor.delay=1ms:5ms", "--tol", "1ms", "--until", "envelope_ratio > 1"},
+       "--until: no run of " + scenario("cmg_jitter") + " reports 'envelope_ratio'"},
       {{}, "give --grid"}};
   for (const auto& c : cases) {
     std::vector<std::string> a = {scenario("cmg_jitter"), "--out", dir};

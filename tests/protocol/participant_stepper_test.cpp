@@ -208,6 +208,61 @@ TEST(ParticipantStepper, WithoutRecordedOutputsNothingIsSentToTheRecorder) {
   EXPECT_EQ(drain(s, in), (Steps{"outputs 0", "update 0", "done 0", "early 1"}));
 }
 
+// Draining (a participant failed at step f; RunStatus::draining, last step f - 1): every
+// window ends an aborted run where strict lock step does.
+TEST(ParticipantStepper, DrainingItComputesUpToTheLastStepWithABatchAndADoneThereAndStops) {
+  auto c = config(40);
+  c.window = 16;
+  c.records = true;
+  ParticipantStepper s(c);
+  Inputs in;
+  in.has_feedthrough = true;
+  s.on_grant(grant(0));
+  s.on_grant(grant(16));
+  for (StepIndex k = 0; k <= 9; ++k) in.have(k);
+  drain(s, in);  // steps 0..9; its last done was at step 7
+  s.drain(10);   // someone failed at step 11
+  for (StepIndex k = 10; k <= 16; ++k) in.have(k);
+  EXPECT_EQ(drain(s, in), (Steps{"outputs 10", "update 10", "record 10", "done 10"}))
+      << "not past step 10, though 16 is granted and its inputs are there";
+  s.drain(12);  // a later drain never reaches further
+  EXPECT_EQ(drain(s, in), Steps{});
+}
+
+TEST(ParticipantStepper, DrainingWhenAlreadyPastItsLastStepItSendsWhatItCompleted) {
+  // Inside a window a producer may be steps ahead of the failed one when the drain comes: its
+  // batch and its done since its last done_due step go out at once.
+  auto c = config(40);
+  c.window = 16;
+  c.records = true;
+  ParticipantStepper s(c);
+  Inputs in;
+  s.on_grant(grant(0));
+  s.on_grant(grant(16));
+  for (StepIndex k = 0; k <= 13; ++k) in.have(k);
+  const Steps before = drain(s, in);
+  EXPECT_EQ(before.back(), "early 14") << "no feedthrough: 14's outputs went out early";
+  s.drain(9);
+  EXPECT_EQ(drain(s, in), (Steps{"record 13", "done 13"}));
+  EXPECT_EQ(drain(s, in), Steps{}) << "once";
+}
+
+TEST(ParticipantStepper, DrainingAParticipantWhoseDoneIsImpliedSendsOnlyItsBatch) {
+  auto c = config(40);
+  c.window = 16;
+  c.records = true;
+  c.reports_done = false;
+  ParticipantStepper s(c);
+  Inputs in;
+  in.has_feedthrough = true;
+  s.on_grant(grant(0));
+  for (StepIndex k = 1; k <= 16; ++k) s.on_implied_grant(k);
+  for (StepIndex k = 0; k <= 5; ++k) in.have(k);
+  drain(s, in);
+  s.drain(5);
+  EXPECT_EQ(drain(s, in), (Steps{"record 5"}));
+}
+
 TEST(ParticipantStepper, AFailedStepStopsEverything) {
   ParticipantStepper s(config());
   Inputs in;

@@ -661,6 +661,68 @@ TEST(StepCoordinatorWindow, NeverGrantsPastTheLastStepAndFinishesExactlyThere) {
   EXPECT_EQ(c.completed(), 6);
 }
 
+// Draining: a participant fails at step f inside a window; the others' dones lag behind it.
+TEST(StepCoordinatorWindow, AFailureInsideAWindowDrainsToTheStepBeforeItThenCountsIt) {
+  auto r = rules(40);
+  r.window = 16;
+  StepCoordinator c(loop(), r);
+  CoordinatorActions out;
+  c.start(t0, out);
+  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 0), out);
+  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 7), out);
+  ASSERT_EQ(c.completed(), 8);
+  EXPECT_FALSE(c.drain_to()) << "no failure, nothing to drain";
+  StepDone f = done("plant", 11);
+  f.status = StepStatus::failed;
+  f.detail = "CVODE gave up";
+  out.clear();
+  c.on_done(f, out);
+  ASSERT_TRUE(c.drain_to());
+  EXPECT_EQ(*c.drain_to(), 10) << "steps 8..10 were computed by the plant, not yet reported";
+  EXPECT_FALSE(c.drained());
+  c.on_done(done("sensor", 10), out);
+  EXPECT_FALSE(c.drained()) << "the recorder too";
+  c.on_done(done("recorder", 10), out);
+  EXPECT_TRUE(c.drained()) << "the failed plant's own done is not awaited";
+  EXPECT_FALSE(out.completed_step) << "no grant, no completion past a failure";
+  c.end_drain();
+  EXPECT_EQ(c.completed(), 11) << "the manifest's steps: 0..10, as in strict lock step";
+  EXPECT_FALSE(c.drain_to());
+  EXPECT_EQ(c.failure(), "participant 'plant' failed at step 11: CVODE gave up");
+}
+
+TEST(StepCoordinatorWindow, ADrainThatTimesOutCountsOnlyWhatTheDonesSay) {
+  auto r = rules(40);
+  r.window = 16;
+  StepCoordinator c(loop(), r);
+  CoordinatorActions out;
+  c.start(t0, out);
+  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 0), out);
+  StepDone f = done("sensor", 6);
+  f.status = StepStatus::failed;
+  c.on_done(f, out);
+  ASSERT_EQ(c.drain_to(), 5);
+  c.on_done(done("plant", 5), out);
+  c.on_done(done("recorder", 3), out);  // then nothing more (stalled)
+  EXPECT_FALSE(c.drained());
+  c.end_drain();
+  EXPECT_EQ(c.completed(), 4);
+}
+
+TEST(StepCoordinatorLockStep, InStrictLockStepAFailureHasNothingToDrain) {
+  StepCoordinator c(loop(), rules());
+  CoordinatorActions out;
+  c.start(t0, out);
+  complete_steps(c, 0, 3);
+  StepDone f = done("plant", 3);
+  f.status = StepStatus::failed;
+  c.on_done(f, out);
+  EXPECT_FALSE(c.drain_to()) << "every step before it is completed already";
+  EXPECT_TRUE(c.drained());
+  c.end_drain();
+  EXPECT_EQ(c.completed(), 3);
+}
+
 TEST(StepCoordinatorWindow, ResendsStartWithTheStepToDoThenTheWindowEnd) {
   auto r = rules(20);
   r.window = 4;

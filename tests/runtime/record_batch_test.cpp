@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cosim/core/data_type_dispatch.hpp"
@@ -104,6 +105,29 @@ TEST(RecordBatch, ABatchCutShortOrNotHexIsRefusedNamingWhy) {
   }
   EXPECT_THROW(each("0g"), std::invalid_argument);
   EXPECT_THROW(each("abc"), std::invalid_argument);
+}
+
+TEST(RecordBatch, TakeBeforeAFailedStepKeepsOnlyTheEarlierStepsInOrder) {
+  // A participant that fails at step 42 sends what it wrote of steps 40 and 41 only: its
+  // outputs of 42 never complete a recorded row (participant_runtime.cpp, fail_locked).
+  RecordBatchBuilder batch;
+  batch.add("state", awkward_sample<CmgState>(40));
+  batch.add("saturation", awkward_sample<CmgCommand>(41));
+  batch.add("state", awkward_sample<CmgState>(42));
+  batch.add("state", awkward_sample<CmgState>(41));  // a late part of 41, after 42's
+  std::vector<std::pair<std::string, StepIndex>> got;
+  for_each_record_entry(
+      batch.take_before(42), [&](const std::string& port, const std::uint8_t* data, std::size_t n) {
+        const StepIndex step = port == "state" ? cdr::decode<CmgState>(data, n).header.step
+                                               : cdr::decode<CmgCommand>(data, n).header.step;
+        got.emplace_back(port, step);
+      });
+  EXPECT_EQ(got, (std::vector<std::pair<std::string, StepIndex>>{
+                     {"state", 40}, {"saturation", 41}, {"state", 41}}));
+  EXPECT_TRUE(batch.empty());
+  batch.add("state", awkward_sample<CmgState>(43));
+  EXPECT_EQ(batch.take_before(43), "") << "nothing of the failed step itself";
+  EXPECT_TRUE(batch.empty());
 }
 
 TEST(RecordBatch, DecodingBytesThatEndTooSoonThrows) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -53,6 +54,49 @@ TEST_F(RunMetrics, TheCmgPlantsRecordedStateGivesTheCmgMetrics) {
   EXPECT_DOUBLE_EQ(m.at("final_theta_z").get<double>(), 3e-6);
   EXPECT_DOUBLE_EQ(m.at("settle_time_s").get<double>(), 0.1);  // enter and stay from row 1
   EXPECT_DOUBLE_EQ(m.at("settle_radius").get<double>(), 1e-5);
+}
+
+TEST_F(RunMetrics, EveryNumberTheMetricsHoldIsAColumnTheProviderDeclares) {
+  // What a sweep checks --plot and --until against before any run (metric_columns).
+  write("plant.state.csv", kCmgState);
+  const auto sc = cosim::parse_scenario(kCmgScenario, "m.yaml");
+  const auto m = cosim::run_metrics(sc, dir_, nlohmann::json::array());
+  const auto columns = cosim::metric_columns(sc);
+  std::size_t numbers = 0;
+  for (const auto& [name, v] : m.items()) {
+    if (!v.is_number() && !v.is_boolean() && !v.is_null()) continue;
+    if (name == "saturation_events") continue;  // an object when there is a saturation CSV
+    ++numbers;
+    EXPECT_NE(std::find(columns.begin(), columns.end(), "metrics." + name), columns.end())
+        << name << " is not declared in run_metrics.cpp";
+  }
+  EXPECT_EQ(numbers, columns.size()) << "every declared column is reported";
+  EXPECT_TRUE(cosim::is_metric_column(sc, "metrics.peak_abs_u2"));
+  EXPECT_FALSE(cosim::is_metric_column(sc, "metrics.peak_abs_u4"));
+  EXPECT_FALSE(cosim::is_metric_column(sc, "peak_abs_u2")) << "a results.csv column";
+  EXPECT_TRUE(
+      cosim::metric_columns(cosim::parse_scenario("name: n\nstep: 1ms\nduration: 1ms\n"
+                                                  "participants:\n  r: {service: recorder}\n",
+                                                  "n.yaml"))
+          .empty());
+}
+
+TEST(RunMetricColumns, TheTendonArmsPerTargetColumnsTakeAnyTargetNumber) {
+  const auto sc = cosim::parse_scenario(R"(name: t
+step: 5ms
+duration: 10ms
+participants:
+  plant: {service: tendon_plant, inputs: {command: controller.command}}
+  controller: {service: tendon_lqr, inputs: {state: plant.state}}
+  recorder: {service: recorder}
+)",
+                                        "t.yaml");
+  EXPECT_TRUE(cosim::is_metric_column(sc, "metrics.envelope_ratio"));
+  EXPECT_TRUE(cosim::is_metric_column(sc, "metrics.target_2_final_error"));
+  EXPECT_TRUE(cosim::is_metric_column(sc, "metrics.target_17_settle_time_s"));
+  EXPECT_FALSE(cosim::is_metric_column(sc, "metrics.target__final_error"));
+  EXPECT_FALSE(cosim::is_metric_column(sc, "metrics.target_x_final_error"));
+  EXPECT_FALSE(cosim::is_metric_column(sc, "metrics.final_theta_x")) << "the CMG's";
 }
 
 TEST_F(RunMetrics, ABadCsvIsAnErrorInTheMetricsNotAFailedRun) {

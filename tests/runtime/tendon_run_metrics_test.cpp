@@ -5,7 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+
+#include "cosim/orchestrator/run_metrics.hpp"
 
 namespace {
 
@@ -111,6 +115,16 @@ TEST(TendonRunMetrics, SeveralTargetsAreMeasuredEachOnItsOwnRows) {
   EXPECT_EQ(j["targets"].size(), 2u);
   EXPECT_FALSE(j["diverged"]);
   EXPECT_TRUE(cosim::tendon_targets_to_json(m, 5, o)["diverged"]);  // stopped a step early
+  // Every number of these metrics is a column the provider declares (run_metrics.cpp), what a
+  // sweep checks --plot and --until against before any run.
+  const auto& declared = cosim::run_metrics_providers()[0].numbers;
+  for (const auto& [name, v] : j.items()) {
+    if (!v.is_number() && !v.is_boolean() && !v.is_null()) continue;
+    std::string pattern = name;
+    if (pattern.rfind("target_", 0) == 0 && std::isdigit(static_cast<unsigned char>(pattern[7])))
+      pattern = "target_N_" + pattern.substr(pattern.find('_', 7) + 1);
+    EXPECT_NE(std::find(declared.begin(), declared.end(), pattern), declared.end()) << name;
+  }
 }
 
 }  // namespace

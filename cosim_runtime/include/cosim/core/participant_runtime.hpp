@@ -490,6 +490,7 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   void subscribe_port(Port& port, const std::string& source, const std::string& source_port,
                       bool from_batches, Take take);
   void on_record_batch(RecordFeed& feed, const RecordBatch& b);
+  void on_shutdown(const Shutdown& s);
   // Sends the recorded samples written since the last batch (flush_records).
   void flush_records_locked(StepIndex k);
   // Where an input reads from (the scenario's wire, or a recorder's "source.port" signal).

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cosim/core/xcdr1.hpp"
 
@@ -21,15 +23,21 @@ class RecordBatchBuilder {
   template <class T>
   void add(const std::string& port, const Stamped<T>& sample) {
     const std::vector<std::uint8_t> bytes = cdr::encode(sample);
-    append(port, bytes.data(), bytes.size());
+    append(port, sample.header.step, bytes.data(), bytes.size());
   }
   bool empty() const { return entries_.empty(); }
   // The entries so far, as RecordBatch::entries; the builder is empty afterwards.
   std::string take();
+  // The entries of samples of steps before `step` only, the others dropped (a participant
+  // whose step `step` failed: what it wrote of that step never completes a recorded row, so
+  // an aborted run's recording ends at the same step whatever the window or the timing).
+  std::string take_before(StepIndex step);
 
  private:
-  void append(const std::string& port, const std::uint8_t* data, std::size_t size);
+  void append(const std::string& port, StepIndex step, const std::uint8_t* data, std::size_t size);
   std::string entries_;
+  // Where each entry starts in entries_, and its sample's step (for take_before only).
+  std::vector<std::pair<std::size_t, StepIndex>> starts_;
 };
 
 // Calls `f(port, bytes, size)` for each entry of `entries`, in order. Throws

@@ -25,6 +25,10 @@
 // - Recorded outputs: a participant whose outputs a recorder records sends them in one batch
 //   at each of those steps, whether or not it reports dones itself, before its done: the
 //   recorder completes a step once it has every batch up to it (RecordBatch).
+// - Draining (a participant failed at step f, Shutdown status draining, last_step f - 1): it
+//   computes up to step f - 1 and no further, with a batch and a done there (or, already
+//   past it, at the last step it completed), so that every window ends an aborted run's
+//   recording at the same step as strict lock step.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -91,6 +95,10 @@ class ParticipantStepper {
   StepperEffects on_roster(const Roster& r);
   // A sample of step k from a producer with a feedthrough input proves grant k.
   void on_implied_grant(StepIndex k);
+  // The run is aborting because a participant failed at step last + 1 (Shutdown, draining):
+  // compute up to step `last` (not past it), with a records batch and a done at `last`; one
+  // already past it sends its records and a done of the last step it completed.
+  void drain(StepIndex last);
   // Whether a data sample of `step` is still of use (not of a step already done).
   bool wants_step(StepIndex step) const { return !started_ || step >= next_step_; }
 
@@ -132,6 +140,9 @@ class ParticipantStepper {
   bool updated_ = false;
   bool done_handled_ = false;
   bool records_flushed_ = false;
+  std::optional<StepIndex> drain_to_;  // drain(): the last step to compute
+  StepIndex flushed_through_ = -1;     // the step of the last flush_records
+  StepIndex reported_through_ = -1;    // the step of the last report_done
   bool active_ = true;
   bool shadow_ = true;
   bool swapped_out_ = false;

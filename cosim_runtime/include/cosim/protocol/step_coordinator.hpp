@@ -127,6 +127,14 @@ class StepCoordinator {
   void tick(Time now, const ProcessCheck& stopped, CoordinatorActions& out);
   void release_next(CoordinatorActions& out);
   void end(CoordinatorActions& out);
+  // Draining. A run that fails because a participant failed at step f (a failed done) still
+  // completes steps up to f - 1 where a window let the dones lag behind: the adapter tells
+  // everyone to finish them (Shutdown, status draining, last_step = drain_to()), waits until
+  // drained() (or a timeout), then end_drain() counts what the dones say was completed. So an
+  // aborted run's `steps` and recording are those of strict lock step, for every window.
+  std::optional<StepIndex> drain_to() const;  // nullopt: nothing to drain
+  bool drained() const;  // every present reporter but the failed one has reported drain_to()
+  void end_drain();
 
   bool driving() const { return driving_; }
   bool finished() const { return finished_; }
@@ -213,6 +221,9 @@ class StepCoordinator {
   StepIndex completed_ = 0;
   std::string failure_;
   std::string failed_participant_;
+  // The step of the failed done that is the run's failure, and whose it was.
+  std::optional<StepIndex> failed_step_;
+  std::size_t failed_index_ = 0;
   std::string paused_for_;  // `pause`: waiting for a replacement of it since pause_since_
   Time pause_since_{};
   // tick(): the last completed count seen, when it last changed, the last re-send.

@@ -131,7 +131,10 @@ struct SwapReply {
   bool operator==(const SwapReply&) const = default;
 };
 
-enum class RunStatus : std::uint8_t { completed = 0, aborted = 1 };
+// draining: not the end yet. A participant failed at step last_step + 1 and the run aborts;
+// everyone first completes the steps up to last_step (ParticipantStepper::drain), then the
+// final Shutdown (aborted) follows.
+enum class RunStatus : std::uint8_t { completed = 0, aborted = 1, draining = 2 };
 
 struct Shutdown {
   RunStatus status = RunStatus::completed;

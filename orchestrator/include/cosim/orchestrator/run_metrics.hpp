@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "cosim/core/scenario.hpp"
@@ -22,6 +23,10 @@ struct RunMetricsProvider {
                                            const nlohmann::json& events);
   // The run summary's lines for metrics it computed (a no-op for anyone else's).
   void (*print)(const nlohmann::json& metrics);
+  // Every number (or flag) its metrics may hold: what a sweep's --plot and --until can name
+  // before any run (as metrics.NAME), whichever of its scenarios' kinds a run is. An N in a
+  // name stands for a number (target_N_final_error: target_2_final_error).
+  std::vector<std::string> numbers;
 };
 
 // The tendon arm's (AI Memo 617 chapter 6) first, then the CMG's (NASA CR-66904).
@@ -37,6 +42,12 @@ std::vector<const ParticipantSpec*> plants_with_metrics(const Scenario& sc);
 // The manifest's "metrics": the first provider's result, or an empty object.
 nlohmann::json run_metrics(const Scenario& sc, const std::filesystem::path& dir,
                            const nlohmann::json& events);
+
+// The results.csv columns of metrics a run of `sc` may report ("metrics.NAME", from the
+// first provider with a plant in `sc`, as run_metrics picks), sorted; empty if none has one.
+std::vector<std::string> metric_columns(const Scenario& sc);
+// Whether `column` is one of metric_columns(sc), an N in those standing for any number.
+bool is_metric_column(const Scenario& sc, const std::string& column);
 
 // Every provider's summary lines for `metrics`.
 void print_run_metrics(const nlohmann::json& metrics);
