@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -117,6 +119,54 @@ TEST(LookaheadWindow, ARunAbortedByAFailedStepKeepsTheSameStepsForEveryWindowAnd
   expect_same_csvs(strict, aborted(32, "cyclone"));
   expect_same_csvs(strict, aborted(8, "fast"));
   expect_same_csvs(strict, aborted(32, "mixed"));
+}
+
+TEST(LookaheadWindow, AnOpenLoopSourceRunningAheadOfAFailedPlantIsCutAtTheSameStep) {
+  // The plant's command replayed from a CSV whose row 301 is NaN: the plant fails at step 301
+  // while the replay source (no inputs) has run up to a window ahead of it. Processes and
+  // threads, strict lock step and a window of 32: steps 0..300, the same bytes.
+  const std::string recorded = scratch_dir("window_nan_recorded");
+  auto r = run_cosim({"run", scenario("cmg_initial_state"), "--out", recorded, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string commands = recorded + "/command_nan.csv";
+  {
+    std::istringstream in(read_file(recorded + "/controller.command.csv"));
+    std::ofstream out(commands);
+    std::string line;
+    for (int n = 0; std::getline(in, line); ++n) {
+      if (n == 302) {  // step,t,u1,u2,u3 of step 301: u1 becomes nan
+        const auto u1 = line.find(',', line.find(',') + 1) + 1;
+        line = line.substr(0, u1) + "nan" + line.substr(line.find(',', u1));
+      }
+      out << line << "\n";
+    }
+  }
+  const std::string yaml = recorded + "/nan_command.yaml";
+  std::ofstream(yaml) << "name: nan_command\nstep: 5ms\nduration: 3s\nparticipants:\n"
+                         "  plant:\n    service: cmg_plant\n    model: simplified\n"
+                         "    initial_state: {theta_x: 7.5e-4}\n"
+                         "    inputs: {command: controller.command}\n"
+                         "  controller:\n    service: replay_source\n"
+                         "    outputs: {command: CmgCommand}\n    files: {command: "
+                      << commands << "}\n  recorder:\n    service: recorder\n";
+  auto aborted = [&](int window, const std::string& placement) {
+    const std::string dir = scratch_dir("window_nan_" + placement + std::to_string(window));
+    std::vector<std::string> args = {
+        "run", yaml, "--out", dir, "--quiet", "--window", std::to_string(window)};
+    if (placement == "inproc") args.push_back("--inproc");
+    const auto run = run_cosim(args);
+    EXPECT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_NE(run.output.find("participant 'plant' failed at step 301"), std::string::npos)
+        << run.output;
+    const auto m = read_manifest(dir);
+    EXPECT_EQ(m["steps"], 301) << placement << " window " << window;
+    EXPECT_EQ(m["steps_recorded"], 301) << placement << " window " << window;
+    return dir;
+  };
+  const std::string strict = aborted(1, "processes");
+  expect_same_csvs(strict, aborted(32, "processes"));
+  expect_same_csvs(strict, aborted(1, "inproc"));
+  expect_same_csvs(strict, aborted(32, "inproc"));
 }
 
 TEST(LookaheadWindow, TheSchedulingPolicyDoesNotChangeTheBytes) {
