@@ -32,6 +32,11 @@ SimTimeNs parse_duration(const std::string& text) {
     while (i < n && std::isdigit(static_cast<unsigned char>(text[i]))) frac += text[i++];
   }
   if (whole.empty() && frac.empty()) bad(text, "no number");
+  // Exact decimal digits only: an exponent (1e-3s) is named as such, not as a unit.
+  if (i + 1 < n && (text[i] == 'e' || text[i] == 'E') &&
+      (std::isdigit(static_cast<unsigned char>(text[i + 1])) || text[i + 1] == '-' ||
+       text[i + 1] == '+'))
+    bad(text, "no exponents: write the digits and a unit (1e-3s is 1ms, 2.5e2s is 250s)");
   std::string unit;
   while (i < n && std::isalpha(static_cast<unsigned char>(text[i]))) unit += text[i++];
   while (i < n && std::isspace(static_cast<unsigned char>(text[i]))) ++i;

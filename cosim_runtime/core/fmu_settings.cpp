@@ -42,13 +42,7 @@ void flatten(const Settings& map, const std::string& prefix,
       flatten(map.child(key), name, out);
       continue;
     }
-    double v = 0;
-    try {
-      v = value.as<double>();
-    } catch (const YAML::Exception&) {
-      map.fail(key, "must be a number, got '" + (value.IsScalar() ? value.Scalar() : "") + "'");
-    }
-    out.emplace_back(name, v);
+    out.emplace_back(name, map.number(key, value));
   }
 }
 

@@ -178,6 +178,10 @@ void apply_override(YAML::Node& root, const Override& ov) {
   auto parts = split_dots(ov.key);
   for (const auto& p : parts)
     if (p.empty()) throw ScenarioError(where, "empty key segment in '" + ov.key + "'");
+  // Nothing after '=' (an empty shell variable, most likely) would set the key to null, which
+  // reads as "not given": the default, silently.
+  if (ov.value.find_first_not_of(" \t") == std::string::npos)
+    throw ScenarioError(where, "no value after '=' (e.g. --set " + ov.key + "=VALUE)");
   YAML::Node value;
   try {
     value = YAML::Load(ov.value);

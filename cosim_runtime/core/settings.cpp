@@ -1,6 +1,8 @@
 #include "cosim/core/settings.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <mutex>
 #include <sstream>
 
@@ -101,15 +103,46 @@ void Settings::fail(const std::string& key, const std::string& message) const {
 
 bool Settings::has(const std::string& key) const { return find(key).has_value(); }
 
+namespace {
+
+// What a value that is not of the wanted kind is, for "must be ..., got X".
+std::string what_it_is(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsNull()) return "no value";
+  if (n.IsSequence()) return "a list";
+  return "a mapping";
+}
+
+// A number too large for its type (1e400 for a double): yaml-cpp refuses it like text.
+bool out_of_range(const YAML::Node& n, bool integer) {
+  if (!n.IsScalar()) return false;
+  const char* text = n.Scalar().c_str();
+  char* end = nullptr;
+  errno = 0;
+  if (integer)
+    (void)std::strtoll(text, &end, 10);
+  else
+    (void)std::strtod(text, &end);
+  return end != text && *end == '\0' && errno == ERANGE;
+}
+
+}  // namespace
+
 double Settings::get_double(const std::string& key, double fallback) const {
   auto n = find(key);
   if (!n) return fallback;
+  return number(key, *n);
+}
+
+double Settings::number(const std::string& key, const YAML::Node& value) const {
   try {
-    const double v = n->as<double>();
-    if (!std::isfinite(v)) fail(key, "must be a finite number, got '" + n->Scalar() + "'");
+    const double v = value.as<double>();
+    if (!std::isfinite(v)) fail(key, "must be a finite number, got '" + value.Scalar() + "'");
     return v;
   } catch (const YAML::Exception&) {
-    fail(key, "must be a number, got '" + (n->IsScalar() ? n->Scalar() : "a non-scalar") + "'");
+    if (out_of_range(value, false))
+      fail(key, "is out of the range of a double (about 1.8e308), got '" + value.Scalar() + "'");
+    fail(key, "must be a number, got " + what_it_is(value));
   }
 }
 
@@ -119,7 +152,9 @@ std::int64_t Settings::get_int(const std::string& key, std::int64_t fallback) co
   try {
     return n->as<std::int64_t>();
   } catch (const YAML::Exception&) {
-    fail(key, "must be an integer, got '" + (n->IsScalar() ? n->Scalar() : "a non-scalar") + "'");
+    if (out_of_range(*n, true))
+      fail(key, "is out of the range of a 64-bit integer, got '" + n->Scalar() + "'");
+    fail(key, "must be an integer, got " + what_it_is(*n));
   }
 }
 
@@ -129,8 +164,7 @@ bool Settings::get_bool(const std::string& key, bool fallback) const {
   try {
     return n->as<bool>();
   } catch (const YAML::Exception&) {
-    fail(key,
-         "must be true or false, got '" + (n->IsScalar() ? n->Scalar() : "a non-scalar") + "'");
+    fail(key, "must be true or false, got " + what_it_is(*n));
   }
 }
 

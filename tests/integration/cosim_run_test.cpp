@@ -178,6 +178,16 @@ INSTANTIATE_TEST_SUITE_P(
                      "--set plant.inputs.command",
                      "'ctrl', which is not a participant"},
         BadInputCase{"negative_step", "", {"step=-5ms"}, "--set step", "cannot be negative"},
+        BadInputCase{"cvode_tolerance",
+                     "",
+                     {"plant.cvode.rtol=-1"},
+                     "--set plant.cvode.rtol",
+                     "'rtol' must be > 0"},
+        BadInputCase{"empty_set_value",
+                     "",
+                     {"sensor.delay_steps="},
+                     "--set sensor.delay_steps",
+                     "no value after '='"},
         BadInputCase{"algebraic_loop",
                      "name: loop\nstep: 5ms\nduration: 1s\nparticipants:\n"
                      "  act_a:\n    service: cmg_actuator\n    inputs: {command: act_b.command}\n"

@@ -28,6 +28,18 @@ TEST(Duration, RejectsNegativeUnknownAndSubNanosecond) {
   }
 }
 
+TEST(Duration, AnExponentIsNamedAsSuchNotAsAUnit) {
+  for (const char* text : {"1e-3s", "1e400s", "2.5E2s", "1e+3ms"}) {
+    try {
+      parse_duration(text);
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("no exponents"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(parse_duration("5es"), std::invalid_argument) << "an unknown unit still";
+}
+
 TEST(Duration, FormatsExactDecimalSeconds) {
   EXPECT_EQ(format_seconds(0), "0");
   EXPECT_EQ(format_seconds(5'000'000), "0.005");

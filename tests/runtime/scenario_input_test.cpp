@@ -225,3 +225,25 @@ TEST(ScenarioInput, FaultsMustBeAMapping) {
   EXPECT_EQ(error_of(named("ok"), {{"faults", "2s"}}),
             "--set faults: faults: expected a mapping such as {lease: 1s, policy: failover}");
 }
+
+TEST(ScenarioInput, ASettingThatIsNoNumberSaysWhatItIsAndAnOverflowIsNamed) {
+  // metrics goes through Settings::get_double, as every participant setting does.
+  EXPECT_EQ(error_of(named("ok") + "metrics: {after: [1]}\n"),
+            "s.yaml:11:18: metrics: 'after' must be a number, got a list");
+  EXPECT_EQ(error_of(named("ok") + "metrics: {after: {a: 1}}\n"),
+            "s.yaml:11:18: metrics: 'after' must be a number, got a mapping");
+  EXPECT_EQ(error_of(named("ok") + "metrics: {after: 1e400}\n"),
+            "s.yaml:11:18: metrics: 'after' is out of the range of a double (about 1.8e308), got "
+            "'1e400'");
+  EXPECT_EQ(error_of(named("ok") + "metrics: {after: .inf}\n"),
+            "s.yaml:11:18: metrics: 'after' must be a finite number, got '.inf'");
+}
+
+TEST(ScenarioInput, AnEmptySetValueIsRefusedNotTakenForTheDefault) {
+  // `--set sensor.delay=$DELAY` with DELAY unset would otherwise run with the default delay.
+  EXPECT_EQ(error_of(named("ok"), {{"controller.alpha", ""}}),
+            "--set controller.alpha: no value after '=' (e.g. --set controller.alpha=VALUE)");
+  EXPECT_EQ(error_of(named("ok"), {{"duration", "  "}}),
+            "--set duration: no value after '=' (e.g. --set duration=VALUE)");
+  EXPECT_EQ(error_of(named("ok"), {{"controller.alpha", "null"}}), "") << "an explicit null";
+}

@@ -43,7 +43,8 @@ cosim::CvodeSettings cvode_from(const cosim::Settings& s) {
   c.rtol = cv.get_double("rtol", c.rtol);
   c.atol = cv.get_double("atol", c.atol);
   c.max_num_steps = cv.get_int("max_steps", c.max_num_steps);
-  if (c.rtol <= 0 || c.atol <= 0) cv.fail("", "rtol and atol must be > 0");
+  if (!(c.rtol > 0)) cv.fail("rtol", "must be > 0");
+  if (!(c.atol > 0)) cv.fail("atol", "must be > 0");
   return c;
 }
 

@@ -12,15 +12,16 @@ namespace cosim {
 TendonParameters tendon_parameters_from(const Settings& s) {
   TendonParameters p;
   const std::map<std::string, double*> fields = {
-      {"a", &p.a},   {"b", &p.b},   {"d", &p.d},   {"s", &p.s},     {"t", &p.t},
-      {"rho", &p.rho}, {"m", &p.m}, {"J", &p.J},   {"J3", &p.J3},   {"r", &p.r},
-      {"K", &p.K},   {"Jm", &p.Jm}, {"Bm", &p.Bm}, {"g", &p.g},     {"R", &p.R}};
+      {"a", &p.a},     {"b", &p.b},   {"d", &p.d},   {"s", &p.s},   {"t", &p.t},
+      {"rho", &p.rho}, {"m", &p.m},   {"J", &p.J},   {"J3", &p.J3}, {"r", &p.r},
+      {"K", &p.K},     {"Jm", &p.Jm}, {"Bm", &p.Bm}, {"g", &p.g},   {"R", &p.R}};
   const Settings ps = s.child("parameters");
   for (const auto& key : ps.keys()) {
     auto it = fields.find(key);
     if (it == fields.end())
-      ps.fail(key, "is not a tendon arm parameter (appendix G: a, b, d, s, t, rho, m, J, J3, r, "
-                   "K, Jm, Bm; also g, R)");
+      ps.fail(key,
+              "is not a tendon arm parameter (appendix G: a, b, d, s, t, rho, m, J, J3, r, "
+              "K, Jm, Bm; also g, R)");
     *it->second = ps.get_double(key, *it->second);
   }
   return p;
@@ -41,12 +42,12 @@ std::unique_ptr<TendonModel> tendon_model_from(const Settings& s) {
 
 TendonState tendon_initial_state_from(const Settings& s) {
   const Settings init = s.child("initial_state");
-  const std::vector<std::string> known = {"theta",     "phi",     "psi",
-                                          "theta_dot", "phi_dot", "psi_dot"};
+  const std::vector<std::string> known = {"theta", "phi", "psi", "theta_dot", "phi_dot", "psi_dot"};
   for (const auto& key : init.keys())
     if (std::find(known.begin(), known.end(), key) == known.end())
-      init.fail(key, "is not a tendon arm state field (theta, phi, psi, theta_dot, phi_dot, "
-                     "psi_dot)");
+      init.fail(key,
+                "is not a tendon arm state field (theta, phi, psi, theta_dot, phi_dot, "
+                "psi_dot)");
   TendonState x;
   x.theta = init.get_double("theta", 0.0);
   x.phi = init.get_double("phi", 0.0);
@@ -63,7 +64,8 @@ CvodeSettings tendon_cvode_from(const Settings& s) {
   c.rtol = cv.get_double("rtol", c.rtol);
   c.atol = cv.get_double("atol", c.atol);
   c.max_num_steps = cv.get_int("max_steps", c.max_num_steps);
-  if (c.rtol <= 0 || c.atol <= 0) cv.fail("", "rtol and atol must be > 0");
+  if (!(c.rtol > 0)) cv.fail("rtol", "must be > 0");
+  if (!(c.atol > 0)) cv.fail("atol", "must be > 0");
   return c;
 }
 

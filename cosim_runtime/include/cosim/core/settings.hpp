@@ -21,6 +21,9 @@ class Settings {
   // `key` may be dotted: "initial_state.theta_x".
   bool has(const std::string& key) const;
   double get_double(const std::string& key, double fallback) const;
+  // `value` (this mapping's entry `key`, taken as is: an FMU variable's name may hold dots) as
+  // a finite number, or fail naming key the way get_double does.
+  double number(const std::string& key, const YAML::Node& value) const;
   std::int64_t get_int(const std::string& key, std::int64_t fallback) const;
   bool get_bool(const std::string& key, bool fallback) const;
   std::string get_string(const std::string& key, const std::string& fallback) const;
