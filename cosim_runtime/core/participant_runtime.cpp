@@ -20,12 +20,13 @@ const std::string& host_name() { return this_host_name(); }
 // At most this many orchestrator liveliness events per participant go into the run's record.
 constexpr int kLivelinessEventsKept = 10;
 
+// `interruptible`: a signal to the process ends the wait (see ParticipantRuntime::signalled).
 template <class Pred>
 bool wait_until(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
-                std::chrono::milliseconds timeout, Pred pred) {
+                std::chrono::milliseconds timeout, bool interruptible, Pred pred) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (!pred()) {
-    if (signal_flag().raised()) return false;
+    if (interruptible && signal_flag().raised()) return false;
     if (std::chrono::steady_clock::now() >= deadline) return false;
     cv.wait_for(lock, std::chrono::milliseconds(50));
   }
@@ -77,7 +78,8 @@ ParticipantRuntime::ParticipantRuntime(ParticipantOptions options) : options_(st
 
   {
     std::unique_lock<std::mutex> lock(mu_);
-    if (!wait_until(lock, cv_, options_.config_timeout, [&] { return have_config_; }))
+    if (!wait_until(lock, cv_, options_.config_timeout, interruptible(),
+                    [&] { return have_config_; }))
       throw std::runtime_error("participant '" + options_.name + "': no orchestrator for run '" +
                                options_.run_id + "' within " +
                                std::to_string(options_.config_timeout.count()) +
@@ -429,6 +431,8 @@ void ParticipantRuntime::on_record_batch(RecordFeed& feed, const RecordBatch& b)
   }
 }
 
+bool ParticipantRuntime::signalled() const { return interruptible() && signal_flag().raised(); }
+
 void ParticipantRuntime::on_shutdown(const Shutdown& s) {
   std::lock_guard<std::mutex> lock(mu_);
   if (s.status == RunStatus::draining) {
@@ -614,7 +618,8 @@ int ParticipantRuntime::run() {
         if (in->wired() && in->matched_writers() < 1) return false;
       return true;
     };
-    if (!wait_until(lock, cv_, options_.ready_timeout, all_matched) && !shutdown_) {
+    if (!wait_until(lock, cv_, options_.ready_timeout, interruptible(), all_matched) &&
+        !shutdown_) {
       std::string missing;
       for (const auto& in : inputs_)
         if (in->wired() && in->matched_writers() < 1) missing += " " + in->name();
@@ -624,7 +629,7 @@ int ParticipantRuntime::run() {
       lock.unlock();
       announce(ParticipantState::failed, why);
       std::fprintf(stderr, "%s: %s\n", options_.name.c_str(), why.c_str());
-      return signal_flag().raised() ? kExitInterrupted : kExitNoOrchestrator;
+      return signalled() ? kExitInterrupted : kExitNoOrchestrator;
     }
     if (refused_) {
       // Nothing was published under the name but the announcement the orchestrator refused.
@@ -653,7 +658,7 @@ int ParticipantRuntime::run() {
   const auto heartbeat = std::chrono::milliseconds(scenario_.faults.lease_ns / 2'000'000);
   auto last_heartbeat = std::chrono::steady_clock::now();
   while (!shutdown_ && !failed_ && !orchestrator_lost_ && !stepper_->swapped_out() &&
-         !signal_flag().raised()) {
+         !signalled()) {
     cv_.wait_for(lock, std::chrono::milliseconds(100));
     judge_orchestrator_locked();
     const auto now = std::chrono::steady_clock::now();
@@ -686,7 +691,7 @@ int ParticipantRuntime::run() {
     // Stay until the orchestrator acknowledges with a shutdown (or disappears), so that the
     // failed done is delivered before this process's entities go away.
     lock.lock();
-    wait_until(lock, cv_, std::chrono::milliseconds(5000),
+    wait_until(lock, cv_, std::chrono::milliseconds(5000), interruptible(),
                [&] { return shutdown_ || orchestrator_lost_; });
     return kExitStepFailed;
   }

@@ -2,6 +2,7 @@
 // in-process transport. Each test runs the same scenario over Cyclone (processes) and in-process
 // and compares what lands on disk byte for byte, and how a failing run ends.
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -245,4 +246,23 @@ TEST(InprocRun, MeasuredHandlersGiveEachParticipantsCpuPerStepAndTheSameBytes) {
   for (const auto& e : m["events"]) EXPECT_NE(e["kind"], "handler_cpu") << e.dump();
   EXPECT_FALSE(read_manifest(plain.dir)["participants"][0].contains("handler_cpu_us_per_step"));
   expect_same_recordings(plain.dir, dir);
+}
+
+TEST(InprocRun, CtrlCIsTheRunsInterruptionNotAParticipantsFailure) {
+  // The participants are threads of the process that got the signal: they leave it to their
+  // orchestrator, whose failure is the interruption (a participant used to announce it first:
+  // "participant 'disturbance' failed: interrupted by a signal").
+  const std::string dir = scratch_dir("inproc_sigint");
+  const pid_t pid = start_background(
+      bin_dir() + "/cosim",
+      {"run", scenario("cmg_step"), "--inproc", "--quiet", "--set", "duration=600s", "--out", dir},
+      dir + ".log");
+  const bool stepping = wait_for_lines(dir + "/plant.state.csv", 200);
+  ::kill(pid, SIGINT);
+  ASSERT_EQ(wait_exit(pid), 130) << read_file(dir + ".log");
+  ASSERT_TRUE(stepping) << read_file(dir + ".log");
+  const auto m = read_manifest(dir);
+  EXPECT_EQ(m["status"], "aborted");
+  EXPECT_EQ(m["failure"], "interrupted by signal 2") << m.dump(1);
+  EXPECT_GE(m["steps_recorded"].get<long long>(), m["steps"].get<long long>());
 }

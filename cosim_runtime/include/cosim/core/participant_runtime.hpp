@@ -491,6 +491,12 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
                       bool from_batches, Take take);
   void on_record_batch(RecordFeed& feed, const RecordBatch& b);
   void on_shutdown(const Shutdown& s);
+  // Whether a signal to the process (Ctrl-C) ends this participant's waits and its run: a
+  // process of its own, yes; a thread of an in-process run, no: its orchestrator, in the same
+  // process, handles the signal and ends the run with a Shutdown, so the run's failure is the
+  // interruption, not a participant that gave up.
+  bool interruptible() const { return options_.vendor != Vendor::inproc; }
+  bool signalled() const;
   // Sends the recorded samples written since the last batch (flush_records).
   void flush_records_locked(StepIndex k);
   // Where an input reads from (the scenario's wire, or a recorder's "source.port" signal).
