@@ -53,6 +53,9 @@ void validate_point(const SweepRequest& rq, const std::vector<std::string>& poin
   StepGraph::build(load_scenario_file(rq.scenario_path, point_overrides(rq, point_sets)));
 }
 
+// A grid of at least this many runs says that it checks them (and every this many, how far).
+constexpr std::size_t kPointsToTellChecking = 500;
+
 // Refuses, before any run, a metric (--plot, --until) that no run of the point could report:
 // a results.csv column of every run (steps_per_s, wall_s, the grid keys) or a metric of the
 // scenario's plant (metric_columns).
@@ -357,7 +360,14 @@ SweepOutcome grid_sweep(const SweepRequest& rq) {
   const auto seeds = seeds_of(rq);
   const auto points = expand_grid(axes, seeds);
   // Every point, before anything runs (the error names the point's --set that caused it).
-  for (const auto& p : points) validate_point(rq, p.overrides());
+  // A large grid takes a while: say so, and how far it is.
+  const bool tell = !rq.quiet && points.size() >= kPointsToTellChecking;
+  if (tell) std::fprintf(stderr, "[sweep] checking %zu runs before any starts\n", points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    validate_point(rq, points[i].overrides());
+    if (tell && (i + 1) % kPointsToTellChecking == 0 && i + 1 < points.size())
+      std::fprintf(stderr, "[sweep] checked %zu of %zu\n", i + 1, points.size());
+  }
   std::string metric, plot_key = axes.empty() ? "" : axes.front().key;
   if (!rq.plot.empty()) {
     const auto colon = rq.plot.find(':');

@@ -190,6 +190,24 @@ TEST(Sweep, BadInputIsOneLineAndNothingRuns) {
   EXPECT_FALSE(fs::exists(dir + "/runs"));
 }
 
+TEST(Sweep, ALargeGridSaysItChecksItsRunsAndABadLastPointStillStopsIt) {
+  // 1000 points (500 delays x 2 seeds), the last delay refused: every point is checked before
+  // any runs, with a line every 500, then the one error line.
+  std::string values;
+  for (int us = 1; us < 500; ++us) values += std::to_string(us) + "us,";
+  values += "-1ms";
+  const std::string dir = scratch_dir("sweep_large_grid");
+  const auto r = sweep(
+      {scenario("cmg_jitter"), "--out", dir, "--seeds", "2", "--grid", "sensor.delay=" + values});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  const auto lines = lines_of(r.output);
+  ASSERT_EQ(lines.size(), 3u) << r.output;
+  EXPECT_EQ(lines[0], "[sweep] checking 1000 runs before any starts");
+  EXPECT_EQ(lines[1], "[sweep] checked 500 of 1000");
+  EXPECT_NE(lines[2].find("a duration cannot be negative"), std::string::npos) << lines[2];
+  EXPECT_FALSE(fs::exists(dir + "/runs"));
+}
+
 TEST(Sweep, BisectFindsTheTendonArmsDelayBoundary) {
   const std::string dir = scratch_dir("sweep_bisect");
   const auto r =
