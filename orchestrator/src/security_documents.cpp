@@ -42,7 +42,8 @@ std::vector<IdentityGrants> grants_of(const Scenario& sc) {
     add(orch.subscribe, t);
   add(orch.subscribe, topics::alive("*"));
   out.push_back(std::move(orch));
-  out.push_back({kSwapIdentity, {topics::kSwapRequest}, {topics::kSwapReply}});
+  // It reads the run's configuration for the step length when given a run id.
+  out.push_back({kSwapIdentity, {topics::kSwapRequest}, {topics::kSwapReply, topics::kRunConfig}});
 
   for (const auto& p : sc.participants) {
     if (p.name == kOrchestratorIdentity || p.name == kSwapIdentity)

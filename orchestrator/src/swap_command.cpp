@@ -112,13 +112,25 @@ int run_swap_command(const SwapCommand& cmd) {
                 answer_ms, discovery_ms);
     return 1;
   }
+  lock.unlock();
+  SimTimeNs step = step_ns;
+  if (step == 0) {
+    // A run id, not its directory: the step length is in the configuration its orchestrator
+    // publishes (transient-local, and the run is matched already).
+    try {
+      if (const auto c = wait_for_run_config(*transport, run_id, std::chrono::seconds(2)))
+        step = c->config.step_ns;
+    } catch (const std::exception&) {
+      // Not readable as a scenario: the step without its time.
+    }
+  }
   const bool scheduled = reply->detail == kSwapScheduled;
   const std::string verb =
       scheduled ? "swap scheduled: " + cmd.to + " becomes" : "swap applied: " + cmd.to + " is";
-  if (step_ns > 0)
+  if (step > 0)
     std::printf("%s the active %s from step %lld (t = %s s)\n", verb.c_str(), cmd.role.c_str(),
                 static_cast<long long>(reply->step),
-                format_seconds(step_start(reply->step, step_ns)).c_str());
+                format_seconds(step_start(reply->step, step)).c_str());
   else
     std::printf("%s the active %s from step %lld\n", verb.c_str(), cmd.role.c_str(),
                 static_cast<long long>(reply->step));

@@ -181,10 +181,11 @@ TEST(LiveSwap, CosimSwapAsksTheRunningOrchestratorOverDds) {
       run_command(bin_dir() + "/cosim swap '" + dir + "' --role controller --to nobody");
   EXPECT_EQ(unknown.exit_code, 1) << unknown.output;
   EXPECT_NE(unknown.output.find("'nobody' is not a participant"), std::string::npos);
-  const auto ok = run_command(bin_dir() + "/cosim swap '" + dir +
-                              "' --role controller --to controller_b --at-step 11000");
+  // By its run id (not its directory): the answer still says when, from the run's config.
+  const auto ok = run_command(bin_dir() + "/cosim swap " + wait_for_run_id(dir) +
+                              " --role controller --to controller_b --at-step 11000");
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
-  EXPECT_NE(ok.output.find("from step 11000"), std::string::npos) << ok.output;
+  EXPECT_NE(ok.output.find("from step 11000 (t = 55 s)"), std::string::npos) << ok.output;
   EXPECT_EQ(wait_exit(pid), 0) << read_file(dir + ".log");
   const auto m = read_manifest(dir);
   const auto swaps = events_of_kind(m, "swap");

@@ -77,7 +77,7 @@ TEST(SecurityDocuments, OnlyTheOrchestratorGrantsAndOnlyTheSwapToolAsksForSwaps)
   }
   const auto& swap = of(all, cosim::kSwapIdentity);
   EXPECT_EQ(swap.publish, std::vector<std::string>{"cosim/swap_request"});
-  EXPECT_EQ(swap.subscribe, std::vector<std::string>{"cosim/swap_reply"});
+  EXPECT_EQ(swap.subscribe, (std::vector<std::string>{"cosim/swap_reply", "cosim/run_config"}));
   for (const auto& g : all) {
     if (g.identity != cosim::kSwapIdentity) {
       EXPECT_FALSE(has(g.publish, "cosim/swap_request")) << g.identity;
