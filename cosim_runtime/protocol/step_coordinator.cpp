@@ -177,10 +177,10 @@ bool StepCoordinator::on_done(const StepDone& d, CoordinatorActions& out) {
   const std::size_t i = it->second;
   if (!roster_.entries[i].present) return false;  // a lost or swapped-out instance
   if (d.status == StepStatus::failed) {
-    if (failure_.empty() && !finished_) {
-      failed_step_ = d.step;
-      failed_index_ = i;
-    }
+    if (failure_.empty() && !finished_) failed_step_ = d.step;
+    // Every failed participant, the run's failure or one failing while the run drains: its
+    // failed step is as far as it got.
+    if (!failed_at_.count(i)) failed_at_[i] = d.step;
     note_failure(
         "participant '" + d.name + "' failed at step " + std::to_string(d.step) + ": " + d.detail,
         d.name);
@@ -350,7 +350,7 @@ bool StepCoordinator::drained() const {
   const auto last = drain_to();
   if (!last) return true;
   for (std::size_t i = 0; i < expected_.size(); ++i)
-    if (i != failed_index_ && roster_.entries[i].present && expected_[i].reports_done &&
+    if (!failed_at_.count(i) && roster_.entries[i].present && expected_[i].reports_done &&
         last_done_[i] < *last)
       return false;
   return true;
@@ -359,11 +359,15 @@ bool StepCoordinator::drained() const {
 void StepCoordinator::end_drain() {
   const auto last = drain_to();
   if (!last) return;
-  // The failed participant completed every step before its failed one.
+  // A failed participant completed every step before its failed one.
   StepIndex through = *last;
-  for (std::size_t i = 0; i < expected_.size(); ++i)
-    if (i != failed_index_ && roster_.entries[i].present && expected_[i].reports_done)
+  for (std::size_t i = 0; i < expected_.size(); ++i) {
+    if (!roster_.entries[i].present) continue;
+    if (const auto f = failed_at_.find(i); f != failed_at_.end())
+      through = std::min(through, f->second - 1);
+    else if (expected_[i].reports_done)
       through = std::min(through, last_done_[i]);
+  }
   completed_ = std::max(completed_, through + 1);
   failed_step_.reset();
 }

@@ -709,6 +709,28 @@ TEST(StepCoordinatorWindow, ADrainThatTimesOutCountsOnlyWhatTheDonesSay) {
   EXPECT_EQ(c.completed(), 4);
 }
 
+TEST(StepCoordinatorWindow, AParticipantFailingWhileTheRunDrainsEndsTheDrainAtItsStep) {
+  auto r = rules(40);
+  r.window = 16;
+  StepCoordinator c(loop(), r);
+  CoordinatorActions out;
+  c.start(t0, out);
+  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 0), out);
+  StepDone f = done("plant", 12);
+  f.status = StepStatus::failed;
+  c.on_done(f, out);
+  ASSERT_EQ(c.drain_to(), 11);
+  c.on_done(done("recorder", 11), out);
+  StepDone g = done("sensor", 9);  // fails too, before the drain's last step
+  g.status = StepStatus::failed;
+  c.on_done(g, out);
+  EXPECT_TRUE(c.drained()) << "nobody left to wait for: no timeout";
+  c.end_drain();
+  EXPECT_EQ(c.completed(), 9) << "the sensor got through step 8";
+  EXPECT_EQ(c.failure().rfind("participant 'plant' failed at step 12", 0), 0u)
+      << "the first cause wins";
+}
+
 TEST(StepCoordinatorLockStep, InStrictLockStepAFailureHasNothingToDrain) {
   StepCoordinator c(loop(), rules());
   CoordinatorActions out;

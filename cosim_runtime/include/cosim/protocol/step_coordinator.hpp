@@ -133,7 +133,7 @@ class StepCoordinator {
   // drained() (or a timeout), then end_drain() counts what the dones say was completed. So an
   // aborted run's `steps` and recording are those of strict lock step, for every window.
   std::optional<StepIndex> drain_to() const;  // nullopt: nothing to drain
-  bool drained() const;  // every present reporter but the failed one has reported drain_to()
+  bool drained() const;  // every present reporter that has not failed reported drain_to()
   void end_drain();
 
   bool driving() const { return driving_; }
@@ -221,9 +221,9 @@ class StepCoordinator {
   StepIndex completed_ = 0;
   std::string failure_;
   std::string failed_participant_;
-  // The step of the failed done that is the run's failure, and whose it was.
+  // The step of the failed done that is the run's failure, and every failed participant's.
   std::optional<StepIndex> failed_step_;
-  std::size_t failed_index_ = 0;
+  std::map<std::size_t, StepIndex> failed_at_;
   std::string paused_for_;  // `pause`: waiting for a replacement of it since pause_since_
   Time pause_since_{};
   // tick(): the last completed count seen, when it last changed, the last re-send.
