@@ -210,11 +210,16 @@ TEST(ParticipantStepper, WithoutRecordedOutputsNothingIsSentToTheRecorder) {
 
 // Draining (a participant failed at step f; RunStatus::draining, last step f - 1): every
 // window ends an aborted run where strict lock step does.
-TEST(ParticipantStepper, DrainingItComputesUpToTheLastStepWithABatchAndADoneThereAndStops) {
+
+// 40 steps, a window of 16, recorded outputs.
+StepperConfig recorded_window_of_16() {
   auto c = config(40);
   c.window = 16;
   c.records = true;
-  ParticipantStepper s(c);
+  return c;
+}
+TEST(ParticipantStepper, DrainingItComputesUpToTheLastStepWithABatchAndADoneThereAndStops) {
+  ParticipantStepper s(recorded_window_of_16());
   Inputs in;
   in.has_feedthrough = true;
   s.on_grant(grant(0));
@@ -232,10 +237,7 @@ TEST(ParticipantStepper, DrainingItComputesUpToTheLastStepWithABatchAndADoneTher
 TEST(ParticipantStepper, DrainingWhenAlreadyPastItsLastStepItSendsWhatItCompleted) {
   // Inside a window a producer may be steps ahead of the failed one when the drain comes: its
   // batch and its done since its last done_due step go out at once.
-  auto c = config(40);
-  c.window = 16;
-  c.records = true;
-  ParticipantStepper s(c);
+  ParticipantStepper s(recorded_window_of_16());
   Inputs in;
   s.on_grant(grant(0));
   s.on_grant(grant(16));
@@ -248,9 +250,7 @@ TEST(ParticipantStepper, DrainingWhenAlreadyPastItsLastStepItSendsWhatItComplete
 }
 
 TEST(ParticipantStepper, DrainingAParticipantWhoseDoneIsImpliedSendsOnlyItsBatch) {
-  auto c = config(40);
-  c.window = 16;
-  c.records = true;
+  auto c = recorded_window_of_16();
   c.reports_done = false;
   ParticipantStepper s(c);
   Inputs in;

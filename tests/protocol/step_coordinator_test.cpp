@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -662,72 +663,71 @@ TEST(StepCoordinatorWindow, NeverGrantsPastTheLastStepAndFinishesExactlyThere) {
 }
 
 // Draining: a participant fails at step f inside a window; the others' dones lag behind it.
-TEST(StepCoordinatorWindow, AFailureInsideAWindowDrainsToTheStepBeforeItThenCountsIt) {
+
+// A failed done of step k.
+StepDone failed_done(const std::string& name, StepIndex k, const std::string& detail = "") {
+  StepDone d = done(name, k);
+  d.status = StepStatus::failed;
+  d.detail = detail;
+  return d;
+}
+
+// The loop of 40 steps with a window of 16, step 0 completed: the window is open.
+std::unique_ptr<StepCoordinator> open_window_of_16() {
   auto r = rules(40);
   r.window = 16;
-  StepCoordinator c(loop(), r);
+  auto c = std::make_unique<StepCoordinator>(loop(), r);
   CoordinatorActions out;
-  c.start(t0, out);
-  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 0), out);
-  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 7), out);
-  ASSERT_EQ(c.completed(), 8);
-  EXPECT_FALSE(c.drain_to()) << "no failure, nothing to drain";
-  StepDone f = done("plant", 11);
-  f.status = StepStatus::failed;
-  f.detail = "CVODE gave up";
+  c->start(t0, out);
+  for (const char* n : {"plant", "sensor", "recorder"}) c->on_done(done(n, 0), out);
+  return c;
+}
+
+TEST(StepCoordinatorWindow, AFailureInsideAWindowDrainsToTheStepBeforeItThenCountsIt) {
+  auto c = open_window_of_16();
+  CoordinatorActions out;
+  for (const char* n : {"plant", "sensor", "recorder"}) c->on_done(done(n, 7), out);
+  ASSERT_EQ(c->completed(), 8);
+  EXPECT_FALSE(c->drain_to()) << "no failure, nothing to drain";
   out.clear();
-  c.on_done(f, out);
-  ASSERT_TRUE(c.drain_to());
-  EXPECT_EQ(*c.drain_to(), 10) << "steps 8..10 were computed by the plant, not yet reported";
-  EXPECT_FALSE(c.drained());
-  c.on_done(done("sensor", 10), out);
-  EXPECT_FALSE(c.drained()) << "the recorder too";
-  c.on_done(done("recorder", 10), out);
-  EXPECT_TRUE(c.drained()) << "the failed plant's own done is not awaited";
+  c->on_done(failed_done("plant", 11, "CVODE gave up"), out);
+  ASSERT_TRUE(c->drain_to());
+  EXPECT_EQ(*c->drain_to(), 10) << "steps 8..10 were computed by the plant, not yet reported";
+  EXPECT_FALSE(c->drained());
+  c->on_done(done("sensor", 10), out);
+  EXPECT_FALSE(c->drained()) << "the recorder too";
+  c->on_done(done("recorder", 10), out);
+  EXPECT_TRUE(c->drained()) << "the failed plant's own done is not awaited";
   EXPECT_FALSE(out.completed_step) << "no grant, no completion past a failure";
-  c.end_drain();
-  EXPECT_EQ(c.completed(), 11) << "the manifest's steps: 0..10, as in strict lock step";
-  EXPECT_FALSE(c.drain_to());
-  EXPECT_EQ(c.failure(), "participant 'plant' failed at step 11: CVODE gave up");
+  c->end_drain();
+  EXPECT_EQ(c->completed(), 11) << "the manifest's steps: 0..10, as in strict lock step";
+  EXPECT_FALSE(c->drain_to());
+  EXPECT_EQ(c->failure(), "participant 'plant' failed at step 11: CVODE gave up");
 }
 
 TEST(StepCoordinatorWindow, ADrainThatTimesOutCountsOnlyWhatTheDonesSay) {
-  auto r = rules(40);
-  r.window = 16;
-  StepCoordinator c(loop(), r);
+  auto c = open_window_of_16();
   CoordinatorActions out;
-  c.start(t0, out);
-  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 0), out);
-  StepDone f = done("sensor", 6);
-  f.status = StepStatus::failed;
-  c.on_done(f, out);
-  ASSERT_EQ(c.drain_to(), 5);
-  c.on_done(done("plant", 5), out);
-  c.on_done(done("recorder", 3), out);  // then nothing more (stalled)
-  EXPECT_FALSE(c.drained());
-  c.end_drain();
-  EXPECT_EQ(c.completed(), 4);
+  c->on_done(failed_done("sensor", 6), out);
+  ASSERT_EQ(c->drain_to(), 5);
+  c->on_done(done("plant", 5), out);
+  c->on_done(done("recorder", 3), out);  // then nothing more (stalled)
+  EXPECT_FALSE(c->drained());
+  c->end_drain();
+  EXPECT_EQ(c->completed(), 4);
 }
 
 TEST(StepCoordinatorWindow, AParticipantFailingWhileTheRunDrainsEndsTheDrainAtItsStep) {
-  auto r = rules(40);
-  r.window = 16;
-  StepCoordinator c(loop(), r);
+  auto c = open_window_of_16();
   CoordinatorActions out;
-  c.start(t0, out);
-  for (const char* n : {"plant", "sensor", "recorder"}) c.on_done(done(n, 0), out);
-  StepDone f = done("plant", 12);
-  f.status = StepStatus::failed;
-  c.on_done(f, out);
-  ASSERT_EQ(c.drain_to(), 11);
-  c.on_done(done("recorder", 11), out);
-  StepDone g = done("sensor", 9);  // fails too, before the drain's last step
-  g.status = StepStatus::failed;
-  c.on_done(g, out);
-  EXPECT_TRUE(c.drained()) << "nobody left to wait for: no timeout";
-  c.end_drain();
-  EXPECT_EQ(c.completed(), 9) << "the sensor got through step 8";
-  EXPECT_EQ(c.failure().rfind("participant 'plant' failed at step 12", 0), 0u)
+  c->on_done(failed_done("plant", 12), out);
+  ASSERT_EQ(c->drain_to(), 11);
+  c->on_done(done("recorder", 11), out);
+  c->on_done(failed_done("sensor", 9), out);  // fails too, before the drain's last step
+  EXPECT_TRUE(c->drained()) << "nobody left to wait for: no timeout";
+  c->end_drain();
+  EXPECT_EQ(c->completed(), 9) << "the sensor got through step 8";
+  EXPECT_EQ(c->failure().rfind("participant 'plant' failed at step 12", 0), 0u)
       << "the first cause wins";
 }
 
@@ -736,9 +736,7 @@ TEST(StepCoordinatorLockStep, InStrictLockStepAFailureHasNothingToDrain) {
   CoordinatorActions out;
   c.start(t0, out);
   complete_steps(c, 0, 3);
-  StepDone f = done("plant", 3);
-  f.status = StepStatus::failed;
-  c.on_done(f, out);
+  c.on_done(failed_done("plant", 3), out);
   EXPECT_FALSE(c.drain_to()) << "every step before it is completed already";
   EXPECT_TRUE(c.drained());
   c.end_drain();
