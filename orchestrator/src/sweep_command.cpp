@@ -491,8 +491,24 @@ SweepOutcome bisect_sweep(const SweepRequest& rq) {
 
 }  // namespace
 
+namespace {
+
+// A refused sweep leaves no directory behind: the --out it created, if its lock is all there
+// is in it (a refusal after runs started keeps everything).
+void remove_if_only_its_lock(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().filename() != "sweep.lock") return;
+  if (ec) return;
+  fs::remove(dir / "sweep.lock", ec);
+  fs::remove(dir, ec);
+}
+
+}  // namespace
+
 SweepOutcome sweep(const SweepRequest& rq_in) {
   SweepRequest rq = rq_in;
+  bool created_out = false;
   if (rq.jobs <= 0) rq.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   try {
     if (rq.out_dir.empty()) throw std::invalid_argument("--out DIR is required");
@@ -503,6 +519,7 @@ SweepOutcome sweep(const SweepRequest& rq_in) {
     if (rq.seeds > 0 && !rq.seed_list.empty())
       throw std::invalid_argument("give --seeds or --seed-list, not both");
     std::error_code ec;
+    created_out = !fs::exists(rq.out_dir, ec);
     fs::create_directories(rq.out_dir, ec);
     if (ec || !fs::is_directory(rq.out_dir))
       throw std::invalid_argument("--out " + rq.out_dir + ": cannot be the sweep's directory (" +
@@ -536,9 +553,11 @@ SweepOutcome sweep(const SweepRequest& rq_in) {
     return outcome;
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
+    if (created_out) remove_if_only_its_lock(rq.out_dir);
     return {2, {}, nullptr};
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
+    if (created_out) remove_if_only_its_lock(rq.out_dir);
     return {2, {}, nullptr};
   }
 }

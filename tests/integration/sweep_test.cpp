@@ -10,6 +10,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -186,8 +187,14 @@ TEST(Sweep, BadInputIsOneLineAndNothingRuns) {
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(c.says), std::string::npos) << r.output;
     EXPECT_EQ(lines_of(r.output).size(), 1u) << r.output;
+    EXPECT_FALSE(fs::exists(dir)) << "the refused sweep left its --out behind";
   }
-  EXPECT_FALSE(fs::exists(dir + "/runs"));
+  // A directory that was there before stays, with what it held.
+  fs::create_directories(dir);
+  std::ofstream(dir + "/notes.txt") << "mine\n";
+  EXPECT_EQ(sweep({scenario("cmg_jitter"), "--out", dir, "--grid", "sensor.dleay=1ms"}).exit_code,
+            2);
+  EXPECT_EQ(read_file(dir + "/notes.txt"), "mine\n");
 }
 
 TEST(Sweep, ALargeGridSaysItChecksItsRunsAndABadLastPointStillStopsIt) {
@@ -205,7 +212,7 @@ TEST(Sweep, ALargeGridSaysItChecksItsRunsAndABadLastPointStillStopsIt) {
   EXPECT_EQ(lines[0], "[sweep] checking 1000 runs before any starts");
   EXPECT_EQ(lines[1], "[sweep] checked 500 of 1000");
   EXPECT_NE(lines[2].find("a duration cannot be negative"), std::string::npos) << lines[2];
-  EXPECT_FALSE(fs::exists(dir + "/runs"));
+  EXPECT_FALSE(fs::exists(dir));
 }
 
 TEST(Sweep, BisectFindsTheTendonArmsDelayBoundary) {
