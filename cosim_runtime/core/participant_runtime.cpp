@@ -393,11 +393,15 @@ void ParticipantRuntime::apply_locked(const protocol::StepperEffects& fx) {
 }
 
 void ParticipantRuntime::flush_records_locked(StepIndex k) {
-  if (record_batch_.empty()) return;
+  if (!record_batch_.empty()) send_records_locked(k, record_batch_.take());
+}
+
+void ParticipantRuntime::send_records_locked(StepIndex last_step, std::string entries) {
+  if (entries.empty()) return;
   RecordBatch b;
   b.source = options_.name;
-  b.last_step = k;
-  b.entries = record_batch_.take();
+  b.last_step = last_step;
+  b.entries = std::move(entries);
   record_writer_.write(b);
 }
 
@@ -481,11 +485,7 @@ void ParticipantRuntime::fail_locked(StepIndex k, const std::string& why) {
   // the recorder completes, show what led there); what it wrote of step k does not, so that
   // the recording ends at step k - 1 whatever the window and the timing (Shutdown, draining).
   try {
-    RecordBatch b;
-    b.source = options_.name;
-    b.last_step = k - 1;
-    b.entries = record_batch_.take_before(k);
-    if (!b.entries.empty()) record_writer_.write(b);
+    send_records_locked(k - 1, record_batch_.take_before(k));
   } catch (...) {
   }
   StepDone d;

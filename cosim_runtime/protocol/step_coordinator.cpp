@@ -180,7 +180,7 @@ bool StepCoordinator::on_done(const StepDone& d, CoordinatorActions& out) {
     if (failure_.empty() && !finished_) failed_step_ = d.step;
     // Every failed participant, the run's failure or one failing while the run drains: its
     // failed step is as far as it got.
-    if (!failed_at_.count(i)) failed_at_[i] = d.step;
+    failed_at_.emplace(i, d.step);
     note_failure(
         "participant '" + d.name + "' failed at step " + std::to_string(d.step) + ": " + d.detail,
         d.name);

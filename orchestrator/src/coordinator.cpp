@@ -271,7 +271,8 @@ void Coordinator::on_done(const StepDone& d) {
   if (core_.on_done(d, out_))
     judge_.on_sample(*core_.index_of(d.name), std::chrono::steady_clock::now());
   send_locked();
-  if (d.status == StepStatus::failed) cv_.notify_all();
+  // A failure, or a done after it: drive() ends the run, or waits for the drain (drained()).
+  if (d.status == StepStatus::failed || !core_.failure().empty()) cv_.notify_all();
 }
 
 void Coordinator::on_swap_request(const SwapRequest& r) {
@@ -412,9 +413,7 @@ DriveOutcome Coordinator::drive(const std::function<void(const DriveProgress&)>&
     s.last_step = *last;
     s.reason = core_.failure().substr(0, 1000);
     shutdown_writer_.write(s);
-    const auto until = std::chrono::steady_clock::now() + kDrainTimeout;
-    while (!core_.drained() && std::chrono::steady_clock::now() < until)
-      cv_.wait_for(lock, std::chrono::milliseconds(5));
+    cv_.wait_for(lock, kDrainTimeout, [&] { return core_.drained(); });
     core_.end_drain();
   }
   core_.end(out_);

@@ -6,3 +6,7 @@ target_link_libraries(cosim_cvode_integrator
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared
           cosim_warnings)
+# cosim_cvode_settings: the `cvode:` block of a CVODE plant's settings.
+add_library(cosim_cvode_settings STATIC cvode_settings_from.cpp)
+target_link_libraries(cosim_cvode_settings PUBLIC cosim_cvode_integrator cosim_core
+  PRIVATE cosim_warnings)

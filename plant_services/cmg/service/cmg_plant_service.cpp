@@ -16,6 +16,7 @@
 #include "cosim/core/record_fields.hpp"
 #include "cosim/core/require_finite.hpp"
 #include "cosim/service_registry/service_entries.hpp"
+#include "cvode_settings_from.hpp"
 #include "step_segments.hpp"
 
 namespace {
@@ -35,17 +36,6 @@ CmgState initial_state_from(const cosim::Settings& s) {
   COSIM_CMG_STATE_FIELDS(COSIM_READ_FIELD)
 #undef COSIM_READ_FIELD
   return x;
-}
-
-cosim::CvodeSettings cvode_from(const cosim::Settings& s) {
-  cosim::CvodeSettings c;
-  const cosim::Settings cv = s.child("cvode");
-  c.rtol = cv.get_double("rtol", c.rtol);
-  c.atol = cv.get_double("atol", c.atol);
-  c.max_num_steps = cv.get_int("max_steps", c.max_num_steps);
-  if (!(c.rtol > 0)) cv.fail("rtol", "must be > 0");
-  if (!(c.atol > 0)) cv.fail("atol", "must be > 0");
-  return c;
 }
 
 struct PlantState {
@@ -95,14 +85,14 @@ void configure(cosim::ParticipantRuntime& rt) {
   } catch (const std::invalid_argument& e) {
     s.fail("model", e.what());
   }
-  auto plant = std::make_shared<PlantState>(
-      PlantState{cosim::CmgPlantStepper(std::move(m), cvode_from(s)),
-                 initial_state_from(s),
-                 s.get_bool("limits", true),
-                 cosim::CmgActuatorLimits{},
-                 {},
-                 {},
-                 cosim::LaggedStates<CmgState>(rt.sample_lags("state"), initial_state_from(s))});
+  auto plant = std::make_shared<PlantState>(PlantState{
+      cosim::CmgPlantStepper(std::move(m), cosim::cvode_settings_from(s, cosim::CvodeSettings{})),
+      initial_state_from(s),
+      s.get_bool("limits", true),
+      cosim::CmgActuatorLimits{},
+      {},
+      {},
+      cosim::LaggedStates<CmgState>(rt.sample_lags("state"), initial_state_from(s))});
   auto& command = rt.input<CmgCommand>("command");
   auto& disturbance = rt.input<CmgDisturbance>("disturbance");
   auto& state = rt.output<CmgState>("state");

@@ -3,6 +3,7 @@
 add_library(cosim_tendon_plant_settings STATIC tendon_settings.cpp)
 target_include_directories(cosim_tendon_plant_settings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cosim_tendon_plant_settings PUBLIC cosim_tendon_model cosim_core
+  cosim_cvode_settings
   PRIVATE cosim_warnings)
 add_library(cosim_service_tendon_plant STATIC tendon_plant_service.cpp)
 target_link_libraries(cosim_service_tendon_plant PUBLIC cosim_service_entries

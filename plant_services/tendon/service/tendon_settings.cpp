@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "cvode_settings_from.hpp"
 #include "full_tendon_model.hpp"
 #include "reduced_tendon_model.hpp"
 #include "tendon_plant_stepper.hpp"
@@ -59,14 +60,7 @@ TendonState tendon_initial_state_from(const Settings& s) {
 }
 
 CvodeSettings tendon_cvode_from(const Settings& s) {
-  CvodeSettings c = default_tendon_cvode_settings();
-  const Settings cv = s.child("cvode");
-  c.rtol = cv.get_double("rtol", c.rtol);
-  c.atol = cv.get_double("atol", c.atol);
-  c.max_num_steps = cv.get_int("max_steps", c.max_num_steps);
-  if (!(c.rtol > 0)) cv.fail("rtol", "must be > 0");
-  if (!(c.atol > 0)) cv.fail("atol", "must be > 0");
-  return c;
+  return cvode_settings_from(s, default_tendon_cvode_settings());
 }
 
 TendonDomainPolicy tendon_policy_from(const Settings& s) {

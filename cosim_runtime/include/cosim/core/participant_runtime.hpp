@@ -499,6 +499,8 @@ class ParticipantRuntime final : private SourceResolver, private protocol::StepI
   bool signalled() const;
   // Sends the recorded samples written since the last batch (flush_records).
   void flush_records_locked(StepIndex k);
+  // Sends `entries` (RecordBatchBuilder's) as this participant's batch through `last_step`.
+  void send_records_locked(StepIndex last_step, std::string entries);
   // Where an input reads from (the scenario's wire, or a recorder's "source.port" signal).
   struct PortWiring {
     std::string source, port;
